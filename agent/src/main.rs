@@ -1,1 +1,194 @@
-fn main() {}
+//! The `detrive` command line.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use detrive_agent::{doctor, inspect};
+use detrive_bridge::ZenohArgs;
+use detrive_bridge::cli::ServeArgs;
+use detrive_bridge::policy::{Scripted, ScriptedKind};
+
+/// Detrive: a Zenoh sim-to-agent bridge with the Detrive driving agent.
+///
+/// Simulator adapters (MuJoCo, SUMO, your own) publish camera frames, speed
+/// and the route on `detrive/v1/<world>/<vehicle>/...`; an agent subscribes,
+/// runs the policy and answers each step with steer / throttle / brake.
+/// See PROTOCOL.md for the wire format and README.md for the status of each
+/// capability.
+#[derive(Parser, Debug)]
+#[command(name = "detrive", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+// Parsed once per process: the size difference between variants costs nothing.
+#[allow(clippy::large_enum_variant)]
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check that libtorch loads and computes on this machine.
+    ///
+    /// Prints a JSON report (libtorch threads, CUDA devices, a convolution
+    /// checked against its exact result) and exits non-zero if a check fails.
+    ///
+    /// Example: `detrive doctor --device cuda`
+    Doctor {
+        /// Where to run the check: `cpu` or `cuda`.
+        #[arg(long, default_value = "cpu", value_parser = ["cpu", "cuda"])]
+        device: String,
+    },
+    /// Serve a world's vehicles with a policy, over Zenoh.
+    ///
+    /// Waits for the simulator of --world, claims the chosen vehicles
+    /// (refused if another agent holds one), then answers every step of
+    /// every vehicle with an action that echoes the step. Stops on Ctrl-C
+    /// and prints the final metrics.
+    ///
+    /// The policies today are the conformance kit's scripted ones (the
+    /// Detrive model joins with the agent-model issue):
+    /// `constant`, `echo-step` (controls encode the step, so a simulator can
+    /// check each applied action), `slow` (echo-step after --slow-ms) and
+    /// `failing` (every batch fails: the bridge must brake, log and count).
+    ///
+    /// Example, with the fake simulator of the conformance kit:
+    ///
+    ///   python -m detrive_sim.fake --vehicles 8 --listen tcp/127.0.0.1:7447 --expect echo-step
+    ///
+    ///   detrive serve --policy echo-step --connect tcp/127.0.0.1:7447
+    Serve {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+        #[command(flatten)]
+        serve: ServeArgs,
+        /// The policy to drive with.
+        #[arg(long, value_enum, default_value = "echo-step")]
+        policy: ScriptedKind,
+        /// Delay per batch of the `slow` policy, milliseconds.
+        #[arg(long, default_value_t = 100)]
+        slow_ms: u64,
+        /// Stop after this many seconds (default: run until Ctrl-C).
+        #[arg(long, value_name = "SECONDS")]
+        duration_s: Option<f64>,
+    },
+    /// Decode protocol payload files and print them as JSON.
+    ///
+    /// Useful when writing an adapter: dump the bytes your simulator
+    /// publishes to a file and see what a Detrive agent reads, or the
+    /// exact reason it refuses them.
+    ///
+    /// Example: `detrive inspect protocol/tests/vectors/action.bin`
+    Inspect {
+        /// Payload files (one message each).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,zenoh=warn")),
+        )
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .init();
+    match run(cli.command) {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Ctrl-C or SIGTERM.
+async fn stop_signal() {
+    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).ok();
+    tokio::select! {
+        _ = tokio::signal::ctrl_c() => {}
+        _ = async {
+            match term.as_mut() {
+                Some(t) => { t.recv().await; }
+                None => std::future::pending::<()>().await,
+            }
+        } => {}
+    }
+}
+
+fn run(command: Command) -> anyhow::Result<ExitCode> {
+    match command {
+        Command::Doctor { device } => {
+            let device = match device.as_str() {
+                "cuda" if !tch::Cuda::is_available() => {
+                    anyhow::bail!("--device cuda: libtorch sees no CUDA device on this machine")
+                }
+                "cuda" => tch::Device::Cuda(0),
+                _ => tch::Device::Cpu,
+            };
+            let report = doctor::run(device);
+            println!("{}", serde_json::to_string_pretty(&report)?);
+            Ok(if report.ok() {
+                ExitCode::SUCCESS
+            } else {
+                eprintln!("error: the convolution check gave a wrong result");
+                ExitCode::FAILURE
+            })
+        }
+        Command::Serve {
+            zenoh,
+            serve,
+            policy,
+            slow_ms,
+            duration_s,
+        } => {
+            let config = serve.config()?;
+            let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));
+            let runtime = tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(2)
+                .thread_name("detrive-io")
+                .enable_all()
+                .build()?;
+            let report = runtime.block_on(async move {
+                let session = zenoh.open().await?;
+                let shutdown = async move {
+                    match duration_s {
+                        Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
+                        None => stop_signal().await,
+                    }
+                };
+                let report = detrive_bridge::serve(&session, config, policy, shutdown).await;
+                if let Err(e) = session.close().await {
+                    tracing::warn!(error = %e, "closing the zenoh session");
+                }
+                report
+            })?;
+            let json = serde_json::to_string_pretty(&report)?;
+            if let Some(path) = &serve.metrics_json {
+                std::fs::write(path, &json)
+                    .map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))?;
+            }
+            println!("{json}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Inspect { files } => {
+            let mut failed = false;
+            for file in &files {
+                match inspect::file_to_json(file) {
+                    Ok(json) => println!("{json}"),
+                    Err(err) => {
+                        eprintln!("error: {err:#}");
+                        failed = true;
+                    }
+                }
+            }
+            Ok(if failed {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
+    }
+}

@@ -1,1 +1,31 @@
-//! placeholder
+//! The Detrive runtime over Zenoh, agent side: session set-up, discovery and
+//! claims, per-vehicle observation assembly, batching, the [`Policy`] trait
+//! and the scripted policies of the conformance kit.
+//!
+//! Depends on `detrive-protocol`, zenoh and tokio; it never links libtorch,
+//! so simulators, recorders and evaluators can use it without the model.
+//!
+//! Layout:
+//! * [`session`]: the Zenoh flags every binary shares and the session they open;
+//! * [`discovery`]: waiting for a world, selecting and claiming its vehicles;
+//! * [`assembly`]: one observation per (vehicle, episode, step), bounded;
+//! * [`policy`]: the [`Policy`] trait, [`Observation`], scripted policies;
+//! * [`serve`]: the loop that ties them together;
+//! * [`metrics`]: counters and latency percentiles, as JSON;
+//! * [`cli`]: the serving flags of an agent binary.
+//!
+//! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
+
+pub mod assembly;
+pub mod cli;
+pub mod discovery;
+pub mod error;
+pub mod metrics;
+pub mod policy;
+pub mod serve;
+pub mod session;
+
+pub use error::BridgeError;
+pub use policy::{Decision, Observation, Policy, PolicyError};
+pub use serve::{ServeConfig, serve};
+pub use session::ZenohArgs;

@@ -23,7 +23,7 @@
 use bincode::Options;
 use serde::Deserialize;
 
-use crate::messages::{Message, MessageKind};
+use crate::messages::{AnyMessage, Message, MessageKind};
 use crate::validate::Violation;
 
 /// The two bytes every payload starts with.
@@ -223,6 +223,23 @@ where
     msg.validate()
         .map_err(|violation| CodecError::Invalid { kind, violation })?;
     Ok(msg)
+}
+
+/// Decodes a payload of whatever kind its preamble names.
+pub fn decode_any(payload: &[u8]) -> Result<AnyMessage<'_>, CodecError> {
+    Ok(match peek_kind(payload)? {
+        MessageKind::WorldInfo => AnyMessage::WorldInfo(decode(payload)?),
+        MessageKind::Episode => AnyMessage::Episode(decode(payload)?),
+        MessageKind::CameraFrame => AnyMessage::CameraFrame(decode(payload)?),
+        MessageKind::Speed => AnyMessage::Speed(decode(payload)?),
+        MessageKind::Route => AnyMessage::Route(decode(payload)?),
+        MessageKind::Action => AnyMessage::Action(decode(payload)?),
+        MessageKind::EgoState => AnyMessage::EgoState(decode(payload)?),
+        MessageKind::GroundTruthObjects => AnyMessage::GroundTruthObjects(decode(payload)?),
+        MessageKind::BirdsEyeView => AnyMessage::BirdsEyeView(decode(payload)?),
+        MessageKind::ExpertLabel => AnyMessage::ExpertLabel(decode(payload)?),
+        MessageKind::Event => AnyMessage::Event(decode(payload)?),
+    })
 }
 
 fn body_error(kind: MessageKind, err: &bincode::Error) -> CodecError {

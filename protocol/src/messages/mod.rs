@@ -125,6 +125,44 @@ impl std::fmt::Display for MessageKind {
     }
 }
 
+/// Any message, as [`crate::codec::decode_any`] returns it: for tools that
+/// read payloads of every kind (recorders, inspectors). Serialises as
+/// `{"<TypeName>": {...}}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[allow(missing_docs)]
+pub enum AnyMessage<'a> {
+    WorldInfo(WorldInfo),
+    Episode(Episode),
+    CameraFrame(CameraFrame<'a>),
+    Speed(Speed),
+    Route(Route),
+    Action(Action),
+    EgoState(EgoState),
+    GroundTruthObjects(GroundTruthObjects),
+    BirdsEyeView(BirdsEyeView<'a>),
+    ExpertLabel(ExpertLabel),
+    Event(Event),
+}
+
+impl AnyMessage<'_> {
+    /// Its kind.
+    pub fn kind(&self) -> MessageKind {
+        match self {
+            Self::WorldInfo(_) => MessageKind::WorldInfo,
+            Self::Episode(_) => MessageKind::Episode,
+            Self::CameraFrame(_) => MessageKind::CameraFrame,
+            Self::Speed(_) => MessageKind::Speed,
+            Self::Route(_) => MessageKind::Route,
+            Self::Action(_) => MessageKind::Action,
+            Self::EgoState(_) => MessageKind::EgoState,
+            Self::GroundTruthObjects(_) => MessageKind::GroundTruthObjects,
+            Self::BirdsEyeView(_) => MessageKind::BirdsEyeView,
+            Self::ExpertLabel(_) => MessageKind::ExpertLabel,
+            Self::Event(_) => MessageKind::Event,
+        }
+    }
+}
+
 /// A type that travels on the wire as one payload.
 pub trait Message: Serialize + Validate {
     /// The tag written into the payload's preamble.

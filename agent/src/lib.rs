@@ -1,0 +1,13 @@
+//! The Detrive driving agent: what runs on the agent's machine.
+//!
+//! This crate links libtorch (through `tch`) and is the only one that does:
+//! `protocol` and `bridge` never see it. It will hold the model (DETR-style
+//! perception, fusion MLP, GRU waypoint decoder), the PID controllers, the
+//! `Policy` implementation for the bridge, training and the `detrive`
+//! command line. What exists today:
+//!
+//! * [`doctor`]: checks that libtorch loads and runs on this machine;
+//! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors.
+
+pub mod doctor;
+pub mod inspect;

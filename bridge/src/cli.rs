@@ -1,0 +1,67 @@
+//! Command-line flags of an agent serving a world, shared by every agent binary.
+
+use std::time::Duration;
+
+use clap::Args;
+use detrive_protocol::{AgentId, IdError, WorldId};
+
+use crate::discovery::VehicleSelection;
+use crate::serve::ServeConfig;
+
+/// Which world and vehicles to serve, and how.
+#[derive(Debug, Clone, Args)]
+pub struct ServeArgs {
+    /// The world to serve (the simulator's `--world`).
+    #[arg(long, default_value = "default")]
+    pub world: WorldId,
+
+    /// Vehicles to claim: `all`, a comma-separated list (`ego0,ego1`) or a
+    /// pattern with `*` (`ego*`). A vehicle another agent holds is refused.
+    #[arg(long, default_value = "all")]
+    pub vehicles: VehicleSelection,
+
+    /// This agent's id, as its claims show it to simulators and other
+    /// agents (default: `agent-<process id>`).
+    #[arg(long)]
+    pub agent_id: Option<AgentId>,
+
+    /// How long the first ready observation waits for the other vehicles'
+    /// before the batch goes to the policy (default: 5 ms in lockstep, 1 ms
+    /// in real time).
+    #[arg(long, value_name = "MS")]
+    pub batch_window_ms: Option<u64>,
+
+    /// How long to wait for the simulator to appear.
+    #[arg(long, default_value_t = 30.0, value_name = "SECONDS")]
+    pub wait_s: f64,
+
+    /// Log a metrics line this often (0: only at the end).
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    pub report_every_s: f64,
+
+    /// Exit when the simulator leaves (default: keep the claims and wait for it).
+    #[arg(long)]
+    pub exit_with_world: bool,
+
+    /// Write the final metrics as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    pub metrics_json: Option<std::path::PathBuf>,
+}
+
+impl ServeArgs {
+    /// The serving configuration these flags describe.
+    pub fn config(&self) -> Result<ServeConfig, IdError> {
+        let agent = match &self.agent_id {
+            Some(id) => id.clone(),
+            None => AgentId::new(format!("agent-{}", std::process::id()))?,
+        };
+        let mut config = ServeConfig::new(agent, self.world.clone());
+        config.vehicles = self.vehicles.clone();
+        config.batch_window = self.batch_window_ms.map(Duration::from_millis);
+        config.discovery_timeout = Duration::from_secs_f64(self.wait_s.max(0.0));
+        config.exit_with_world = self.exit_with_world;
+        config.report_interval =
+            (self.report_every_s > 0.0).then(|| Duration::from_secs_f64(self.report_every_s));
+        Ok(config)
+    }
+}

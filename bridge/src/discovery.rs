@@ -1,0 +1,272 @@
+//! Finding a world and claiming its vehicles, through liveliness tokens.
+
+use std::time::Duration;
+
+use detrive_protocol::keys::{Key, Pattern};
+use detrive_protocol::{AgentId, VehicleId, WorldId, WorldInfo, codec};
+use zenoh::Session;
+use zenoh::liveliness::LivelinessToken;
+
+use crate::error::BridgeError;
+
+/// Which vehicles of a world an agent serves.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum VehicleSelection {
+    /// Every vehicle the world announces.
+    All,
+    /// These vehicles (each must exist).
+    List(Vec<VehicleId>),
+    /// Vehicles whose id matches a pattern where `*` matches any run of characters.
+    Glob(String),
+}
+
+impl std::str::FromStr for VehicleSelection {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "all" {
+            Ok(Self::All)
+        } else if s.contains('*') {
+            Ok(Self::Glob(s.to_owned()))
+        } else {
+            s.split(',')
+                .map(|id| VehicleId::new(id.trim()).map_err(|e| e.to_string()))
+                .collect::<Result<Vec<_>, _>>()
+                .map(Self::List)
+        }
+    }
+}
+
+impl std::fmt::Display for VehicleSelection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::All => f.write_str("all"),
+            Self::List(ids) => {
+                let ids: Vec<&str> = ids.iter().map(VehicleId::as_str).collect();
+                f.write_str(&ids.join(","))
+            }
+            Self::Glob(glob) => f.write_str(glob),
+        }
+    }
+}
+
+/// Whether `text` matches `glob`, where `*` matches any run of characters.
+pub fn glob_match(glob: &str, text: &str) -> bool {
+    let mut parts = glob.split('*');
+    let first = parts.next().unwrap_or_default();
+    let Some(mut rest) = text.strip_prefix(first) else {
+        return false;
+    };
+    let parts: Vec<&str> = parts.collect();
+    let Some((last, middle)) = parts.split_last() else {
+        return rest.is_empty();
+    };
+    for part in middle {
+        match rest.find(part) {
+            Some(at) => rest = &rest[at + part.len()..],
+            None => return false,
+        }
+    }
+    rest.len() >= last.len() && rest.ends_with(last)
+}
+
+impl VehicleSelection {
+    /// The vehicles of `info` this selection picks, in the world's order.
+    pub fn select(&self, info: &WorldInfo) -> Result<Vec<VehicleId>, BridgeError> {
+        let available = || {
+            let ids: Vec<&str> = info.vehicles.iter().map(|v| v.vehicle.as_str()).collect();
+            if ids.is_empty() {
+                "no vehicles".to_owned()
+            } else {
+                ids.join(", ")
+            }
+        };
+        let picked: Vec<VehicleId> = match self {
+            Self::All => info.vehicles.iter().map(|v| v.vehicle.clone()).collect(),
+            Self::Glob(glob) => info
+                .vehicles
+                .iter()
+                .filter(|v| glob_match(glob, v.vehicle.as_str()))
+                .map(|v| v.vehicle.clone())
+                .collect(),
+            Self::List(ids) => {
+                if let Some(missing) = ids
+                    .iter()
+                    .find(|id| !info.vehicles.iter().any(|v| v.vehicle == **id))
+                {
+                    return Err(BridgeError::NoVehicles {
+                        world: info.world.clone(),
+                        selection: missing.to_string(),
+                        available: available(),
+                    });
+                }
+                ids.clone()
+            }
+        };
+        if picked.is_empty() {
+            return Err(BridgeError::NoVehicles {
+                world: info.world.clone(),
+                selection: self.to_string(),
+                available: available(),
+            });
+        }
+        Ok(picked)
+    }
+}
+
+fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
+    move |e| BridgeError::Zenoh {
+        what,
+        reason: e.to_string(),
+    }
+}
+
+/// Waits for the simulator of `world` (its liveliness token), then fetches
+/// its [`WorldInfo`].
+pub async fn find_world(
+    session: &Session,
+    world: &WorldId,
+    timeout: Duration,
+) -> Result<WorldInfo, BridgeError> {
+    let not_found = || BridgeError::WorldNotFound {
+        world: world.clone(),
+        waited_ms: timeout.as_millis() as u64,
+    };
+    let presence = session
+        .liveliness()
+        .declare_subscriber(Pattern::world(world).world_presence())
+        .history(true)
+        .await
+        .map_err(zenoh_err("subscribing to simulator presence"))?;
+    let deadline = tokio::time::Instant::now() + timeout;
+    tokio::time::timeout_at(deadline, presence.recv_async())
+        .await
+        .map_err(|_| not_found())?
+        .map_err(|e| BridgeError::Zenoh {
+            what: "waiting for simulator presence",
+            reason: e.to_string(),
+        })?;
+    let key = Key::WorldInfo {
+        world: world.clone(),
+    }
+    .expr();
+    // The simulator is up; its world-info queryable may still be propagating.
+    while tokio::time::Instant::now() < deadline {
+        let replies = session
+            .get(&key)
+            .timeout(Duration::from_millis(500))
+            .await
+            .map_err(zenoh_err("querying world info"))?;
+        while let Ok(reply) = replies.recv_async().await {
+            let Ok(sample) = reply.result() else { continue };
+            let bytes = sample.payload().to_bytes();
+            match codec::decode::<WorldInfo>(&bytes) {
+                Ok(info) => return Ok(info),
+                Err(e) => tracing::error!(%key, error = %e, "world info does not decode"),
+            }
+        }
+        // No answer yet: wait for the next change of presence or a short while.
+        let retry = tokio::time::Instant::now() + Duration::from_millis(100);
+        let _ = tokio::time::timeout_at(retry.min(deadline), presence.recv_async()).await;
+    }
+    Err(not_found())
+}
+
+/// Claims `vehicle` for `agent`: refused if another agent holds a claim.
+/// The claim lasts as long as the returned token.
+pub async fn claim(
+    session: &Session,
+    world: &WorldId,
+    vehicle: &VehicleId,
+    agent: &AgentId,
+) -> Result<LivelinessToken, BridgeError> {
+    if let Some(holder) = holder(session, world, vehicle).await?
+        && holder != *agent
+    {
+        return Err(BridgeError::AlreadyClaimed {
+            world: world.clone(),
+            vehicle: vehicle.clone(),
+            holder,
+        });
+    }
+    let key = Key::Claim {
+        world: world.clone(),
+        vehicle: vehicle.clone(),
+        agent: agent.clone(),
+    };
+    session
+        .liveliness()
+        .declare_token(key.expr())
+        .await
+        .map_err(zenoh_err("declaring the claim token"))
+}
+
+/// The agent that holds the claim of `vehicle`, if any.
+pub async fn holder(
+    session: &Session,
+    world: &WorldId,
+    vehicle: &VehicleId,
+) -> Result<Option<AgentId>, BridgeError> {
+    let replies = session
+        .liveliness()
+        .get(Pattern::world(world).vehicle(vehicle).claims())
+        .timeout(Duration::from_secs(2))
+        .await
+        .map_err(zenoh_err("querying claims"))?;
+    while let Ok(reply) = replies.recv_async().await {
+        if let Ok(sample) = reply.result()
+            && let Ok(Key::Claim { agent, .. }) = Key::parse(sample.key_expr().as_str())
+        {
+            return Ok(Some(agent));
+        }
+    }
+    Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use detrive_protocol::{StepMode, VehicleSpec};
+
+    use super::*;
+
+    #[test]
+    fn globs() {
+        assert!(glob_match("ego*", "ego_12"));
+        assert!(glob_match("*", "anything"));
+        assert!(glob_match("a*b*c", "a-x-b-y-c"));
+        assert!(!glob_match("a*b*c", "a-x-c"));
+        assert!(glob_match("exact", "exact"));
+        assert!(!glob_match("exact", "exactly"));
+        assert!(!glob_match("*ab", "b"));
+    }
+
+    fn info() -> WorldInfo {
+        WorldInfo {
+            world: WorldId::new("w").unwrap(),
+            wall_time_ns: 0,
+            simulator: "test".into(),
+            control_rate_hz: 20.0,
+            mode: StepMode::RealTime,
+            vehicles: ["ego0", "ego1", "npc0"]
+                .map(|v| VehicleSpec {
+                    vehicle: VehicleId::new(v).unwrap(),
+                    sensors: vec![],
+                })
+                .into(),
+        }
+    }
+
+    #[test]
+    fn selections() {
+        let pick = |s: &str| s.parse::<VehicleSelection>().unwrap().select(&info());
+        assert_eq!(pick("all").unwrap().len(), 3);
+        assert_eq!(pick("ego*").unwrap().len(), 2);
+        assert_eq!(pick("npc0").unwrap()[0].as_str(), "npc0");
+        let err = pick("ego0,ghost").unwrap_err().to_string();
+        assert!(
+            err.contains("\"ghost\"") && err.contains("ego0, ego1, npc0"),
+            "{err}"
+        );
+        assert!(pick("bus*").is_err());
+    }
+}

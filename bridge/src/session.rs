@@ -1,0 +1,169 @@
+//! Zenoh session set-up shared by every binary: the same flags everywhere
+//! (`--mode`, `--connect`, `--listen`, `--zenoh-config`, `--scouting`).
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use zenoh::{Config, Session};
+
+use crate::error::BridgeError;
+
+/// Zenoh's role for this process.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Mode {
+    /// Talk to other peers directly (the default: no router to start).
+    Peer,
+    /// Connect to a router and go through it.
+    Client,
+    /// Route for others (what `detrive router` runs).
+    Router,
+}
+
+impl Mode {
+    fn as_str(self) -> &'static str {
+        match self {
+            Self::Peer => "peer",
+            Self::Client => "client",
+            Self::Router => "router",
+        }
+    }
+}
+
+/// How to reach the other processes. Every Detrive command takes these flags.
+#[derive(Debug, Clone, Args, Default)]
+pub struct ZenohArgs {
+    /// Zenoh mode: `peer` (default; no router needed), `client` (through a
+    /// router given with --connect) or `router`.
+    #[arg(long, value_enum)]
+    pub mode: Option<Mode>,
+
+    /// Endpoint to connect to, for example `tcp/127.0.0.1:7447` or
+    /// `tls/lab-router:7447`; repeat for several.
+    #[arg(long = "connect", value_name = "ENDPOINT")]
+    pub connect: Vec<String>,
+
+    /// Endpoint to listen on, for example `tcp/0.0.0.0:7447`; repeat for several.
+    #[arg(long = "listen", value_name = "ENDPOINT")]
+    pub listen: Vec<String>,
+
+    /// A Zenoh JSON5 configuration file, passed to Zenoh unchanged (TLS,
+    /// authentication, access control). The flags above override its
+    /// mode and endpoints when given.
+    #[arg(long = "zenoh-config", value_name = "FILE")]
+    pub zenoh_config: Option<PathBuf>,
+
+    /// Turn multicast scouting on (off by default: give endpoints instead,
+    /// which is faster to start and does not leak onto the lab network).
+    #[arg(long)]
+    pub scouting: bool,
+}
+
+impl ZenohArgs {
+    /// Peer mode that listens on `endpoint`, for tests and examples.
+    pub fn listening(endpoint: impl Into<String>) -> Self {
+        Self {
+            listen: vec![endpoint.into()],
+            ..Self::default()
+        }
+    }
+
+    /// Peer mode that connects to `endpoint`, for tests and examples.
+    pub fn connecting(endpoint: impl Into<String>) -> Self {
+        Self {
+            connect: vec![endpoint.into()],
+            ..Self::default()
+        }
+    }
+
+    /// The Zenoh configuration these flags describe.
+    pub fn config(&self) -> Result<Config, BridgeError> {
+        let mut config = match &self.zenoh_config {
+            Some(path) => Config::from_file(path).map_err(|e| BridgeError::ZenohConfig {
+                what: format!("reading {}", path.display()),
+                reason: e.to_string(),
+            })?,
+            None => Config::default(),
+        };
+        let mut set = |key: &str, value: String| {
+            config
+                .insert_json5(key, &value)
+                .map_err(|e| BridgeError::ZenohConfig {
+                    what: format!("setting {key} = {value}"),
+                    reason: e.to_string(),
+                })
+        };
+        if let Some(mode) = self.mode {
+            set("mode", format!("{:?}", mode.as_str()))?;
+        } else if self.zenoh_config.is_none() {
+            set("mode", "\"peer\"".into())?;
+        }
+        if !self.connect.is_empty() {
+            set("connect/endpoints", json_list(&self.connect))?;
+        }
+        if !self.listen.is_empty() {
+            set("listen/endpoints", json_list(&self.listen))?;
+        }
+        if self.zenoh_config.is_none() || self.scouting {
+            set("scouting/multicast/enabled", self.scouting.to_string())?;
+        }
+        Ok(config)
+    }
+
+    /// Opens a session with these flags.
+    pub async fn open(&self) -> Result<Session, BridgeError> {
+        let config = self.config()?;
+        zenoh::open(config).await.map_err(|e| BridgeError::Zenoh {
+            what: "opening the session",
+            reason: e.to_string(),
+        })
+    }
+}
+
+fn json_list(items: &[String]) -> String {
+    let quoted: Vec<String> = items.iter().map(|s| format!("{s:?}")).collect();
+    format!("[{}]", quoted.join(","))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_is_peer_without_multicast() {
+        let config = ZenohArgs::default().config().unwrap();
+        let json = format!("{config}");
+        assert!(json.contains(r#""mode":"peer""#), "{json}");
+        assert!(json.contains(r#""multicast":{"enabled":false"#), "{json}");
+    }
+
+    #[test]
+    fn endpoints_and_mode_are_set() {
+        let args = ZenohArgs {
+            mode: Some(Mode::Client),
+            connect: vec!["tcp/127.0.0.1:7447".into()],
+            listen: vec!["tcp/127.0.0.1:0".into()],
+            ..ZenohArgs::default()
+        };
+        let json = format!("{}", args.config().unwrap());
+        assert!(json.contains(r#""mode":"client""#), "{json}");
+        assert!(json.contains("tcp/127.0.0.1:7447"), "{json}");
+    }
+
+    #[test]
+    fn a_bad_endpoint_is_a_clear_error() {
+        let err = ZenohArgs::connecting("not an endpoint")
+            .config()
+            .unwrap_err();
+        assert!(err.to_string().contains("connect/endpoints"), "{err}");
+    }
+
+    #[test]
+    fn a_missing_config_file_names_the_file() {
+        let args = ZenohArgs {
+            zenoh_config: Some("/nonexistent/zenoh.json5".into()),
+            ..ZenohArgs::default()
+        };
+        let err = args.config().unwrap_err().to_string();
+        assert!(err.contains("/nonexistent/zenoh.json5"), "{err}");
+    }
+}

@@ -1,0 +1,214 @@
+"""A scripted fake simulator: the conformance kit's stand-in for a real one.
+
+It announces a world of N vehicles, publishes a synthetic camera frame,
+speed and route for each vehicle every step, collects the actions through
+the real step protocol, and checks them. Use it to test an agent (yours or
+``detrive serve``) without a simulator:
+
+    python -m detrive_sim.fake --vehicles 8 --steps 200 --listen tcp/127.0.0.1:7447
+    detrive serve --policy echo-step --connect tcp/127.0.0.1:7447
+
+With ``--expect echo-step`` every applied action must carry the step it
+answers and the controls that ``detrive serve --policy echo-step`` computes
+for that step. It prints a JSON summary and exits non-zero if a check fails.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import sys
+import time
+from typing import Any
+
+import numpy as np
+
+from . import protocol as p
+from .net import ZenohArgs, add_zenoh_args
+from .protocol.wire import to_f32
+from .runtime import Simulator
+
+__all__ = ["echo_step_controls", "main", "run"]
+
+
+def echo_step_controls(step: int) -> p.Controls:
+    """What the echo-step policy answers to ``step`` (mirror of the Rust function)."""
+    return p.Controls(to_f32((step % 199 - 99) / 100), to_f32((step % 100) / 100), 0.0)
+
+
+def _percentiles(values: list[float]) -> dict[str, float]:
+    if not values:
+        return {"count": 0, "p50_ms": 0.0, "p99_ms": 0.0, "max_ms": 0.0}
+    a = np.sort(np.asarray(values))
+    at = lambda q: float(a[round((len(a) - 1) * q)])  # noqa: E731
+    return {"count": len(a), "p50_ms": at(0.5), "p99_ms": at(0.99), "max_ms": float(a[-1])}
+
+
+def _vehicle_specs(n: int, width: int, height: int) -> list[p.VehicleSpec]:
+    fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
+    intr = p.Intrinsics.from_hfov(width, height, math.radians(100))
+    mount = p.Pose3((1.3, 0.0, 1.5), (-0.5, 0.5, -0.5, 0.5))
+    sensors = [p.CameraSensor(p.SensorId("front"), fmt, intr, mount), p.SpeedSensor(), p.RouteSensor()]
+    return [p.VehicleSpec(p.VehicleId(f"ego{i}"), sensors) for i in range(n)]
+
+
+def run(args: argparse.Namespace) -> dict[str, Any]:
+    """Runs the fake world and returns the summary."""
+    mode: p.StepMode = (
+        p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])
+        if args.step_mode == "lockstep"
+        else p.RealTime()
+    )
+    specs = _vehicle_specs(args.vehicles, args.width, args.height)
+    base = (np.add.outer(np.arange(args.height), np.arange(args.width)) % 256).astype(np.uint8)
+    session = ZenohArgs.from_namespace(args).open()
+    mismatches: list[str] = []
+    try:
+        with Simulator(
+            session,
+            world=args.world,
+            vehicles=specs,
+            mode=mode,
+            control_rate_hz=args.rate_hz,
+            simulator=f"detrive_sim.fake {args.vehicles}x{args.width}x{args.height}",
+        ) as sim:
+            claimed = sim.wait_for_claims(args.wait_agents_s)
+            if not claimed:
+                logging.warning(
+                    "not every vehicle was claimed within %.1f s; stepping anyway", args.wait_agents_s
+                )
+            period = 1.0 / args.rate_hz
+            start = time.perf_counter()
+            applied_total = 0
+            for step in range(args.steps):
+                tick = time.perf_counter()
+                sim_time = step * period
+                pixels = np.repeat((base + np.uint8(step % 256))[:, :, None], 3, axis=2)
+                for spec in specs:
+                    h = p.Header(args.world, spec.vehicle, args.episode, step, sim_time, time.time_ns())
+                    frame = p.CameraFrame(
+                        h,
+                        p.SensorId("front"),
+                        spec.sensors[0].format,
+                        spec.sensors[0].intrinsics,
+                        spec.sensors[0].ego_from_camera,
+                        pixels,
+                    )
+                    speed = p.Speed(h, 5.0 + 0.01 * step)
+                    route = p.Route(h, p.NavCommand.FOLLOW_LANE, (12.5, 0.25), None)
+                    sim.publish_step(header=h, cameras=[frame], speed=speed, route=route)
+                for vid, a in sim.collect().items():
+                    if a.action is None:
+                        continue
+                    applied_total += 1
+                    if a.action.header.step != step and isinstance(mode, p.Lockstep):
+                        mismatches.append(f"{vid} step {step}: action answers step {a.action.header.step}")
+                    if args.expect == "echo-step" and a.action.controls != echo_step_controls(
+                        a.action.header.step
+                    ):
+                        mismatches.append(
+                            f"{vid} step {step}: controls {a.action.controls} do not echo the step"
+                        )
+                if isinstance(mode, p.RealTime):
+                    time.sleep(max(0.0, period - (time.perf_counter() - tick)))
+            elapsed = time.perf_counter() - start
+            counters = sim.counters()
+    finally:
+        session.close()
+    per_vehicle = {
+        str(vid): {
+            "applied": c.applied,
+            "fallbacks": c.fallbacks,
+            "missed_deadlines": c.missed_deadlines,
+            "stale": c.stale,
+            "wrong_episode": c.wrong_episode,
+            "not_claimed": c.not_claimed,
+            "decode_errors": c.decode_errors,
+        }
+        for vid, c in counters.items()
+    }
+    round_trips = [ms for c in counters.values() for ms in c.round_trip_ms]
+    totals = {k: sum(v[k] for v in per_vehicle.values()) for k in next(iter(per_vehicle.values()))}
+    return {
+        "world": args.world,
+        "mode": args.step_mode,
+        "vehicles": args.vehicles,
+        "steps": args.steps,
+        "all_claimed": claimed,
+        "elapsed_s": elapsed,
+        "steps_per_s": args.steps / elapsed if elapsed > 0 else 0.0,
+        "applied": applied_total,
+        **{k: v for k, v in totals.items() if k != "applied"},
+        "mismatches": len(mismatches),
+        "first_mismatches": mismatches[:5],
+        "round_trip_ms": _percentiles(round_trips),
+        "per_vehicle": per_vehicle,
+    }
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="python -m detrive_sim.fake",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ap.add_argument("--world", default="default", help="world id (default: %(default)s)")
+    ap.add_argument(
+        "--vehicles", type=int, default=1, help="number of vehicles ego0..egoN-1 (default: %(default)s)"
+    )
+    ap.add_argument("--steps", type=int, default=100, help="steps to run (default: %(default)s)")
+    ap.add_argument("--episode", type=int, default=0, help="episode number (default: %(default)s)")
+    ap.add_argument(
+        "--step-mode",
+        choices=["lockstep", "realtime"],
+        default="lockstep",
+        help="lockstep (default) or real time",
+    )
+    ap.add_argument("--deadline-ms", type=int, default=1000, help="lockstep deadline (default: %(default)s)")
+    ap.add_argument("--fallback", choices=["brake", "hold", "zero"], default="brake")
+    ap.add_argument("--rate-hz", type=float, default=20.0, help="control rate (default: %(default)s)")
+    ap.add_argument("--width", type=int, default=64, help="camera width (default: %(default)s)")
+    ap.add_argument("--height", type=int, default=64, help="camera height (default: %(default)s)")
+    ap.add_argument(
+        "--wait-agents-s", type=float, default=30.0, help="how long to wait for claims (default: %(default)s)"
+    )
+    ap.add_argument(
+        "--expect",
+        choices=["none", "echo-step"],
+        default="none",
+        help="check the actions against a scripted policy",
+    )
+    ap.add_argument(
+        "--require-all", action="store_true", help="fail unless every step of every vehicle got its action"
+    )
+    ap.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
+    add_zenoh_args(ap)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    if args.vehicles < 1 or args.steps < 1:
+        print("error: --vehicles and --steps must be at least 1", file=sys.stderr)
+        return 2
+    summary = run(args)
+    text = json.dumps(summary, indent=2)
+    print(text)
+    if args.summary_json:
+        with open(args.summary_json, "w") as f:
+            f.write(text + "\n")
+    failed = summary["mismatches"] > 0
+    if args.require_all and summary["applied"] != args.vehicles * args.steps:
+        print(
+            f"error: {summary['applied']} of {args.vehicles * args.steps} steps got their action",
+            file=sys.stderr,
+        )
+        failed = True
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

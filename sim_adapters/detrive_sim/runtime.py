@@ -1,0 +1,342 @@
+"""The simulator side of the step protocol, used by every adapter.
+
+A :class:`Simulator` announces a world (liveliness tokens, ``WorldInfo`` put
+and queryable), publishes the sensors of each step, and collects the actions:
+
+* **lockstep**: :meth:`Simulator.collect` waits for the action of the current
+  step of every claimed vehicle up to the deadline, then applies the fallback
+  and records a ``MissedDeadline`` event;
+* **real time**: it never waits; it applies the newest valid action and
+  records an ``ActionLatency`` event.
+
+Actions for an old step or another episode, or from an agent that does not
+hold the vehicle's claim, are never applied: they are counted and recorded
+as ``ActionRejected`` events. Claims are followed through liveliness, so an
+agent that disappears stops being waited for, and a new one can claim the
+vehicle mid-episode.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+import zenoh
+
+from . import protocol as p
+from .protocol import keys
+
+__all__ = ["Applied", "Simulator", "VehicleCounters"]
+
+log = logging.getLogger("detrive_sim.runtime")
+
+_ENCODING = "application/x-detrive"
+
+
+@dataclass
+class VehicleCounters:
+    """What happened to one vehicle's actions."""
+
+    applied: int = 0
+    fallbacks: int = 0
+    missed_deadlines: int = 0
+    stale: int = 0
+    wrong_episode: int = 0
+    not_claimed: int = 0
+    decode_errors: int = 0
+    round_trip_ms: deque = field(default_factory=lambda: deque(maxlen=8192))
+
+
+@dataclass(frozen=True)
+class Applied:
+    """The controls applied to one vehicle for one step, and where they came from."""
+
+    controls: p.Controls
+    action: p.Action | None
+    """The agent's action, or None when the fallback was applied."""
+    missed_deadline: bool = False
+
+
+@dataclass
+class _Vehicle:
+    spec: p.VehicleSpec
+    header: p.Header | None = None
+    sent_at: float = 0.0
+    holder: p.AgentId | None = None
+    pending: p.Action | None = None
+    last_applied: p.Controls = p.Controls.BRAKE
+    counters: VehicleCounters = field(default_factory=VehicleCounters)
+
+
+class Simulator:
+    """One world on the protocol. Use as a context manager, or call :meth:`close`."""
+
+    def __init__(
+        self,
+        session: zenoh.Session,
+        *,
+        world: p.WorldId | str,
+        vehicles: list[p.VehicleSpec],
+        mode: p.StepMode,
+        control_rate_hz: float,
+        simulator: str,
+    ) -> None:
+        self.session = session
+        self.world = p.WorldId(world)
+        self.mode = mode
+        self.info = p.WorldInfo(self.world, time.time_ns(), simulator, control_rate_hz, mode, list(vehicles))
+        self._info_payload = p.encode(self.info)
+        self._cond = threading.Condition()
+        self._vehicles = {p.VehicleId(v.vehicle): _Vehicle(v) for v in vehicles}
+        self._rejections: list[tuple[p.Header, p.EventKind]] = []
+        self._logged_bad_keys: set[str] = set()
+        self._declared: list = []
+        self._publishers: dict[str, zenoh.Publisher] = {}
+        self._start()
+
+    # --- set-up -------------------------------------------------------------
+
+    def _publisher(self, key: str, *, drop: bool) -> zenoh.Publisher:
+        pub = self._publishers.get(key)
+        if pub is None:
+            pub = self.session.declare_publisher(
+                key,
+                encoding=_ENCODING,
+                congestion_control=zenoh.CongestionControl.DROP if drop else zenoh.CongestionControl.BLOCK,
+            )
+            self._publishers[key] = pub
+        return pub
+
+    def _start(self) -> None:
+        w = self.world
+        live = self.session.liveliness()
+        # Subscriptions first, presence last: an agent that sees the presence
+        # token can rely on the routes back to this simulator.
+        self._declared.append(self.session.declare_subscriber(keys.Pattern(w).actions(), self._on_action))
+        self._declared.append(live.declare_subscriber(keys.Pattern(w).claims(), self._on_claim, history=True))
+        self._declared.append(self.session.declare_queryable(keys.world_info(w), self._on_info_query))
+        for vehicle in self._vehicles:
+            for spec in self._vehicles[vehicle].spec.sensors:
+                if isinstance(spec, p.CameraSensor):
+                    self._publisher(keys.camera(w, vehicle, spec.sensor), drop=True)
+            self._publisher(keys.speed(w, vehicle), drop=False)
+            self._publisher(keys.route(w, vehicle), drop=False)
+        self.session.put(keys.world_info(w), self._info_payload, encoding=_ENCODING)
+        for vehicle in self._vehicles:
+            self._declared.append(live.declare_token(keys.vehicle_presence(w, vehicle)))
+        self._declared.append(live.declare_token(keys.world_presence(w)))
+
+    def close(self) -> None:
+        """Withdraws the world: tokens, subscribers, publishers."""
+        for d in reversed(self._declared):
+            d.undeclare()
+        for pub in self._publishers.values():
+            pub.undeclare()
+        self._declared.clear()
+        self._publishers.clear()
+
+    def __enter__(self) -> Simulator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # --- callbacks (Zenoh threads) -----------------------------------------------
+
+    def _on_info_query(self, query: zenoh.Query) -> None:
+        query.reply(keys.world_info(self.world), self._info_payload, encoding=_ENCODING)
+
+    def _on_claim(self, sample: zenoh.Sample) -> None:
+        try:
+            parsed = keys.parse(str(sample.key_expr))
+        except keys.KeyParseError:
+            return
+        with self._cond:
+            v = self._vehicles.get(parsed.vehicle) if parsed.vehicle else None
+            if v is None or parsed.agent is None:
+                return
+            if sample.kind == zenoh.SampleKind.PUT:
+                if v.holder is None:
+                    v.holder = parsed.agent
+                    log.info("vehicle %s claimed by agent %s", parsed.vehicle, parsed.agent)
+            elif v.holder == parsed.agent:
+                v.holder = None
+                v.pending = None
+                log.warning("agent %s left; vehicle %s is unclaimed", parsed.agent, parsed.vehicle)
+            self._cond.notify_all()
+
+    def _on_action(self, sample: zenoh.Sample) -> None:
+        key = str(sample.key_expr)
+        now = time.perf_counter()
+        try:
+            parsed = keys.parse(key)
+            action = p.decode(sample.payload.to_bytes(), p.Action)
+            if action.header.world != self.world or action.header.vehicle != parsed.vehicle:
+                raise p.CodecError(f"header names {action.header.world}/{action.header.vehicle}")
+        except (keys.KeyParseError, p.CodecError) as e:
+            with self._cond:
+                v = self._vehicles.get(parsed.vehicle) if "parsed" in locals() else None
+                if v is not None:
+                    v.counters.decode_errors += 1
+                if key not in self._logged_bad_keys:
+                    self._logged_bad_keys.add(key)
+                    log.error(
+                        "dropping an action that does not decode on %s: %s (logged once per key)", key, e
+                    )
+            return
+        with self._cond:
+            v = self._vehicles.get(parsed.vehicle)
+            if v is None or v.header is None:
+                return
+            reason = self._reject_reason(v, action)
+            if reason is not None:
+                self._rejections.append((v.header, p.ActionRejected(action.agent, reason)))
+                return
+            if v.pending is None or action.header.step >= v.pending.header.step:
+                v.pending = action
+            if action.header.step == v.header.step:
+                v.counters.round_trip_ms.append((now - v.sent_at) * 1e3)
+            self._cond.notify_all()
+
+    def _reject_reason(self, v: _Vehicle, action: p.Action) -> p.RejectReason | None:
+        assert v.header is not None
+        if v.holder != action.agent:
+            v.counters.not_claimed += 1
+            return p.NotClaimed()
+        if action.header.episode != v.header.episode:
+            v.counters.wrong_episode += 1
+            return p.WrongEpisode(action.header.episode)
+        step = action.header.step
+        if isinstance(self.mode, p.Lockstep):
+            # Only the current step is applied; an older one is stale, and a
+            # newer one answers an observation that was never sent.
+            stale = step != v.header.step
+        else:
+            # The newest action wins; one older than what is already held is stale.
+            stale = step > v.header.step or (v.pending is not None and step < v.pending.header.step)
+        if stale:
+            v.counters.stale += 1
+            return p.StaleStep(step)
+        return None
+
+    # --- stepping ---------------------------------------------------------------
+
+    def claimed(self) -> dict[p.VehicleId, p.AgentId | None]:
+        """Each vehicle and the agent holding its claim (None: unclaimed)."""
+        with self._cond:
+            return {vid: v.holder for vid, v in self._vehicles.items()}
+
+    def wait_for_claims(self, timeout_s: float) -> bool:
+        """Waits until every vehicle is claimed; False if the timeout passed first."""
+        deadline = time.monotonic() + timeout_s
+        with self._cond:
+            while any(v.holder is None for v in self._vehicles.values()):
+                left = deadline - time.monotonic()
+                if left <= 0 or not self._cond.wait(left):
+                    return all(v.holder is not None for v in self._vehicles.values())
+            return True
+
+    def publish_step(
+        self,
+        *,
+        header: p.Header,
+        cameras: list[p.CameraFrame],
+        speed: p.Speed,
+        route: p.Route,
+    ) -> None:
+        """Publishes the sensors of one vehicle for one step (all with ``header``)."""
+        w, vid = self.world, p.VehicleId(header.vehicle)
+        with self._cond:
+            v = self._vehicles[vid]
+            v.header = header
+            if v.pending is not None and (v.pending.header.episode != header.episode):
+                v.pending = None
+            v.sent_at = time.perf_counter()
+        for frame in cameras:
+            self._publishers[keys.camera(w, vid, frame.sensor)].put(p.encode(frame))
+        self._publishers[keys.speed(w, vid)].put(p.encode(speed))
+        self._publishers[keys.route(w, vid)].put(p.encode(route))
+
+    def collect(self) -> dict[p.VehicleId, Applied]:
+        """The controls to apply for the current step of every vehicle.
+
+        Lockstep: waits for every claimed vehicle up to the deadline. Real
+        time: takes what has arrived.
+        """
+        lockstep = isinstance(self.mode, p.Lockstep)
+        with self._cond:
+            if lockstep:
+                deadline = time.monotonic() + self.mode.deadline_ms / 1e3
+                while not self._all_answered():
+                    left = deadline - time.monotonic()
+                    if left <= 0:
+                        break
+                    self._cond.wait(left)
+            applied = {vid: self._apply(v, lockstep) for vid, v in self._vehicles.items()}
+            rejections, self._rejections = self._rejections, []
+        for header, kind in rejections:
+            self.publish_event(header, kind)
+        for vid, a in applied.items():
+            header = self._vehicles[vid].header
+            if header is None:
+                continue
+            if a.missed_deadline:
+                assert isinstance(self.mode, p.Lockstep)
+                self.publish_event(header, p.MissedDeadline(self.mode.deadline_ms, self.mode.fallback))
+            elif not lockstep and a.action is not None:
+                lag_s = header.sim_time_s - a.action.header.sim_time_s
+                self.publish_event(header, p.ActionLatency(lag_s * 1e3))
+        return applied
+
+    def _all_answered(self) -> bool:
+        return all(
+            v.holder is None
+            or (v.pending is not None and v.header is not None and v.pending.header.step == v.header.step)
+            for v in self._vehicles.values()
+        )
+
+    def _apply(self, v: _Vehicle, lockstep: bool) -> Applied:
+        action = v.pending
+        current = (
+            action is not None
+            and v.header is not None
+            and (action.header.step == v.header.step or not lockstep)
+        )
+        if current and action is not None:
+            v.counters.applied += 1
+            v.last_applied = action.controls
+            if lockstep:
+                v.pending = None
+            return Applied(action.controls, action)
+        v.counters.fallbacks += 1
+        missed = lockstep and v.holder is not None
+        if missed:
+            v.counters.missed_deadlines += 1
+        controls = self._fallback(v)
+        v.last_applied = controls
+        return Applied(controls, None, missed_deadline=missed)
+
+    def _fallback(self, v: _Vehicle) -> p.Controls:
+        fallback = self.mode.fallback if isinstance(self.mode, p.Lockstep) else p.Fallback.HOLD
+        if fallback == p.Fallback.HOLD:
+            return v.last_applied
+        return p.Controls.ZERO if fallback == p.Fallback.ZERO else p.Controls.BRAKE
+
+    def counters(self) -> dict[p.VehicleId, VehicleCounters]:
+        with self._cond:
+            return {vid: v.counters for vid, v in self._vehicles.items()}
+
+    # --- other keys ---------------------------------------------------------------
+
+    def publish_event(self, header: p.Header, kind: p.EventKind) -> None:
+        self.session.put(
+            keys.events(self.world, header.vehicle), p.encode(p.Event(header, kind)), encoding=_ENCODING
+        )
+
+    def publish_episode(self, header: p.Header, phase: p.EpisodePhase) -> None:
+        self.session.put(
+            keys.episode(self.world, header.vehicle), p.encode(p.Episode(header, phase)), encoding=_ENCODING
+        )
