@@ -53,8 +53,17 @@ $(STAMPS)/venv: sim_adapters/requirements.txt sim_adapters/pyproject.toml
 build: $(STAMPS)/venv ## Build the workspace in release mode.
 	cargo build --release --workspace
 
+DEMO_PORT ?= 17447
 demo: setup ## The main job: a demo on the embedded default set-up.
-	@./target/release/detrive demo
+	@echo "Detrive demo, bridge stage: 8 vehicles in lockstep at 20 Hz over Zenoh (peer mode, loopback),"
+	@echo "the conformance kit's fake simulator against 'detrive serve' with the echo-step policy."
+	@echo "The demo drive of the trained Detrive agent in MuJoCo replaces this with the learning issue."
+	@./target/release/detrive serve --world demo --policy echo-step --exit-with-world --report-every-s 5 \
+	    --connect tcp/127.0.0.1:$(DEMO_PORT) --metrics-json $(STAMPS)/demo-agent.json > /dev/null & agent=$$!; \
+	cd sim_adapters && ../$(PY) -m detrive_sim.fake --world demo --vehicles 8 --steps 400 --pace \
+	    --expect echo-step --require-all --listen tcp/127.0.0.1:$(DEMO_PORT) \
+	    --summary-json ../$(STAMPS)/demo-sim.json > /dev/null; status=$$?; wait $$agent; \
+	echo "summaries: $(STAMPS)/demo-sim.json (simulator), $(STAMPS)/demo-agent.json (agent)"; exit $$status
 
 test: setup test-rust test-python ## Run the whole test suite.
 

@@ -28,6 +28,9 @@ use crate::error::BridgeError;
 use crate::metrics::{LatencyWindow, Report, VehicleMetrics, VehicleReport};
 use crate::policy::{Decision, Observation, Policy, PolicyError};
 
+/// The Zenoh encoding Detrive's publishers set, for tools that display it.
+pub const ENCODING: &str = "application/x-detrive";
+
 /// How an agent serves a world.
 #[derive(Debug, Clone)]
 pub struct ServeConfig {
@@ -270,6 +273,7 @@ pub async fn serve<P: Policy>(
         };
         let publisher = session
             .declare_publisher(key.expr())
+            .encoding(zenoh::bytes::Encoding::from(ENCODING))
             .congestion_control(CongestionControl::Block)
             .priority(Priority::RealTime)
             .express(true)

@@ -131,9 +131,11 @@ mod tests {
     #[test]
     fn default_is_peer_without_multicast() {
         let config = ZenohArgs::default().config().unwrap();
-        let json = format!("{config}");
-        assert!(json.contains(r#""mode":"peer""#), "{json}");
-        assert!(json.contains(r#""multicast":{"enabled":false"#), "{json}");
+        assert_eq!(config.get_json("mode").unwrap(), r#""peer""#);
+        assert_eq!(
+            config.get_json("scouting/multicast/enabled").unwrap(),
+            "false"
+        );
     }
 
     #[test]
@@ -144,9 +146,12 @@ mod tests {
             listen: vec!["tcp/127.0.0.1:0".into()],
             ..ZenohArgs::default()
         };
-        let json = format!("{}", args.config().unwrap());
-        assert!(json.contains(r#""mode":"client""#), "{json}");
-        assert!(json.contains("tcp/127.0.0.1:7447"), "{json}");
+        let config = args.config().unwrap();
+        assert_eq!(config.get_json("mode").unwrap(), r#""client""#);
+        assert_eq!(
+            config.get_json("connect/endpoints").unwrap(),
+            r#"["tcp/127.0.0.1:7447"]"#
+        );
     }
 
     #[test]

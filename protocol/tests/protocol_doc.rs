@@ -1,6 +1,8 @@
 //! PROTOCOL.md says what the code does: its key table is the one the `keys`
 //! module builds, and its worked example is the pinned `speed.bin`.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::collections::BTreeSet;
 use std::path::Path;
 

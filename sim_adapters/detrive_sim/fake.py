@@ -65,6 +65,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     base = (np.add.outer(np.arange(args.height), np.arange(args.width)) % 256).astype(np.uint8)
     session = ZenohArgs.from_namespace(args).open()
     mismatches: list[str] = []
+    by_agent: dict[str, int] = {}
+    garbage = [b"definitely not a Detrive payload", b"DT\x09\x00\x04\x00" + bytes(40)]
     try:
         with Simulator(
             session,
@@ -99,10 +101,16 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                     speed = p.Speed(h, 5.0 + 0.01 * step)
                     route = p.Route(h, p.NavCommand.FOLLOW_LANE, (12.5, 0.25), None)
                     sim.publish_step(header=h, cameras=[frame], speed=speed, route=route)
+                    if args.inject_garbage_every and step % args.inject_garbage_every == 0:
+                        # Garbage and a wrong-version payload on a sensor key: the agent must
+                        # count and drop them, and still serve the step from the real messages.
+                        for junk in garbage:
+                            session.put(p.keys.speed(args.world, spec.vehicle), junk)
                 for vid, a in sim.collect().items():
                     if a.action is None:
                         continue
                     applied_total += 1
+                    by_agent[a.action.agent] = by_agent.get(a.action.agent, 0) + 1
                     if a.action.header.step != step and isinstance(mode, p.Lockstep):
                         mismatches.append(f"{vid} step {step}: action answers step {a.action.header.step}")
                     if args.expect == "echo-step" and a.action.controls != echo_step_controls(
@@ -111,7 +119,11 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                         mismatches.append(
                             f"{vid} step {step}: controls {a.action.controls} do not echo the step"
                         )
-                if isinstance(mode, p.RealTime):
+                    if args.expect == "brake" and a.action.controls != p.Controls.BRAKE:
+                        mismatches.append(
+                            f"{vid} step {step}: controls {a.action.controls} are not full brake"
+                        )
+                if isinstance(mode, p.RealTime) or args.pace:
                     time.sleep(max(0.0, period - (time.perf_counter() - tick)))
             elapsed = time.perf_counter() - start
             counters = sim.counters()
@@ -140,6 +152,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "elapsed_s": elapsed,
         "steps_per_s": args.steps / elapsed if elapsed > 0 else 0.0,
         "applied": applied_total,
+        "applied_by_agent": by_agent,
         **{k: v for k, v in totals.items() if k != "applied"},
         "mismatches": len(mismatches),
         "first_mismatches": mismatches[:5],
@@ -176,9 +189,17 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument(
         "--expect",
-        choices=["none", "echo-step"],
+        choices=["none", "echo-step", "brake"],
         default="none",
-        help="check the actions against a scripted policy",
+        help="check every applied action against a scripted policy (brake: the failing policy's fallback)",
+    )
+    ap.add_argument("--pace", action="store_true", help="lockstep too: no faster than --rate-hz in wall time")
+    ap.add_argument(
+        "--inject-garbage-every",
+        type=int,
+        default=0,
+        metavar="N",
+        help="every N steps, also publish a garbage and a wrong-version payload on each speed key",
     )
     ap.add_argument(
         "--require-all", action="store_true", help="fail unless every step of every vehicle got its action"
@@ -195,6 +216,22 @@ def main(argv: list[str] | None = None) -> int:
         print("error: --vehicles and --steps must be at least 1", file=sys.stderr)
         return 2
     summary = run(args)
+    rt = summary["round_trip_ms"]
+    logging.getLogger("detrive_sim.fake").info(
+        "%d vehicles x %d steps in %.1f s (%.0f steps/s): %d actions applied, %d fallbacks, "
+        "%d missed deadlines, %d stale, %d mismatches; round trip p50 %.2f ms, p99 %.2f ms",
+        args.vehicles,
+        args.steps,
+        summary["elapsed_s"],
+        summary["steps_per_s"],
+        summary["applied"],
+        summary["fallbacks"],
+        summary["missed_deadlines"],
+        summary["stale"],
+        summary["mismatches"],
+        rt["p50_ms"],
+        rt["p99_ms"],
+    )
     text = json.dumps(summary, indent=2)
     print(text)
     if args.summary_json:

@@ -44,3 +44,182 @@ pub fn python() -> Result<PathBuf, String> {
         Err(format!("{} is missing: run `make setup`", path.display()))
     }
 }
+
+/// A TCP port on loopback that was free a moment ago, for one test's Zenoh endpoint.
+pub fn free_port() -> std::io::Result<u16> {
+    Ok(std::net::TcpListener::bind("127.0.0.1:0")?
+        .local_addr()?
+        .port())
+}
+
+/// A child process that is killed when dropped, so a failing test leaves nothing behind.
+pub struct Proc {
+    child: std::process::Child,
+    name: String,
+    /// Stderr, once a reader thread owns it (see [`Proc::wait_for_stderr`]).
+    stderr_reader: Option<std::thread::JoinHandle<String>>,
+}
+
+impl Proc {
+    /// Starts `cmd` with piped stdout and stderr.
+    pub fn spawn(name: &str, cmd: &mut std::process::Command) -> Result<Self, String> {
+        let child = cmd
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .map_err(|e| format!("starting {name}: {e}"))?;
+        Ok(Self {
+            child,
+            name: name.to_owned(),
+            stderr_reader: None,
+        })
+    }
+
+    /// The process id.
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// Sends SIGKILL (a crash, as far as the other processes can tell).
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    /// Sends SIGTERM (a clean stop).
+    pub fn terminate(&self) {
+        let _ = std::process::Command::new("kill")
+            .arg(self.child.id().to_string())
+            .status();
+    }
+
+    /// Waits up to `timeout` for the process to exit and returns its exit
+    /// status, stdout and stderr; kills it and errs if it does not exit.
+    pub fn finish(mut self, timeout: std::time::Duration) -> Result<Output, String> {
+        let deadline = std::time::Instant::now() + timeout;
+        loop {
+            match self.child.try_wait() {
+                Ok(Some(_)) => break,
+                Ok(None) if std::time::Instant::now() < deadline => {
+                    // Polling a child process: std has no wait with a timeout.
+                    std::thread::sleep(std::time::Duration::from_millis(20));
+                }
+                Ok(None) => {
+                    self.kill();
+                    let out = self.collect();
+                    return Err(format!(
+                        "{} did not exit within {timeout:?}; stderr:\n{}",
+                        self.name, out.stderr
+                    ));
+                }
+                Err(e) => return Err(format!("waiting for {}: {e}", self.name)),
+            }
+        }
+        Ok(self.collect())
+    }
+
+    fn collect(&mut self) -> Output {
+        use std::io::Read;
+        let mut stdout = String::new();
+        let mut stderr = String::new();
+        if let Some(mut s) = self.child.stdout.take() {
+            let _ = s.read_to_string(&mut stdout);
+        }
+        if let Some(mut s) = self.child.stderr.take() {
+            let _ = s.read_to_string(&mut stderr);
+        } else if let Some(reader) = self.stderr_reader.take() {
+            stderr = reader.join().unwrap_or_default();
+        }
+        let success = self.child.wait().map(|s| s.success()).unwrap_or(false);
+        Output {
+            success,
+            stdout,
+            stderr,
+        }
+    }
+
+    /// Waits until a line of stderr contains `needle`, for at most `timeout`.
+    /// Stderr stays complete in the [`Output`] of [`Proc::finish`].
+    pub fn wait_for_stderr(
+        &mut self,
+        needle: &str,
+        timeout: std::time::Duration,
+    ) -> Result<(), String> {
+        use std::io::BufRead;
+        let stderr = self
+            .child
+            .stderr
+            .take()
+            .ok_or_else(|| format!("{}: already waiting on stderr", self.name))?;
+        let (tx, rx) = std::sync::mpsc::channel();
+        let needle_owned = needle.to_owned();
+        self.stderr_reader = Some(std::thread::spawn(move || {
+            let mut all = String::new();
+            let mut reader = std::io::BufReader::new(stderr);
+            let mut line = String::new();
+            while reader.read_line(&mut line).map(|n| n > 0).unwrap_or(false) {
+                if line.contains(&needle_owned) {
+                    let _ = tx.send(());
+                }
+                all.push_str(&line);
+                line.clear();
+            }
+            all
+        }));
+        rx.recv_timeout(timeout)
+            .map_err(|_| format!("{} never printed {needle:?} within {timeout:?}", self.name))
+    }
+
+    /// Resident memory of the process, in KiB.
+    pub fn rss_kib(&self) -> Option<u64> {
+        rss_kib(self.pid())
+    }
+}
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        if matches!(self.child.try_wait(), Ok(None)) {
+            self.kill();
+        }
+    }
+}
+
+/// Resident memory of process `pid` in KiB (Linux `/proc`); `None` once it is gone.
+pub fn rss_kib(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+}
+
+/// What a finished process printed.
+#[derive(Debug)]
+pub struct Output {
+    /// Whether it exited with status 0.
+    pub success: bool,
+    /// Its standard output.
+    pub stdout: String,
+    /// Its standard error.
+    pub stderr: String,
+}
+
+/// `python -m detrive_sim.fake` listening on `port`, with extra arguments.
+pub fn fake_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
+    let mut cmd = std::process::Command::new(python()?);
+    cmd.current_dir(repo_root().join("sim_adapters"))
+        .args(["-m", "detrive_sim.fake", "--listen"])
+        .arg(format!("tcp/127.0.0.1:{port}"))
+        .args(args);
+    Proc::spawn("fake simulator", &mut cmd)
+}
+
+/// `detrive serve` connecting to `port`, with extra arguments.
+pub fn agent(port: u16, args: &[&str]) -> Result<Proc, String> {
+    let mut cmd = std::process::Command::new(binary("detrive")?);
+    cmd.args(["serve", "--connect"])
+        .arg(format!("tcp/127.0.0.1:{port}"))
+        .args(["--report-every-s", "0", "--wait-s", "60"])
+        .args(args);
+    Proc::spawn("agent", &mut cmd)
+}

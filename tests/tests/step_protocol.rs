@@ -1,0 +1,397 @@
+//! The step protocol end to end: `python -m detrive_sim.fake` (the simulator
+//! side, real Zenoh) against `detrive serve` (the Rust bridge), each a process
+//! of its own on loopback.
+
+use std::time::Duration;
+
+use anyhow::{Result, anyhow, ensure};
+use detrive_tests::{Output, agent, fake_simulator, free_port, rss_kib};
+use serde_json::Value;
+
+const LONG: Duration = Duration::from_secs(180);
+
+fn json(out: &Output, who: &str) -> Result<Value> {
+    serde_json::from_str(&out.stdout).map_err(|e| {
+        anyhow!(
+            "{who} printed no JSON summary ({e}); stderr:\n{}",
+            out.stderr
+        )
+    })
+}
+
+fn num(v: &Value, key: &str) -> u64 {
+    v[key].as_u64().unwrap_or(u64::MAX)
+}
+
+/// Runs the fake simulator and one agent to completion; returns both summaries.
+fn drive(world: &str, sim_args: &[&str], agent_args: &[&str]) -> Result<(Value, Value)> {
+    let port = free_port()?;
+    let sim =
+        fake_simulator(port, &[&["--world", world], sim_args].concat()).map_err(|e| anyhow!(e))?;
+    let agent = agent(
+        port,
+        &[&["--world", world, "--exit-with-world"], agent_args].concat(),
+    )
+    .map_err(|e| anyhow!(e))?;
+    let sim_out = sim.finish(LONG).map_err(|e| anyhow!(e))?;
+    let agent_out = agent
+        .finish(Duration::from_secs(30))
+        .map_err(|e| anyhow!(e))?;
+    ensure!(
+        sim_out.success,
+        "simulator failed:\n{}\n{}",
+        sim_out.stdout,
+        sim_out.stderr
+    );
+    ensure!(agent_out.success, "agent failed:\n{}", agent_out.stderr);
+    Ok((json(&sim_out, "simulator")?, json(&agent_out, "agent")?))
+}
+
+/// Lockstep with 1, 8 and 32 vehicles: every applied action answers the step
+/// it was applied to, with the controls computed for that step's observation.
+#[test]
+fn lockstep_every_action_carries_its_step() -> Result<()> {
+    for vehicles in [1u64, 8, 32] {
+        let n = vehicles.to_string();
+        let world = format!("lockstep-{vehicles}");
+        let (sim, agent) = drive(
+            &world,
+            &[
+                "--vehicles",
+                &n,
+                "--steps",
+                "60",
+                "--expect",
+                "echo-step",
+                "--require-all",
+            ],
+            &["--policy", "echo-step"],
+        )?;
+        let expected = vehicles * 60;
+        assert_eq!(num(&sim, "applied"), expected, "{sim:#}");
+        assert_eq!(num(&sim, "mismatches"), 0, "{sim:#}");
+        assert_eq!(num(&sim, "missed_deadlines"), 0, "{sim:#}");
+        assert_eq!(num(&sim, "stale"), 0, "{sim:#}");
+        assert_eq!(num(&agent, "steps_served"), expected, "{agent:#}");
+        // One forward pass serves many vehicles: batches average more than one vehicle.
+        let batches = num(&agent, "batches");
+        assert!(batches >= 60, "{agent:#}");
+        if vehicles > 1 {
+            assert!(batches < expected, "no batching happened: {agent:#}");
+        }
+    }
+    Ok(())
+}
+
+/// Real time: the simulator never waits; it applies the newest action.
+#[test]
+fn real_time_applies_the_newest_action() -> Result<()> {
+    let (sim, agent) = drive(
+        "realtime",
+        &[
+            "--vehicles",
+            "4",
+            "--steps",
+            "40",
+            "--step-mode",
+            "realtime",
+            "--rate-hz",
+            "50",
+            "--expect",
+            "echo-step",
+        ],
+        &["--policy", "echo-step"],
+    )?;
+    assert_eq!(num(&sim, "mismatches"), 0, "{sim:#}");
+    assert!(num(&sim, "applied") > 100, "{sim:#}");
+    assert!(num(&agent, "steps_served") > 100, "{agent:#}");
+    Ok(())
+}
+
+/// A failing policy: every step is answered with full brake, logged, counted.
+#[test]
+fn failing_policy_brakes_logs_and_counts() -> Result<()> {
+    let port = free_port()?;
+    let sim = fake_simulator(
+        port,
+        &[
+            "--world",
+            "failing",
+            "--vehicles",
+            "2",
+            "--steps",
+            "30",
+            "--expect",
+            "brake",
+            "--require-all",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let agent = agent(
+        port,
+        &[
+            "--world",
+            "failing",
+            "--exit-with-world",
+            "--policy",
+            "failing",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let sim_out = sim.finish(LONG).map_err(|e| anyhow!(e))?;
+    let agent_out = agent
+        .finish(Duration::from_secs(30))
+        .map_err(|e| anyhow!(e))?;
+    assert!(sim_out.success, "{}\n{}", sim_out.stdout, sim_out.stderr);
+    let report = json(&agent_out, "agent")?;
+    for vehicle in ["ego0", "ego1"] {
+        assert_eq!(
+            report["vehicles"][vehicle]["policy_fallbacks"], 30,
+            "{report:#}"
+        );
+    }
+    assert!(
+        agent_out
+            .stderr
+            .contains("the policy failed; answering with full brake"),
+        "{}",
+        agent_out.stderr
+    );
+    Ok(())
+}
+
+/// Garbage and wrong-version payloads on a sensor key are counted and
+/// dropped, the agent keeps serving from the valid messages, and the reason
+/// is logged once per key.
+#[test]
+fn malformed_sensor_payloads_are_counted_not_fatal() -> Result<()> {
+    let (sim, agent) = drive(
+        "garbage",
+        &[
+            "--vehicles",
+            "2",
+            "--steps",
+            "40",
+            "--inject-garbage-every",
+            "4",
+            "--expect",
+            "echo-step",
+            "--require-all",
+        ],
+        &["--policy", "echo-step"],
+    )?;
+    assert_eq!(num(&sim, "mismatches"), 0, "{sim:#}");
+    for vehicle in ["ego0", "ego1"] {
+        // Ten injection steps, two bad payloads each.
+        assert_eq!(agent["vehicles"][vehicle]["decode_errors"], 20, "{agent:#}");
+        assert_eq!(agent["vehicles"][vehicle]["steps_served"], 40, "{agent:#}");
+    }
+    Ok(())
+}
+
+/// A second agent asking for a vehicle that is controlled is refused with an
+/// error that names the holder; the first keeps driving.
+#[test]
+fn a_second_claim_is_refused_naming_the_holder() -> Result<()> {
+    let port = free_port()?;
+    let mut sim = fake_simulator(
+        port,
+        &[
+            "--world",
+            "claims",
+            "--vehicles",
+            "2",
+            "--steps",
+            "100",
+            "--pace",
+            "--rate-hz",
+            "20",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let first = agent(
+        port,
+        &[
+            "--world",
+            "claims",
+            "--exit-with-world",
+            "--agent-id",
+            "first",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    sim.wait_for_stderr("claimed by agent first", Duration::from_secs(60))
+        .map_err(|e| anyhow!(e))?;
+    let second = agent(
+        port,
+        &[
+            "--world",
+            "claims",
+            "--vehicles",
+            "ego1",
+            "--agent-id",
+            "second",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let second_out = second
+        .finish(Duration::from_secs(60))
+        .map_err(|e| anyhow!(e))?;
+    assert!(!second_out.success);
+    assert!(
+        second_out.stderr.contains(
+            "vehicle \"ego1\" of world \"claims\" is already controlled by agent \"first\""
+        ),
+        "{}",
+        second_out.stderr
+    );
+    let sim_out = sim.finish(LONG).map_err(|e| anyhow!(e))?;
+    let summary = json(&sim_out, "simulator")?;
+    assert_eq!(summary["applied_by_agent"]["first"], 200, "{summary:#}");
+    assert_eq!(summary["not_claimed"], 0, "{summary:#}");
+    first
+        .finish(Duration::from_secs(30))
+        .map_err(|e| anyhow!(e))?;
+    Ok(())
+}
+
+/// The agent is killed mid-episode: the simulator falls back within its
+/// deadline and keeps stepping; a restarted agent claims the vehicles and
+/// driving resumes.
+#[test]
+fn a_killed_agent_is_replaced_mid_episode() -> Result<()> {
+    let port = free_port()?;
+    let mut sim = fake_simulator(
+        port,
+        &[
+            "--world",
+            "restart",
+            "--vehicles",
+            "2",
+            "--steps",
+            "120",
+            "--pace",
+            "--rate-hz",
+            "20",
+            "--deadline-ms",
+            "100",
+            "--expect",
+            "echo-step",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let mut first =
+        agent(port, &["--world", "restart", "--agent-id", "first"]).map_err(|e| anyhow!(e))?;
+    sim.wait_for_stderr("claimed by agent first", Duration::from_secs(60))
+        .map_err(|e| anyhow!(e))?;
+    first.kill();
+    let second = agent(
+        port,
+        &[
+            "--world",
+            "restart",
+            "--exit-with-world",
+            "--agent-id",
+            "second",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let sim_out = sim.finish(LONG).map_err(|e| anyhow!(e))?;
+    let summary = json(&sim_out, "simulator")?;
+    assert!(sim_out.success, "{summary:#}\n{}", sim_out.stderr);
+    let by_agent = &summary["applied_by_agent"];
+    let second_applied = by_agent["second"].as_u64().unwrap_or(0);
+    let first_applied = by_agent["first"].as_u64().unwrap_or(0);
+    assert!(second_applied > 0, "driving did not resume: {summary:#}");
+    assert!(
+        num(&summary, "fallbacks") > 0,
+        "nothing fell back: {summary:#}"
+    );
+    assert_eq!(
+        first_applied + second_applied + num(&summary, "fallbacks"),
+        240,
+        "every step is applied or falls back: {summary:#}"
+    );
+    assert_eq!(num(&summary, "mismatches"), 0, "{summary:#}");
+    second
+        .finish(Duration::from_secs(30))
+        .map_err(|e| anyhow!(e))?;
+    Ok(())
+}
+
+/// A policy slower than the deadline: deadlines are missed and counted, the
+/// late actions are rejected as stale, and the agent's memory stays flat.
+#[test]
+fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
+    let port = free_port()?;
+    let steps = 10_000;
+    let sim = fake_simulator(
+        port,
+        &[
+            "--world",
+            "slow",
+            "--vehicles",
+            "2",
+            "--steps",
+            &steps.to_string(),
+            "--deadline-ms",
+            "2",
+            "--width",
+            "32",
+            "--height",
+            "32",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let agent = agent(
+        port,
+        &[
+            "--world",
+            "slow",
+            "--exit-with-world",
+            "--policy",
+            "slow",
+            "--slow-ms",
+            "5",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let pid_agent = agent.pid();
+    // Sample the agent's memory while the simulator runs.
+    let sampler = std::thread::spawn(move || {
+        let mut samples = Vec::new();
+        while let Some(kib) = rss_kib(pid_agent) {
+            samples.push(kib);
+            // Sampling memory a few times a second; nothing waits on this.
+            std::thread::sleep(Duration::from_millis(250));
+        }
+        samples
+    });
+    let sim_out = sim
+        .finish(Duration::from_secs(600))
+        .map_err(|e| anyhow!(e))?;
+    let agent_out = agent
+        .finish(Duration::from_secs(30))
+        .map_err(|e| anyhow!(e))?;
+    let samples = sampler.join().map_err(|_| anyhow!("sampler panicked"))?;
+    let summary = json(&sim_out, "simulator")?;
+    let report = json(&agent_out, "agent")?;
+    assert!(num(&summary, "missed_deadlines") > steps, "{summary:#}");
+    assert!(
+        num(&summary, "stale") > 0,
+        "late actions were not rejected: {summary:#}"
+    );
+    assert_eq!(num(&summary, "mismatches"), 0, "{summary:#}");
+    // Memory: compare the first quarter of the run with the last samples.
+    ensure!(samples.len() >= 8, "too few memory samples: {samples:?}");
+    let early = samples[samples.len() / 4];
+    let late = *samples.last().unwrap_or(&0);
+    eprintln!(
+        "agent RSS {early} KiB at a quarter of the run, {late} KiB at the end; report: {report}"
+    );
+    assert!(
+        late < early + 16 * 1024,
+        "RSS grew from {early} KiB to {late} KiB"
+    );
+    Ok(())
+}
