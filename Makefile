@@ -79,8 +79,9 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	$(VENV)/bin/ruff check sim_adapters
 	$(VENV)/bin/ruff format --check sim_adapters
 
-bench: setup ## Criterion benchmarks (figures, not gates).
+bench: setup ## Benchmarks: codec (criterion), bridge vs raw Zenoh (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
+	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).

@@ -71,6 +71,25 @@ enum Command {
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
     },
+    /// Benchmark baseline: a bare Zenoh echo, no protocol.
+    ///
+    /// Answers every sample on --request with --reply-bytes on --reply, in
+    /// the same process layout as `detrive serve`. `python -m
+    /// detrive_sim.bench_bridge` runs it to measure what the bridge adds.
+    #[command(hide = true)]
+    RawEcho {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+        /// Key to answer.
+        #[arg(long, default_value = "detrive-bench/request")]
+        request: String,
+        /// Key to reply on.
+        #[arg(long, default_value = "detrive-bench/reply")]
+        reply: String,
+        /// Size of each reply.
+        #[arg(long, default_value_t = 96)]
+        reply_bytes: usize,
+    },
     /// Decode protocol payload files and print them as JSON.
     ///
     /// Useful when writing an adapter: dump the bytes your simulator
@@ -171,6 +190,35 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                     .map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))?;
             }
             println!("{json}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::RawEcho {
+            zenoh,
+            request,
+            reply,
+            reply_bytes,
+        } => {
+            let runtime = tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(2)
+                .thread_name("detrive-io")
+                .enable_all()
+                .build()?;
+            let answered = runtime.block_on(async {
+                let session = zenoh.open().await?;
+                let answered = detrive_bridge::raw_echo::run(
+                    &session,
+                    &request,
+                    &reply,
+                    reply_bytes,
+                    stop_signal(),
+                )
+                .await;
+                if let Err(e) = session.close().await {
+                    tracing::warn!(error = %e, "closing the zenoh session");
+                }
+                answered
+            })?;
+            eprintln!("raw-echo: answered {answered} samples");
             Ok(ExitCode::SUCCESS)
         }
         Command::Inspect { files } => {

@@ -12,7 +12,8 @@
 //! * [`policy`]: the [`Policy`] trait, [`Observation`], scripted policies;
 //! * [`serve`]: the loop that ties them together;
 //! * [`metrics`]: counters and latency percentiles, as JSON;
-//! * [`cli`]: the serving flags of an agent binary.
+//! * [`cli`]: the serving flags of an agent binary;
+//! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with.
 //!
 //! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
 
@@ -22,6 +23,7 @@ pub mod discovery;
 pub mod error;
 pub mod metrics;
 pub mod policy;
+pub mod raw_echo;
 pub mod serve;
 pub mod session;
 

@@ -2,7 +2,8 @@
 //! observations, batch the ready ones through the policy, publish actions.
 //!
 //! Threads: Zenoh's callbacks decode sensor payloads and feed the
-//! per-vehicle [`Assembler`]s under one mutex (no queue: latest wins); the
+//! per-vehicle [`Assembler`]s, each behind its own lock (no queue: latest
+//! wins); the
 //! async batching loop waits on a [`Notify`]; the policy runs on its own
 //! named thread behind a channel of depth 1, so inference never stalls the
 //! async runtime and at most one batch is in flight.
@@ -75,17 +76,26 @@ struct VehicleSlot {
     metrics: VehicleMetrics,
 }
 
-/// State shared between Zenoh callbacks and the batching loop.
+/// State shared between Zenoh callbacks and the batching loop. The set of
+/// vehicles is fixed once serving starts; each vehicle has its own lock, so
+/// callbacks of different vehicles never wait on each other.
 struct Shared {
     world: WorldId,
-    vehicles: BTreeMap<VehicleId, VehicleSlot>,
+    vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
     /// Keys whose bad payloads were already logged (logged once per source).
-    logged_bad_sources: HashSet<String>,
+    logged_bad_sources: Mutex<HashSet<String>>,
 }
 
-fn lock(shared: &Mutex<Shared>) -> MutexGuard<'_, Shared> {
-    // A panic while holding the lock leaves counters, never broken invariants.
-    shared
+impl Shared {
+    /// The slot of `vehicle`, locked; `None` if it is not served here.
+    fn slot(&self, vehicle: &VehicleId) -> Option<MutexGuard<'_, VehicleSlot>> {
+        self.vehicles.get(vehicle).map(lock)
+    }
+}
+
+fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    // A panic while holding a lock leaves counters, never broken invariants.
+    mutex
         .lock()
         .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
@@ -110,48 +120,45 @@ fn part_header(part: &Part) -> &detrive_protocol::Header {
 }
 
 /// The sensor callback: decode, check, feed the vehicle's assembler.
-fn on_sensor(shared: &Mutex<Shared>, notify: &Notify, sample: &Sample) {
+fn on_sensor(shared: &Shared, notify: &Notify, sample: &Sample) {
     let key_str = sample.key_expr().as_str();
     let Ok(key) = Key::parse(key_str) else { return };
     let Some(vehicle) = key.vehicle() else { return };
-    let now = Instant::now();
-    let payload = sample.payload().to_bytes();
-    let mut state = lock(shared);
-    let world = state.world.clone();
-    if !state.vehicles.contains_key(vehicle) {
+    if !shared.vehicles.contains_key(vehicle) {
         return; // not one of ours
     }
+    let now = Instant::now();
+    let payload = sample.payload().to_bytes();
     let Some(decoded) = decode_part(&key, &payload) else {
         return;
     };
     let result = decoded.map_err(|e| e.to_string()).and_then(|part| {
         let h = part_header(&part);
-        if h.world != world || h.vehicle != *vehicle {
+        if h.world != shared.world || h.vehicle != *vehicle {
             Err(format!(
                 "header names world {:?} vehicle {:?}, the key names {:?} {:?}",
                 h.world.as_str(),
                 h.vehicle.as_str(),
-                world.as_str(),
+                shared.world.as_str(),
                 vehicle.as_str()
             ))
         } else {
             Ok(part)
         }
     });
+    let Some(mut slot) = shared.slot(vehicle) else {
+        return;
+    };
     match result {
         Ok(part) => {
-            let Some(slot) = state.vehicles.get_mut(vehicle) else {
-                return;
-            };
             if slot.assembler.push(part, now) {
                 notify.notify_one();
             }
         }
         Err(reason) => {
-            if let Some(slot) = state.vehicles.get_mut(vehicle) {
-                slot.metrics.decode_errors += 1;
-            }
-            if state.logged_bad_sources.insert(key_str.to_owned()) {
+            slot.metrics.decode_errors += 1;
+            drop(slot);
+            if lock(&shared.logged_bad_sources).insert(key_str.to_owned()) {
                 tracing::error!(
                     key = key_str,
                     %reason,
@@ -242,14 +249,14 @@ pub async fn serve<P: Policy>(
                 assembler: Assembler::new(sensors),
                 metrics: VehicleMetrics::new(config.metrics_window),
             };
-            (id.clone(), slot)
+            (id.clone(), Mutex::new(slot))
         })
         .collect();
-    let shared = Arc::new(Mutex::new(Shared {
+    let shared = Arc::new(Shared {
         world: config.world.clone(),
         vehicles,
-        logged_bad_sources: HashSet::new(),
-    }));
+        logged_bad_sources: Mutex::new(HashSet::new()),
+    });
     let notify = Arc::new(Notify::new());
 
     // Subscribers and publishers first, claims last: a simulator that sees
@@ -341,11 +348,11 @@ pub async fn serve<P: Policy>(
             () = &mut world_gone => break Ok(()),
             () = notify.notified() => {}
             _ = tick => {
-                tracing::info!("{}", run.report(&lock(&shared)).line());
+                tracing::info!("{}", run.report(&shared).line());
                 continue;
             }
         }
-        let batch = gather(&shared, &notify, chosen.len(), window).await;
+        let batch = gather(&shared, &notify, window).await;
         if batch.is_empty() {
             continue;
         }
@@ -373,27 +380,21 @@ pub async fn serve<P: Policy>(
     if policy_thread.join().is_err() {
         tracing::error!("the policy thread panicked while stopping");
     }
-    let report = run.report(&lock(&shared));
+    let report = run.report(&shared);
     tracing::info!("final: {}", report.line());
     outcome.map(|()| report)
 }
 
 /// Waits until every served vehicle has a ready observation or `window`
 /// has passed since the first one, then takes them all.
-async fn gather(
-    shared: &Mutex<Shared>,
-    notify: &Notify,
-    vehicles: usize,
-    window: Duration,
-) -> Vec<Ready> {
+async fn gather(shared: &Shared, notify: &Notify, window: Duration) -> Vec<Ready> {
     let deadline = tokio::time::Instant::now() + window;
     loop {
-        let ready = lock(shared)
+        let all_ready = shared
             .vehicles
             .values()
-            .filter(|s| s.assembler.has_ready())
-            .count();
-        if ready >= vehicles {
+            .all(|slot| lock(slot).assembler.has_ready());
+        if all_ready {
             break;
         }
         if tokio::time::timeout_at(deadline, notify.notified())
@@ -403,11 +404,10 @@ async fn gather(
             break;
         }
     }
-    let mut state = lock(shared);
-    state
+    shared
         .vehicles
-        .values_mut()
-        .filter_map(|s| s.assembler.take_ready())
+        .values()
+        .filter_map(|slot| lock(slot).assembler.take_ready())
         .collect()
 }
 
@@ -425,7 +425,7 @@ struct Run<'a> {
 impl Run<'_> {
     async fn publish(
         &mut self,
-        shared: &Mutex<Shared>,
+        shared: &Shared,
         publishers: &BTreeMap<VehicleId, Publisher<'static>>,
         output: PolicyOutput,
         timing: &[(Instant, Instant)],
@@ -460,7 +460,7 @@ impl Run<'_> {
             }
             let fallback: Vec<Decision> = batch.iter().map(|_| Controls::BRAKE.into()).collect();
             for obs in &batch {
-                if let Some(slot) = lock(shared).vehicles.get_mut(&obs.header.vehicle) {
+                if let Some(mut slot) = shared.slot(&obs.header.vehicle) {
                     slot.metrics.policy_fallbacks += 1;
                 }
             }
@@ -494,8 +494,7 @@ impl Run<'_> {
                 .put(bytes)
                 .await
                 .map_err(zenoh_err("publishing an action"))?;
-            let mut state = lock(shared);
-            if let Some(slot) = state.vehicles.get_mut(&obs.header.vehicle) {
+            if let Some(mut slot) = shared.slot(&obs.header.vehicle) {
                 slot.metrics.steps_served += 1;
                 slot.metrics
                     .assembly_wait
@@ -511,6 +510,7 @@ impl Run<'_> {
             .vehicles
             .iter()
             .map(|(id, slot)| {
+                let slot = lock(slot);
                 let m = &slot.metrics;
                 let report = VehicleReport {
                     steps_served: m.steps_served,

@@ -173,23 +173,27 @@ class Simulator:
         now = time.perf_counter()
         try:
             parsed = keys.parse(key)
+        except keys.KeyParseError:
+            return
+        v = self._vehicles.get(parsed.vehicle) if parsed.vehicle else None
+        if v is None:
+            return
+        try:
             action = p.decode(sample.payload.to_bytes(), p.Action)
             if action.header.world != self.world or action.header.vehicle != parsed.vehicle:
-                raise p.CodecError(f"header names {action.header.world}/{action.header.vehicle}")
-        except (keys.KeyParseError, p.CodecError) as e:
+                raise p.CodecError(
+                    f"header names {action.header.world}/{action.header.vehicle}, the key {key}"
+                )
+        except p.CodecError as e:
             with self._cond:
-                v = self._vehicles.get(parsed.vehicle) if "parsed" in locals() else None
-                if v is not None:
-                    v.counters.decode_errors += 1
-                if key not in self._logged_bad_keys:
-                    self._logged_bad_keys.add(key)
-                    log.error(
-                        "dropping an action that does not decode on %s: %s (logged once per key)", key, e
-                    )
+                v.counters.decode_errors += 1
+                first = key not in self._logged_bad_keys
+                self._logged_bad_keys.add(key)
+            if first:
+                log.error("dropping an action that does not decode on %s: %s (logged once per key)", key, e)
             return
         with self._cond:
-            v = self._vehicles.get(parsed.vehicle)
-            if v is None or v.header is None:
+            if v.header is None:
                 return
             reason = self._reject_reason(v, action)
             if reason is not None:
@@ -249,6 +253,13 @@ class Simulator:
     ) -> None:
         """Publishes the sensors of one vehicle for one step (all with ``header``)."""
         w, vid = self.world, p.VehicleId(header.vehicle)
+        if vid not in self._vehicles:
+            raise ValueError(f"vehicle {vid!r} is not in world {w!r}; declared: {sorted(self._vehicles)}")
+        for frame in cameras:
+            if keys.camera(w, vid, frame.sensor) not in self._publishers:
+                raise ValueError(
+                    f"camera {frame.sensor!r} of vehicle {vid!r} is not declared in its VehicleSpec"
+                )
         with self._cond:
             v = self._vehicles[vid]
             v.header = header

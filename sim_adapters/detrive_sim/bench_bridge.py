@@ -1,0 +1,218 @@
+"""Bridge step overhead against a raw Zenoh ping-pong, same process layout.
+
+Both runs: this Python process listens on loopback, a Rust process connects.
+
+* **raw**: ``detrive raw-echo`` answers each put of the frame's bytes (a
+  256x256 RGB frame plus the size of a speed and a route message) with an
+  action-sized reply. No protocol, no encoding, no assembly.
+* **bridge**: the simulator runtime publishes a real camera frame, speed and
+  route for one vehicle in lockstep and waits for the action of
+  ``detrive serve --policy echo-step``.
+
+Each figure is the median (and p99) of the per-step round trip over
+``--steps`` steps after ``--warmup``, repeated ``--repeats`` times; the table
+gives the median of the repeats and their spread. Figures, not gates.
+
+    python -m detrive_sim.bench_bridge --detrive ../target/release/detrive
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import socket
+import statistics
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import zenoh
+
+from . import protocol as p
+from .net import ZenohArgs
+from .runtime import Simulator
+
+REQUEST, REPLY = "detrive-bench/request", "detrive-bench/reply"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _frame(width: int, height: int, header: p.Header, pixels: np.ndarray) -> p.CameraFrame:
+    return p.CameraFrame(
+        header,
+        p.SensorId("front"),
+        p.ImageFormat.packed(width, height, p.Encoding.RGB8),
+        p.Intrinsics.from_hfov(width, height, math.radians(100)),
+        p.Pose3.identity(),
+        pixels,
+    )
+
+
+def _quantiles(samples_ms: list[float]) -> dict[str, float]:
+    a = np.sort(np.asarray(samples_ms))
+    return {"p50_ms": float(a[len(a) // 2]), "p99_ms": float(a[min(len(a) - 1, round(0.99 * (len(a) - 1)))])}
+
+
+def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int) -> dict[str, float]:
+    port = _free_port()
+    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"]).open()
+    echo = subprocess.Popen(
+        [detrive, "raw-echo", "--connect", f"tcp/127.0.0.1:{port}", "--reply-bytes", "96"],
+        stderr=subprocess.DEVNULL,
+    )
+    got = threading.Event()
+    ready = threading.Event()
+    try:
+        sub = session.declare_subscriber(REPLY, lambda _s: got.set())
+        live = session.liveliness().declare_subscriber(f"{REPLY}/ready", lambda _s: ready.set(), history=True)
+        if not ready.wait(30):
+            raise RuntimeError("detrive raw-echo did not come up")
+        pub = session.declare_publisher(REQUEST, congestion_control=zenoh.CongestionControl.BLOCK)
+        data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
+        samples = []
+        for i in range(warmup + steps):
+            got.clear()
+            t0 = time.perf_counter()
+            pub.put(data)
+            if not got.wait(5):
+                raise RuntimeError("raw echo reply lost")
+            if i >= warmup:
+                samples.append((time.perf_counter() - t0) * 1e3)
+        pub.undeclare()
+        sub.undeclare()
+        live.undeclare()
+        return _quantiles(samples)
+    finally:
+        echo.terminate()
+        echo.wait(10)
+        session.close()
+
+
+def run_bridge(detrive: str, width: int, height: int, steps: int, warmup: int) -> dict[str, float]:
+    port = _free_port()
+    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"]).open()
+    world = p.WorldId("bench")
+    fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
+    spec = p.VehicleSpec(
+        p.VehicleId("ego0"),
+        [
+            p.CameraSensor(
+                p.SensorId("front"), fmt, p.Intrinsics.from_hfov(width, height, 1.7), p.Pose3.identity()
+            ),
+            p.SpeedSensor(),
+            p.RouteSensor(),
+        ],
+    )
+    agent = subprocess.Popen(
+        [
+            detrive,
+            "serve",
+            "--world",
+            "bench",
+            "--policy",
+            "echo-step",
+            "--exit-with-world",
+            "--report-every-s",
+            "0",
+            "--connect",
+            f"tcp/127.0.0.1:{port}",
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    pixels = (np.arange(width * height * 3, dtype=np.uint32) % 251).astype(np.uint8).reshape(height, width, 3)
+    try:
+        with Simulator(
+            session,
+            world=world,
+            vehicles=[spec],
+            mode=p.Lockstep(5000, p.Fallback.BRAKE),
+            control_rate_hz=20.0,
+            simulator="bench",
+        ) as sim:
+            if not sim.wait_for_claims(30):
+                raise RuntimeError("detrive serve did not claim the vehicle")
+            for step in range(warmup + steps):
+                h = p.Header(world, spec.vehicle, 0, step, step * 0.05, time.time_ns())
+                sim.publish_step(
+                    header=h,
+                    cameras=[_frame(width, height, h, pixels)],
+                    speed=p.Speed(h, 3.0),
+                    route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
+                )
+                if sim.collect()[spec.vehicle].action is None:
+                    raise RuntimeError(f"step {step} got no action")
+            samples = list(sim.counters()[spec.vehicle].round_trip_ms)[warmup:]
+        return _quantiles(samples)
+    finally:
+        session.close()
+        agent.wait(30)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(
+        prog="python -m detrive_sim.bench_bridge",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ap.add_argument("--detrive", default=str(Path(__file__).resolve().parents[2] / "target/release/detrive"))
+    ap.add_argument("--width", type=int, default=256)
+    ap.add_argument("--height", type=int, default=256)
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--warmup", type=int, default=100)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
+    args = ap.parse_args(argv)
+
+    # The raw payload: the frame's pixels plus what the three protocol messages add.
+    h = p.Header("bench", "ego0", 0, 0, 0.0, 0)
+    pixels = np.zeros((args.height, args.width, 3), np.uint8)
+    protocol_bytes = (
+        len(p.encode(_frame(args.width, args.height, h, pixels)))
+        + len(p.encode(p.Speed(h, 3.0)))
+        + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
+    )
+    runs: dict[str, list[dict[str, float]]] = {"raw": [], "bridge": []}
+    for _ in range(args.repeats):
+        runs["raw"].append(run_raw(args.detrive, protocol_bytes, args.steps, args.warmup))
+        runs["bridge"].append(run_bridge(args.detrive, args.width, args.height, args.steps, args.warmup))
+    summary: dict[str, object] = {
+        "payload_bytes": protocol_bytes,
+        "steps": args.steps,
+        "repeats": args.repeats,
+    }
+    for name, rs in runs.items():
+        for q in ("p50_ms", "p99_ms"):
+            values = [r[q] for r in rs]
+            summary[f"{name}_{q}"] = statistics.median(values)
+            summary[f"{name}_{q}_spread"] = [min(values), max(values)]
+    summary["ratio_p50"] = summary["bridge_p50_ms"] / summary["raw_p50_ms"]  # type: ignore[operator]
+    summary["ratio_p99"] = summary["bridge_p99_ms"] / summary["raw_p99_ms"]  # type: ignore[operator]
+    print(
+        f"step round trip, {args.width}x{args.height} RGB8 ({protocol_bytes} bytes), "
+        f"{args.steps} steps x {args.repeats} repeats, median [min, max] of the repeats"
+    )
+    print(f"{'':8} {'p50 ms':>22} {'p99 ms':>22}")
+    for name in ("raw", "bridge"):
+        cells = []
+        for q in ("p50_ms", "p99_ms"):
+            lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
+            cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
+        print(f"{name:8} {cells[0]:>22} {cells[1]:>22}")
+    print(f"ratio bridge / raw: p50 {summary['ratio_p50']:.2f}, p99 {summary['ratio_p99']:.2f}")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(summary, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
