@@ -6,8 +6,12 @@
 //! `Policy` implementation for the bridge, training and the `detrive`
 //! command line. What exists today:
 //!
+//! * [`control`]: the PID controllers and the waypoint-to-control mapping;
 //! * [`doctor`]: checks that libtorch loads and runs on this machine;
-//! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors.
+//! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors;
+//! * [`model`]: the network, sub-network by sub-network (the planning head so far).
 
+pub mod control;
 pub mod doctor;
 pub mod inspect;
+pub mod model;
