@@ -84,8 +84,11 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
             period = 1.0 / args.rate_hz
             start = time.perf_counter()
             applied_total = 0
+            progress_every = max(1, args.steps // 10)
             for step in range(args.steps):
                 tick = time.perf_counter()
+                if step % progress_every == 0:
+                    logging.getLogger("detrive_sim.fake").info("step %d of %d", step, args.steps)
                 sim_time = step * period
                 pixels = np.repeat((base + np.uint8(step % 256))[:, :, None], 3, axis=2)
                 for spec in specs:

@@ -220,8 +220,11 @@ fn a_second_claim_is_refused_naming_the_holder() -> Result<()> {
         ],
     )
     .map_err(|e| anyhow!(e))?;
-    sim.wait_for_stderr("claimed by agent first", Duration::from_secs(60))
-        .map_err(|e| anyhow!(e))?;
+    sim.wait_for_stderr(
+        "vehicle ego1 claimed by agent first",
+        Duration::from_secs(60),
+    )
+    .map_err(|e| anyhow!(e))?;
     let second = agent(
         port,
         &[
@@ -282,7 +285,8 @@ fn a_killed_agent_is_replaced_mid_episode() -> Result<()> {
     .map_err(|e| anyhow!(e))?;
     let mut first =
         agent(port, &["--world", "restart", "--agent-id", "first"]).map_err(|e| anyhow!(e))?;
-    sim.wait_for_stderr("claimed by agent first", Duration::from_secs(60))
+    // Mid-episode: the simulator logs its progress every tenth of the run.
+    sim.wait_for_stderr("step 24 of 120", Duration::from_secs(60))
         .map_err(|e| anyhow!(e))?;
     first.kill();
     let second = agent(
