@@ -18,6 +18,7 @@
 //! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
 
 pub mod assembly;
+mod batcher;
 pub mod cli;
 pub mod discovery;
 pub mod error;

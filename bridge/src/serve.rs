@@ -3,9 +3,8 @@
 //!
 //! Threads: Zenoh's callbacks decode sensor payloads and feed the
 //! per-vehicle [`Assembler`]s, each behind its own lock (no queue: latest
-//! wins); the
-//! async batching loop waits on a [`Notify`]; the policy runs on its own
-//! named thread behind a channel of depth 1, so inference never stalls the
+//! wins), and ring the batching loop; the loop and the policy run on their
+//! own named thread (see [`crate::batcher`]), so inference never stalls the
 //! async runtime and at most one batch is in flight.
 
 use std::collections::{BTreeMap, HashSet};
@@ -14,20 +13,18 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use detrive_protocol::keys::{Key, Pattern};
-use detrive_protocol::{
-    Action, AgentId, CameraFrame, Controls, Route, Speed, StepMode, VehicleId, WorldId, codec,
-};
-use tokio::sync::{Notify, mpsc};
+use detrive_protocol::{AgentId, CameraFrame, Route, Speed, StepMode, VehicleId, WorldId, codec};
 use zenoh::Session;
 use zenoh::pubsub::Publisher;
 use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
 
-use crate::assembly::{Assembler, Part, Ready};
+use crate::assembly::{Assembler, Part};
+use crate::batcher::{Batcher, Wake};
 use crate::discovery::{VehicleSelection, claim, find_world};
 use crate::error::BridgeError;
-use crate::metrics::{LatencyWindow, Report, VehicleMetrics, VehicleReport};
-use crate::policy::{Decision, Observation, Policy, PolicyError};
+use crate::metrics::{Report, VehicleMetrics};
+use crate::policy::Policy;
 
 /// The Zenoh encoding Detrive's publishers set, for tools that display it.
 pub const ENCODING: &str = "application/x-detrive";
@@ -71,29 +68,29 @@ impl ServeConfig {
     }
 }
 
-struct VehicleSlot {
-    assembler: Assembler,
-    metrics: VehicleMetrics,
+pub(crate) struct VehicleSlot {
+    pub(crate) assembler: Assembler,
+    pub(crate) metrics: VehicleMetrics,
 }
 
 /// State shared between Zenoh callbacks and the batching loop. The set of
 /// vehicles is fixed once serving starts; each vehicle has its own lock, so
 /// callbacks of different vehicles never wait on each other.
-struct Shared {
+pub(crate) struct Shared {
     world: WorldId,
-    vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
+    pub(crate) vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
     /// Keys whose bad payloads were already logged (logged once per source).
     logged_bad_sources: Mutex<HashSet<String>>,
 }
 
 impl Shared {
     /// The slot of `vehicle`, locked; `None` if it is not served here.
-    fn slot(&self, vehicle: &VehicleId) -> Option<MutexGuard<'_, VehicleSlot>> {
+    pub(crate) fn slot(&self, vehicle: &VehicleId) -> Option<MutexGuard<'_, VehicleSlot>> {
         self.vehicles.get(vehicle).map(lock)
     }
 }
 
-fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+pub(crate) fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
     // A panic while holding a lock leaves counters, never broken invariants.
     mutex
         .lock()
@@ -120,7 +117,7 @@ fn part_header(part: &Part) -> &detrive_protocol::Header {
 }
 
 /// The sensor callback: decode, check, feed the vehicle's assembler.
-fn on_sensor(shared: &Shared, notify: &Notify, sample: &Sample) {
+fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
     let key_str = sample.key_expr().as_str();
     let Ok(key) = Key::parse(key_str) else { return };
     let Some(vehicle) = key.vehicle() else { return };
@@ -152,7 +149,7 @@ fn on_sensor(shared: &Shared, notify: &Notify, sample: &Sample) {
     match result {
         Ok(part) => {
             if slot.assembler.push(part, now) {
-                notify.notify_one();
+                wake.ring();
             }
         }
         Err(reason) => {
@@ -167,46 +164,6 @@ fn on_sensor(shared: &Shared, notify: &Notify, sample: &Sample) {
             }
         }
     }
-}
-
-/// What the policy thread sends back.
-struct PolicyOutput {
-    batch: Vec<Observation>,
-    result: Result<Vec<Decision>, PolicyError>,
-    elapsed: Duration,
-}
-
-type PolicyChannels = (
-    mpsc::Sender<Vec<Observation>>,
-    mpsc::Receiver<PolicyOutput>,
-    std::thread::JoinHandle<()>,
-);
-
-fn spawn_policy<P: Policy>(mut policy: P) -> Result<PolicyChannels, BridgeError> {
-    let (request_tx, mut request_rx) = mpsc::channel::<Vec<Observation>>(1);
-    let (response_tx, response_rx) = mpsc::channel::<PolicyOutput>(1);
-    let handle = std::thread::Builder::new()
-        .name("detrive-policy".into())
-        .spawn(move || {
-            while let Some(batch) = request_rx.blocking_recv() {
-                let start = Instant::now();
-                let result =
-                    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| policy.act(&batch)))
-                        .unwrap_or_else(|_| Err(PolicyError("the policy panicked".into())));
-                let output = PolicyOutput {
-                    batch,
-                    result,
-                    elapsed: start.elapsed(),
-                };
-                if response_tx.blocking_send(output).is_err() {
-                    break;
-                }
-            }
-        })
-        .map_err(|e| BridgeError::PolicyThread {
-            reason: format!("could not start it: {e}"),
-        })?;
-    Ok((request_tx, response_rx, handle))
 }
 
 fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
@@ -257,41 +214,8 @@ pub async fn serve<P: Policy>(
         vehicles,
         logged_bad_sources: Mutex::new(HashSet::new()),
     });
-    let notify = Arc::new(Notify::new());
-
-    // Subscribers and publishers first, claims last: a simulator that sees
-    // the claim token can rely on the routes to this agent being in place.
-    let pattern = Pattern::world(&config.world);
-    let mut subscribers = Vec::new();
-    for expr in [pattern.cameras(), pattern.speed(), pattern.route()] {
-        let (shared, notify) = (shared.clone(), notify.clone());
-        let subscriber = session
-            .declare_subscriber(expr)
-            .callback(move |sample| on_sensor(&shared, &notify, &sample))
-            .await
-            .map_err(zenoh_err("subscribing to sensors"))?;
-        subscribers.push(subscriber);
-    }
-    let mut publishers: BTreeMap<VehicleId, Publisher<'static>> = BTreeMap::new();
-    for vehicle in &chosen {
-        let key = Key::Action {
-            world: config.world.clone(),
-            vehicle: vehicle.clone(),
-        };
-        let publisher = session
-            .declare_publisher(key.expr())
-            .encoding(zenoh::bytes::Encoding::from(ENCODING))
-            .congestion_control(CongestionControl::Block)
-            .priority(Priority::RealTime)
-            .express(true)
-            .await
-            .map_err(zenoh_err("declaring an action publisher"))?;
-        publishers.insert(vehicle.clone(), publisher);
-    }
-    let mut tokens = Vec::new();
-    for vehicle in &chosen {
-        tokens.push(claim(session, &config.world, vehicle, &config.agent).await?);
-    }
+    let wake = Arc::new(Wake::default());
+    let (io, publishers) = Io::declare(session, &config, &chosen, &shared, &wake).await?;
     tracing::info!(
         world = %config.world,
         agent = %config.agent,
@@ -302,7 +226,7 @@ pub async fn serve<P: Policy>(
 
     let presence = session
         .liveliness()
-        .declare_subscriber(pattern.world_presence())
+        .declare_subscriber(Pattern::world(&config.world).world_presence())
         .await
         .map_err(zenoh_err("following simulator presence"))?;
     let world_gone = async {
@@ -319,220 +243,100 @@ pub async fn serve<P: Policy>(
             }
         }
     };
-    tokio::pin!(world_gone);
 
-    let (request_tx, mut response_rx, policy_thread) = spawn_policy(policy)?;
-    let mut run = Run {
-        config: &config,
-        policy_name,
+    let (done_tx, mut done_rx) = tokio::sync::oneshot::channel();
+    let batcher = Batcher::new(
+        config.clone(),
+        shared.clone(),
+        wake.clone(),
+        publishers,
+        policy,
+        window,
         started,
-        batches: 0,
-        batch_sizes: BTreeMap::new(),
-        policy_ms: LatencyWindow::new(config.metrics_window),
-        policy_failures: 0,
-    };
-    let mut report_tick = config
-        .report_interval
-        .map(|every| tokio::time::interval_at(tokio::time::Instant::now() + every, every));
-    tokio::pin!(shutdown);
-    let outcome = loop {
-        let tick = async {
-            match report_tick.as_mut() {
-                Some(t) => t.tick().await,
-                None => std::future::pending().await,
-            }
-        };
-        tokio::select! {
-            biased;
-            () = &mut shutdown => break Ok(()),
-            () = &mut world_gone => break Ok(()),
-            () = notify.notified() => {}
-            _ = tick => {
-                tracing::info!("{}", run.report(&shared).line());
-                continue;
-            }
-        }
-        let batch = gather(&shared, &notify, window).await;
-        if batch.is_empty() {
-            continue;
-        }
-        let timing: Vec<(Instant, Instant)> = batch
-            .iter()
-            .map(|r| (r.first_part_at, r.completed_at))
-            .collect();
-        let observations: Vec<Observation> = batch.into_iter().map(|r| r.observation).collect();
-        if request_tx.send(observations).await.is_err() {
-            break Err(BridgeError::PolicyThread {
-                reason: "it exited".into(),
-            });
-        }
-        let Some(output) = response_rx.recv().await else {
-            break Err(BridgeError::PolicyThread {
-                reason: "it exited without answering".into(),
-            });
-        };
-        if let Err(e) = run.publish(&shared, &publishers, output, &timing).await {
-            break Err(e);
-        }
-    };
-    drop(tokens);
-    drop(request_tx);
-    if policy_thread.join().is_err() {
-        tracing::error!("the policy thread panicked while stopping");
+    );
+    let thread = std::thread::Builder::new()
+        .name("detrive-policy".into())
+        .spawn(move || {
+            let _ = done_tx.send(batcher.run());
+        })
+        .map_err(|e| BridgeError::PolicyThread {
+            reason: format!("could not start it: {e}"),
+        })?;
+    tokio::select! {
+        () = shutdown => {}
+        () = world_gone => {}
+        // The loop ended by itself: an error (reported below).
+        _ = &mut done_rx => {}
     }
-    let report = run.report(&shared);
-    tracing::info!("final: {}", report.line());
-    outcome.map(|()| report)
-}
-
-/// Waits until every served vehicle has a ready observation or `window`
-/// has passed since the first one, then takes them all.
-async fn gather(shared: &Shared, notify: &Notify, window: Duration) -> Vec<Ready> {
-    let deadline = tokio::time::Instant::now() + window;
-    loop {
-        let all_ready = shared
-            .vehicles
-            .values()
-            .all(|slot| lock(slot).assembler.has_ready());
-        if all_ready {
-            break;
-        }
-        if tokio::time::timeout_at(deadline, notify.notified())
-            .await
-            .is_err()
-        {
-            break;
-        }
+    wake.stop();
+    let outcome = match done_rx.await {
+        Ok(result) => result,
+        Err(_) => Err(BridgeError::PolicyThread {
+            reason: "it panicked".into(),
+        }),
+    };
+    if thread.join().is_err() {
+        tracing::error!("the policy thread panicked");
     }
-    shared
-        .vehicles
-        .values()
-        .filter_map(|slot| lock(slot).assembler.take_ready())
-        .collect()
+    drop(io);
+    if let Ok(report) = &outcome {
+        tracing::info!("final: {}", report.line());
+    }
+    outcome
 }
 
-/// The batching loop's own counters.
-struct Run<'a> {
-    config: &'a ServeConfig,
-    policy_name: String,
-    started: Instant,
-    batches: u64,
-    batch_sizes: BTreeMap<usize, u64>,
-    policy_ms: LatencyWindow,
-    policy_failures: u64,
+/// What an agent declares on the session while it serves; dropping it
+/// undeclares everything, claims included.
+struct Io {
+    _subscribers: Vec<zenoh::pubsub::Subscriber<()>>,
+    _claims: Vec<zenoh::liveliness::LivelinessToken>,
 }
 
-impl Run<'_> {
-    async fn publish(
-        &mut self,
-        shared: &Shared,
-        publishers: &BTreeMap<VehicleId, Publisher<'static>>,
-        output: PolicyOutput,
-        timing: &[(Instant, Instant)],
-    ) -> Result<(), BridgeError> {
-        let PolicyOutput {
-            batch,
-            result,
-            elapsed,
-        } = output;
-        self.batches += 1;
-        *self.batch_sizes.entry(batch.len()).or_default() += 1;
-        self.policy_ms.record(elapsed);
-        let decisions = match result {
-            Ok(d) if d.len() == batch.len() => Ok(d),
-            Ok(d) => Err(format!(
-                "returned {} decisions for a batch of {}",
-                d.len(),
-                batch.len()
-            )),
-            Err(e) => Err(e.0),
-        };
-        let decisions = decisions.unwrap_or_else(|reason| {
-            self.policy_failures += 1;
-            // Log the first failure and then every 1000th, not every step.
-            if self.policy_failures == 1 || self.policy_failures.is_multiple_of(1000) {
-                tracing::error!(
-                    policy = %self.policy_name,
-                    failures = self.policy_failures,
-                    %reason,
-                    "the policy failed; answering with full brake"
-                );
-            }
-            let fallback: Vec<Decision> = batch.iter().map(|_| Controls::BRAKE.into()).collect();
-            for obs in &batch {
-                if let Some(mut slot) = shared.slot(&obs.header.vehicle) {
-                    slot.metrics.policy_fallbacks += 1;
-                }
-            }
-            fallback
-        });
-        for ((obs, decision), (first_part_at, completed_at)) in
-            batch.iter().zip(decisions).zip(timing)
-        {
-            let action = Action {
-                header: obs.header.clone(),
-                agent: self.config.agent.clone(),
-                controls: decision.controls,
-                waypoints_in_ego_m: decision.waypoints_in_ego_m,
-            };
-            let Some(publisher) = publishers.get(&obs.header.vehicle) else {
-                continue;
-            };
-            let bytes = match codec::encode(&action) {
-                Ok(bytes) => bytes,
-                Err(e) => {
-                    // A policy produced an out-of-range action: send the fallback instead.
-                    tracing::error!(vehicle = %obs.header.vehicle, error = %e, "invalid action; braking");
-                    codec::encode(&Action {
-                        controls: Controls::BRAKE,
-                        waypoints_in_ego_m: Vec::new(),
-                        ..action
-                    })?
-                }
-            };
-            publisher
-                .put(bytes)
+impl Io {
+    /// Subscribers and publishers first, claims last: a simulator that sees
+    /// a claim token can rely on the routes to this agent being in place.
+    async fn declare(
+        session: &Session,
+        config: &ServeConfig,
+        vehicles: &[VehicleId],
+        shared: &Arc<Shared>,
+        wake: &Arc<Wake>,
+    ) -> Result<(Self, BTreeMap<VehicleId, Publisher<'static>>), BridgeError> {
+        let pattern = Pattern::world(&config.world);
+        let mut subscribers = Vec::new();
+        for expr in [pattern.cameras(), pattern.speed(), pattern.route()] {
+            let (shared, wake) = (shared.clone(), wake.clone());
+            let subscriber = session
+                .declare_subscriber(expr)
+                .callback(move |sample| on_sensor(&shared, &wake, &sample))
                 .await
-                .map_err(zenoh_err("publishing an action"))?;
-            if let Some(mut slot) = shared.slot(&obs.header.vehicle) {
-                slot.metrics.steps_served += 1;
-                slot.metrics
-                    .assembly_wait
-                    .record(completed_at.duration_since(*first_part_at));
-                slot.metrics.end_to_end.record(first_part_at.elapsed());
-            }
+                .map_err(zenoh_err("subscribing to sensors"))?;
+            subscribers.push(subscriber);
         }
-        Ok(())
-    }
-
-    fn report(&self, state: &Shared) -> Report {
-        let vehicles: BTreeMap<String, VehicleReport> = state
-            .vehicles
-            .iter()
-            .map(|(id, slot)| {
-                let slot = lock(slot);
-                let m = &slot.metrics;
-                let report = VehicleReport {
-                    steps_served: m.steps_served,
-                    policy_fallbacks: m.policy_fallbacks,
-                    decode_errors: m.decode_errors,
-                    assembly: slot.assembler.counts(),
-                    assembly_wait_ms: m.assembly_wait.summary(),
-                    end_to_end_ms: m.end_to_end.summary(),
-                };
-                (id.to_string(), report)
-            })
-            .collect();
-        Report {
-            world: self.config.world.to_string(),
-            agent: self.config.agent.to_string(),
-            policy: self.policy_name.clone(),
-            uptime_s: self.started.elapsed().as_secs_f64(),
-            steps_served: vehicles.values().map(|v| v.steps_served).sum(),
-            batches: self.batches,
-            batch_sizes: self.batch_sizes.clone(),
-            policy_ms: self.policy_ms.summary(),
-            vehicles,
+        let mut publishers = BTreeMap::new();
+        for vehicle in vehicles {
+            let key = Key::Action {
+                world: config.world.clone(),
+                vehicle: vehicle.clone(),
+            };
+            let publisher = session
+                .declare_publisher(key.expr())
+                .encoding(zenoh::bytes::Encoding::from(ENCODING))
+                .congestion_control(CongestionControl::Block)
+                .priority(Priority::RealTime)
+                .express(true)
+                .await
+                .map_err(zenoh_err("declaring an action publisher"))?;
+            publishers.insert(vehicle.clone(), publisher);
         }
+        let mut claims = Vec::new();
+        for vehicle in vehicles {
+            claims.push(claim(session, &config.world, vehicle, &config.agent).await?);
+        }
+        let io = Self {
+            _subscribers: subscribers,
+            _claims: claims,
+        };
+        Ok((io, publishers))
     }
 }
