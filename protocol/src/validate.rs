@@ -45,6 +45,22 @@ pub enum Violation {
         /// Bytes found.
         got: u64,
     },
+    /// A planar raster whose byte count does not match its planes and size.
+    #[error("{field} holds {got} bytes, but {planes} planes of {width}x{height} need {expected}")]
+    RasterSize {
+        /// Dotted path of the field.
+        field: &'static str,
+        /// Number of planes (channels).
+        planes: u64,
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+        /// Bytes required.
+        expected: u64,
+        /// Bytes found.
+        got: u64,
+    },
     /// A row stride shorter than one row of pixels.
     #[error(
         "row stride of {stride_bytes} bytes is shorter than one row: {width} pixels x {bytes_per_pixel} bytes"

@@ -270,3 +270,29 @@ fn frame_with(data: &[u8]) -> CameraFrame<'_> {
         ..support::camera_frame()
     }
 }
+
+/// Inputs the fuzzer found (`make fuzz`); each must give an error, not a panic.
+#[test]
+fn fuzz_regressions_are_errors() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz_regressions");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let bytes = std::fs::read(entry.unwrap().path()).unwrap();
+        assert!(codec::decode_any(&bytes).is_err());
+        seen += 1;
+    }
+    assert!(seen > 0);
+    // The first: a bird's-eye view whose planes x height overflowed a u32.
+    let bytes = std::fs::read(dir.join("bev_size_overflow.bin")).unwrap();
+    let err = codec::decode_any(&bytes).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            CodecError::Invalid {
+                violation: Violation::RasterSize { .. },
+                ..
+            }
+        ),
+        "{err}"
+    );
+}

@@ -152,3 +152,14 @@ def test_strided_pixels() -> None:
     assert view.shape == (2, 3, 3)
     raw = bytes(decoded.data)
     assert view[1, 2].tolist() == list(raw[11 + 6 : 11 + 9])
+
+
+def test_fuzz_regressions_are_errors() -> None:
+    """Inputs the Rust fuzzer found: the Python decoder refuses them too."""
+    regressions = sorted((VECTORS.parent / "fuzz_regressions").glob("*.bin"))
+    assert regressions
+    for path in regressions:
+        with pytest.raises(p.CodecError):
+            p.decode_any(path.read_bytes())
+    with pytest.raises(p.Invalid, match="planes of"):
+        p.decode_any((VECTORS.parent / "fuzz_regressions" / "bev_size_overflow.bin").read_bytes())

@@ -151,13 +151,17 @@ impl Validate for BirdsEyeView<'_> {
         self.header.validate()?;
         finite("pixels_per_m", f64::from(self.pixels_per_m))?;
         all_finite("ego_px", &self.ego_px)?;
-        let expected = u64::from(self.width) * u64::from(self.height) * self.channels.len() as u64;
+        // In u64 and saturating: a hostile header must not overflow (found by the fuzzer).
+        let planes = self.channels.len() as u64;
+        let expected = u64::from(self.width)
+            .saturating_mul(u64::from(self.height))
+            .saturating_mul(planes);
         if self.data.len() as u64 != expected {
-            return Err(Violation::BufferSize {
+            return Err(Violation::RasterSize {
                 field: "data",
+                planes,
                 width: self.width,
-                height: self.height * self.channels.len() as u32,
-                stride_bytes: self.width,
+                height: self.height,
                 expected,
                 got: self.data.len() as u64,
             });

@@ -619,8 +619,8 @@ class BirdsEyeView:
         got = memoryview(self.data).nbytes
         if got != expected:
             raise Violation(
-                f"data holds {got} bytes, but {self.width}x{self.height * len(self.channels)} "
-                f"with a row stride of {self.width} bytes needs {expected}"
+                f"data holds {got} bytes, but {len(self.channels)} planes of "
+                f"{self.width}x{self.height} need {expected}"
             )
 
     def planes(self) -> np.ndarray:
