@@ -7,7 +7,7 @@ use detrive_protocol::{AgentId, VehicleId, WorldId, WorldInfo, codec};
 use zenoh::Session;
 use zenoh::liveliness::LivelinessToken;
 
-use crate::error::BridgeError;
+use crate::error::{BridgeError, zenoh_err};
 
 /// Which vehicles of a world an agent serves.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -111,13 +111,6 @@ impl VehicleSelection {
             });
         }
         Ok(picked)
-    }
-}
-
-fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
-    move |e| BridgeError::Zenoh {
-        what,
-        reason: e.to_string(),
     }
 }
 

@@ -65,3 +65,11 @@ pub enum BridgeError {
         reason: String,
     },
 }
+
+/// Maps a Zenoh error to [`BridgeError::Zenoh`], naming what was being done.
+pub(crate) fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
+    move |e| BridgeError::Zenoh {
+        what,
+        reason: e.to_string(),
+    }
+}

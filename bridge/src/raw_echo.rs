@@ -8,14 +8,7 @@ use std::future::Future;
 use zenoh::Session;
 use zenoh::qos::{CongestionControl, Priority};
 
-use crate::error::BridgeError;
-
-fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
-    move |e| BridgeError::Zenoh {
-        what,
-        reason: e.to_string(),
-    }
-}
+use crate::error::{BridgeError, zenoh_err};
 
 /// Echoes until `shutdown` resolves; returns how many samples it answered.
 /// Readiness is announced by a liveliness token on `<reply_key>/ready`.

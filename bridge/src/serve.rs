@@ -22,7 +22,7 @@ use zenoh::sample::Sample;
 use crate::assembly::{Assembler, Part};
 use crate::batcher::{Batcher, Wake};
 use crate::discovery::{VehicleSelection, claim, find_world};
-use crate::error::BridgeError;
+use crate::error::{BridgeError, zenoh_err};
 use crate::metrics::{Report, VehicleMetrics};
 use crate::policy::Policy;
 
@@ -163,13 +163,6 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
                 );
             }
         }
-    }
-}
-
-fn zenoh_err(what: &'static str) -> impl FnOnce(zenoh::Error) -> BridgeError {
-    move |e| BridgeError::Zenoh {
-        what,
-        reason: e.to_string(),
     }
 }
 

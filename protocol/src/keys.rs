@@ -201,6 +201,29 @@ impl Key {
         }
     }
 
+    /// The name of the key's family (`world_info`, `camera`,
+    /// `privileged_bev`, ...), as the Python mirror's `ParsedKey.name`.
+    pub fn family(&self) -> &'static str {
+        match self {
+            Self::WorldInfo { .. } => "world_info",
+            Self::WorldPresence { .. } => "world_presence",
+            Self::VehiclePresence { .. } => "vehicle_presence",
+            Self::Claim { .. } => "claim",
+            Self::Camera { .. } => "camera",
+            Self::Speed { .. } => "speed",
+            Self::Route { .. } => "route",
+            Self::Action { .. } => "action",
+            Self::Episode { .. } => "episode",
+            Self::Events { .. } => "events",
+            Self::Privileged { kind, .. } => match kind {
+                Privileged::Objects => "privileged_objects",
+                Privileged::Bev => "privileged_bev",
+                Privileged::Expert => "privileged_expert",
+                Privileged::Ego => "privileged_ego",
+            },
+        }
+    }
+
     /// The message type published on this key; `None` for liveliness keys.
     pub fn message(&self) -> Option<MessageKind> {
         match self {
@@ -247,6 +270,61 @@ impl Key {
             | Self::Events { vehicle, .. }
             | Self::Privileged { vehicle, .. } => Some(vehicle),
         }
+    }
+
+    /// One key of every family, for tables, tools and tests (in the order of
+    /// the key table in PROTOCOL.md).
+    pub fn every_family(
+        world: &WorldId,
+        vehicle: &VehicleId,
+        sensor: &SensorId,
+        agent: &AgentId,
+    ) -> Vec<Self> {
+        let (w, v) = (world.clone(), vehicle.clone());
+        let mut keys = vec![
+            Self::WorldInfo { world: w.clone() },
+            Self::WorldPresence { world: w.clone() },
+            Self::VehiclePresence {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+            Self::Claim {
+                world: w.clone(),
+                vehicle: v.clone(),
+                agent: agent.clone(),
+            },
+            Self::Camera {
+                world: w.clone(),
+                vehicle: v.clone(),
+                sensor: sensor.clone(),
+            },
+            Self::Speed {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+            Self::Route {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+            Self::Action {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+            Self::Episode {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+            Self::Events {
+                world: w.clone(),
+                vehicle: v.clone(),
+            },
+        ];
+        keys.extend(Privileged::ALL.map(|kind| Self::Privileged {
+            world: w.clone(),
+            vehicle: v.clone(),
+            kind,
+        }));
+        keys
     }
 
     /// Parses a concrete key (as found on a received sample).
@@ -440,53 +518,8 @@ mod tests {
         let (world, vehicle) = ids();
         let sensor = SensorId::new("front").unwrap();
         let agent = AgentId::new("agent-7").unwrap();
-        let mut keys = vec![
-            Key::WorldInfo {
-                world: world.clone(),
-            },
-            Key::WorldPresence {
-                world: world.clone(),
-            },
-            Key::VehiclePresence {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-            Key::Claim {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-                agent,
-            },
-            Key::Camera {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-                sensor,
-            },
-            Key::Speed {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-            Key::Route {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-            Key::Action {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-            Key::Episode {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-            Key::Events {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ];
-        keys.extend(Privileged::ALL.map(|kind| Key::Privileged {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-            kind,
-        }));
+        let keys = Key::every_family(&world, &vehicle, &sensor, &agent);
+        assert_eq!(keys.len(), 14);
         for key in keys {
             assert_eq!(Key::parse(&key.expr()), Ok(key.clone()), "{key}");
         }

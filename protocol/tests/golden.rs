@@ -14,7 +14,7 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 use detrive_protocol::codec;
-use detrive_protocol::keys::{Key, Privileged};
+use detrive_protocol::keys::Key;
 use detrive_protocol::messages::MessageKind;
 use detrive_protocol::{AgentId, SensorId, VehicleId, WorldId};
 
@@ -101,98 +101,11 @@ fn key_table() -> serde_json::Value {
     let vehicle = VehicleId::new("ego_7").unwrap();
     let agent = AgentId::new("detrive-compact.2").unwrap();
     let sensor = SensorId::new("front").unwrap();
-    let mut keys = vec![
-        (
-            "world_info",
-            Key::WorldInfo {
-                world: world.clone(),
-            },
-        ),
-        (
-            "world_presence",
-            Key::WorldPresence {
-                world: world.clone(),
-            },
-        ),
-        (
-            "vehicle_presence",
-            Key::VehiclePresence {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-        (
-            "claim",
-            Key::Claim {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-                agent: agent.clone(),
-            },
-        ),
-        (
-            "camera",
-            Key::Camera {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-                sensor: sensor.clone(),
-            },
-        ),
-        (
-            "speed",
-            Key::Speed {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-        (
-            "route",
-            Key::Route {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-        (
-            "action",
-            Key::Action {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-        (
-            "episode",
-            Key::Episode {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-        (
-            "events",
-            Key::Events {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-            },
-        ),
-    ];
-    for kind in Privileged::ALL {
-        let name = match kind {
-            Privileged::Objects => "privileged_objects",
-            Privileged::Bev => "privileged_bev",
-            Privileged::Expert => "privileged_expert",
-            Privileged::Ego => "privileged_ego",
-        };
-        keys.push((
-            name,
-            Key::Privileged {
-                world: world.clone(),
-                vehicle: vehicle.clone(),
-                kind,
-            },
-        ));
-    }
+    let keys = Key::every_family(&world, &vehicle, &sensor, &agent);
     serde_json::json!({
         "ids": { "world": world, "vehicle": vehicle, "agent": agent, "sensor": sensor },
-        "keys": keys.iter().map(|(name, key)| serde_json::json!({
-            "name": name,
+        "keys": keys.iter().map(|key| serde_json::json!({
+            "name": key.family(),
             "expr": key.expr(),
             "message": key.message().map(|m| m.name()),
         })).collect::<Vec<_>>(),

@@ -6,7 +6,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use detrive_protocol::keys::{Key, Privileged};
+use detrive_protocol::keys::Key;
 use detrive_protocol::{AgentId, SensorId, VehicleId, WorldId};
 
 fn protocol_md() -> String {
@@ -24,55 +24,12 @@ fn between<'a>(text: &'a str, marker: &str) -> &'a str {
 
 /// Every key family, built with placeholder ids and turned back into its template.
 fn built_table() -> BTreeSet<(String, String)> {
-    let world = WorldId::new("WORLD").unwrap();
-    let vehicle = VehicleId::new("VEHICLE").unwrap();
-    let mut keys = vec![
-        Key::WorldInfo {
-            world: world.clone(),
-        },
-        Key::WorldPresence {
-            world: world.clone(),
-        },
-        Key::VehiclePresence {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-        Key::Claim {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-            agent: AgentId::new("AGENT").unwrap(),
-        },
-        Key::Camera {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-            sensor: SensorId::new("SENSOR").unwrap(),
-        },
-        Key::Speed {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-        Key::Route {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-        Key::Action {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-        Key::Episode {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-        Key::Events {
-            world: world.clone(),
-            vehicle: vehicle.clone(),
-        },
-    ];
-    keys.extend(Privileged::ALL.map(|kind| Key::Privileged {
-        world: world.clone(),
-        vehicle: vehicle.clone(),
-        kind,
-    }));
+    let keys = Key::every_family(
+        &WorldId::new("WORLD").unwrap(),
+        &VehicleId::new("VEHICLE").unwrap(),
+        &SensorId::new("SENSOR").unwrap(),
+        &AgentId::new("AGENT").unwrap(),
+    );
     keys.iter()
         .map(|key| {
             let template = key
