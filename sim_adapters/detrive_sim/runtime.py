@@ -121,7 +121,10 @@ class Simulator:
         for vehicle in self._vehicles:
             for spec in self._vehicles[vehicle].spec.sensors:
                 if isinstance(spec, p.CameraSensor):
-                    self._publisher(keys.camera(w, vehicle, spec.sensor), drop=True)
+                    # Real time: a late frame is worthless, drop under congestion.
+                    # Lockstep: the simulator waits anyway, and a dropped frame costs the step.
+                    drop = not isinstance(self.mode, p.Lockstep)
+                    self._publisher(keys.camera(w, vehicle, spec.sensor), drop=drop)
             self._publisher(keys.speed(w, vehicle), drop=False)
             self._publisher(keys.route(w, vehicle), drop=False)
         self.session.put(keys.world_info(w), self._info_payload, encoding=_ENCODING)

@@ -29,6 +29,8 @@ from .codec import (
     encode,
     peek_kind,
 )
+from .events import *  # noqa: F403
+from .events import __all__ as _events_all
 from .ids import AgentId, IdError, SensorId, VehicleId, WorldId
 from .jsonvalue import from_json, to_json
 from .messages import *  # noqa: F403
@@ -60,5 +62,6 @@ __all__ = [
     "keys",
     "peek_kind",
     "to_json",
+    *_events_all,
     *_messages_all,
 ]

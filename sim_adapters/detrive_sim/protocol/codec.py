@@ -13,7 +13,7 @@ from __future__ import annotations
 import struct
 from typing import Any, TypeVar
 
-from . import messages
+from . import events, messages
 from .ids import IdError
 from .messages import MessageKind, Violation
 from .wire import LayoutError, TruncatedError, decoder_for, encoder_for
@@ -61,7 +61,7 @@ TYPES: dict[MessageKind, type] = {
         messages.GroundTruthObjects,
         messages.BirdsEyeView,
         messages.ExpertLabel,
-        messages.Event,
+        events.Event,
     )
 }
 

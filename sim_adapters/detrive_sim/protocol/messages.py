@@ -22,26 +22,11 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Action",
-    "ActionLatency",
-    "ActionRejected",
-    "AgentBlocked",
-    "Collision",
-    "MissedDeadline",
-    "NotClaimed",
-    "OutsideRouteLanes",
-    "RedLight",
-    "RouteDeviation",
-    "RouteProgress",
-    "RouteTimeout",
-    "StaleStep",
-    "StopSign",
-    "WrongEpisode",
     "BirdsEyeView",
     "Box2",
     "Box3",
     "CameraFrame",
     "CameraSensor",
-    "CollisionTarget",
     "Controls",
     "EgoState",
     "Encoding",
@@ -50,8 +35,6 @@ __all__ = [
     "EpisodeEnd",
     "EpisodePhase",
     "EpisodeStart",
-    "Event",
-    "EventKind",
     "ExpertLabel",
     "Fallback",
     "Gnss",
@@ -66,7 +49,6 @@ __all__ = [
     "ObjectClass",
     "Pose3",
     "RealTime",
-    "RejectReason",
     "Route",
     "RouteSensor",
     "SensorSpec",
@@ -650,156 +632,3 @@ class ExpertLabel:
             _all_finite("waypoints_in_ego_m", wp)
         _finite("waypoint_spacing_s", self.waypoint_spacing_s)
         _finite("target_speed_mps", self.target_speed_mps)
-
-
-# --- events -------------------------------------------------------------------
-
-
-class CollisionTarget(enum.IntEnum):
-    """What the ego vehicle hit."""
-
-    PEDESTRIAN = 0
-    VEHICLE = 1
-    STATIC = 2
-
-
-class RejectReason(Tagged):
-    """Why a simulator refused an action."""
-
-
-class EventKind(Tagged):
-    """One thing that happened during a step."""
-
-
-@dataclass(frozen=True, slots=True)
-class StaleStep(RejectReason):
-    variant: ClassVar[str] = "StaleStep"
-    answered_step: U64
-
-
-@dataclass(frozen=True, slots=True)
-class WrongEpisode(RejectReason):
-    variant: ClassVar[str] = "WrongEpisode"
-    answered_episode: U64
-
-
-@dataclass(frozen=True, slots=True)
-class NotClaimed(RejectReason):
-    variant: ClassVar[str] = "NotClaimed"
-
-
-RejectReason.register(StaleStep, WrongEpisode, NotClaimed)
-
-
-@dataclass(frozen=True, slots=True)
-class Collision(EventKind):
-    variant: ClassVar[str] = "Collision"
-    target: CollisionTarget
-    other_id: U64 | None
-    impulse_ns: F32
-
-
-@dataclass(frozen=True, slots=True)
-class RedLight(EventKind):
-    variant: ClassVar[str] = "RedLight"
-    light_id: U64
-
-
-@dataclass(frozen=True, slots=True)
-class StopSign(EventKind):
-    variant: ClassVar[str] = "StopSign"
-    sign_id: U64
-
-
-@dataclass(frozen=True, slots=True)
-class OutsideRouteLanes(EventKind):
-    variant: ClassVar[str] = "OutsideRouteLanes"
-    distance_m: F32
-
-
-@dataclass(frozen=True, slots=True)
-class RouteDeviation(EventKind):
-    variant: ClassVar[str] = "RouteDeviation"
-    distance_m: F32
-
-
-@dataclass(frozen=True, slots=True)
-class AgentBlocked(EventKind):
-    variant: ClassVar[str] = "AgentBlocked"
-    still_s: F32
-
-
-@dataclass(frozen=True, slots=True)
-class RouteTimeout(EventKind):
-    variant: ClassVar[str] = "RouteTimeout"
-    elapsed_s: F32
-    allowed_s: F32
-
-
-@dataclass(frozen=True, slots=True)
-class RouteProgress(EventKind):
-    variant: ClassVar[str] = "RouteProgress"
-    completed_m: F32
-    total_m: F32
-
-
-@dataclass(frozen=True, slots=True)
-class MissedDeadline(EventKind):
-    variant: ClassVar[str] = "MissedDeadline"
-    deadline_ms: U32
-    fallback: Fallback
-
-
-@dataclass(frozen=True, slots=True)
-class ActionRejected(EventKind):
-    variant: ClassVar[str] = "ActionRejected"
-    agent: AgentId
-    reason: RejectReason
-
-
-@dataclass(frozen=True, slots=True)
-class ActionLatency(EventKind):
-    variant: ClassVar[str] = "ActionLatency"
-    latency_ms: F32
-
-
-EventKind.register(
-    Collision,
-    RedLight,
-    StopSign,
-    OutsideRouteLanes,
-    RouteDeviation,
-    AgentBlocked,
-    RouteTimeout,
-    RouteProgress,
-    MissedDeadline,
-    ActionRejected,
-    ActionLatency,
-)
-
-
-@dataclass(frozen=True, slots=True)
-class Event:
-    """One event of one step of one vehicle."""
-
-    KIND: ClassVar[MessageKind] = MessageKind.EVENT
-    header: Header
-    kind: EventKind
-
-    def validate(self) -> None:
-        self.header.check()
-        k = self.kind
-        if isinstance(k, Collision):
-            _finite("kind.impulse_ns", k.impulse_ns)
-        elif isinstance(k, OutsideRouteLanes | RouteDeviation):
-            _in_range("kind.distance_m", k.distance_m, 0.0, math.inf)
-        elif isinstance(k, AgentBlocked):
-            _finite("kind.still_s", k.still_s)
-        elif isinstance(k, RouteTimeout):
-            _finite("kind.elapsed_s", k.elapsed_s)
-            _finite("kind.allowed_s", k.allowed_s)
-        elif isinstance(k, RouteProgress):
-            _finite("kind.total_m", k.total_m)
-            _in_range("kind.completed_m", k.completed_m, 0.0, k.total_m)
-        elif isinstance(k, ActionLatency):
-            _finite("kind.latency_ms", k.latency_ms)
