@@ -86,13 +86,6 @@ impl Proc {
         let _ = self.child.wait();
     }
 
-    /// Sends SIGTERM (a clean stop).
-    pub fn terminate(&self) {
-        let _ = std::process::Command::new("kill")
-            .arg(self.child.id().to_string())
-            .status();
-    }
-
     /// Waits up to `timeout` for the process to exit and returns its exit
     /// status, stdout and stderr; kills it and errs if it does not exit.
     pub fn finish(mut self, timeout: std::time::Duration) -> Result<Output, String> {
@@ -168,11 +161,6 @@ impl Proc {
         }));
         rx.recv_timeout(timeout)
             .map_err(|_| format!("{} never printed {needle:?} within {timeout:?}", self.name))
-    }
-
-    /// Resident memory of the process, in KiB.
-    pub fn rss_kib(&self) -> Option<u64> {
-        rss_kib(self.pid())
     }
 }
 
