@@ -24,7 +24,8 @@ pub enum Part {
 }
 
 impl Part {
-    fn header(&self) -> &Header {
+    /// The header of the sensor message.
+    pub fn header(&self) -> &Header {
         match self {
             Self::Camera(m) => &m.header,
             Self::Speed(m) => &m.header,

@@ -108,14 +108,6 @@ fn decode_part(key: &Key, payload: &[u8]) -> Option<Result<Part, codec::CodecErr
     })
 }
 
-fn part_header(part: &Part) -> &detrive_protocol::Header {
-    match part {
-        Part::Camera(m) => &m.header,
-        Part::Speed(m) => &m.header,
-        Part::Route(m) => &m.header,
-    }
-}
-
 /// The sensor callback: decode, check, feed the vehicle's assembler.
 fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
     let key_str = sample.key_expr().as_str();
@@ -130,7 +122,7 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
         return;
     };
     let result = decoded.map_err(|e| e.to_string()).and_then(|part| {
-        let h = part_header(&part);
+        let h = part.header();
         if h.world != shared.world || h.vehicle != *vehicle {
             Err(format!(
                 "header names world {:?} vehicle {:?}, the key names {:?} {:?}",

@@ -258,19 +258,22 @@ class Simulator:
         w, vid = self.world, p.VehicleId(header.vehicle)
         if vid not in self._vehicles:
             raise ValueError(f"vehicle {vid!r} is not in world {w!r}; declared: {sorted(self._vehicles)}")
+        camera_publishers = []
         for frame in cameras:
-            if keys.camera(w, vid, frame.sensor) not in self._publishers:
+            pub = self._publishers.get(keys.camera(w, vid, frame.sensor))
+            if pub is None:
                 raise ValueError(
                     f"camera {frame.sensor!r} of vehicle {vid!r} is not declared in its VehicleSpec"
                 )
+            camera_publishers.append(pub)
         with self._cond:
             v = self._vehicles[vid]
             v.header = header
             if v.pending is not None and (v.pending.header.episode != header.episode):
                 v.pending = None
             v.sent_at = time.perf_counter()
-        for frame in cameras:
-            self._publishers[keys.camera(w, vid, frame.sensor)].put(p.encode(frame))
+        for pub, frame in zip(camera_publishers, cameras, strict=True):
+            pub.put(p.encode(frame))
         self._publishers[keys.speed(w, vid)].put(p.encode(speed))
         self._publishers[keys.route(w, vid)].put(p.encode(route))
 

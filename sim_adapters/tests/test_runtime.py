@@ -131,6 +131,14 @@ def test_world_info_is_announced_and_queryable(sessions) -> None:
     with Simulator(
         sim_session, world=WORLD, vehicles=[spec()], mode=p.RealTime(), control_rate_hz=10.0, simulator="test"
     ):
+        # As an agent does: wait for the simulator's presence token, declared after
+        # its queryable, so the query's route exists (querying at once can miss it).
+        present = threading.Event()
+        live = agent_session.liveliness().declare_subscriber(
+            keys.world_presence(WORLD), lambda _s: present.set(), history=True
+        )
+        assert present.wait(10.0)
+        live.undeclare()
         replies = list(agent_session.get(keys.world_info(WORLD), timeout=5.0))
         infos = [p.decode(r.ok.payload.to_bytes(), p.WorldInfo) for r in replies if r.ok is not None]
         assert infos
