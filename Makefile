@@ -82,6 +82,7 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 bench: setup ## Benchmarks: codec (criterion), bridge vs raw Zenoh (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
+	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).

@@ -25,6 +25,7 @@ import socket
 import statistics
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -32,7 +33,9 @@ from pathlib import Path
 import numpy as np
 import zenoh
 
+from . import fake
 from . import protocol as p
+from .fake import percentiles
 from .net import ZenohArgs
 from .runtime import Simulator
 
@@ -54,11 +57,6 @@ def _frame(width: int, height: int, header: p.Header, pixels: np.ndarray) -> p.C
         p.Pose3.identity(),
         pixels,
     )
-
-
-def _quantiles(samples_ms: list[float]) -> dict[str, float]:
-    a = np.sort(np.asarray(samples_ms))
-    return {"p50_ms": float(a[len(a) // 2]), "p99_ms": float(a[min(len(a) - 1, round(0.99 * (len(a) - 1)))])}
 
 
 def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int) -> dict[str, float]:
@@ -89,7 +87,7 @@ def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int) -> dict[s
         pub.undeclare()
         sub.undeclare()
         live.undeclare()
-        return _quantiles(samples)
+        return percentiles(samples)
     finally:
         echo.terminate()
         echo.wait(10)
@@ -151,10 +149,97 @@ def run_bridge(detrive: str, width: int, height: int, steps: int, warmup: int) -
                 if sim.collect()[spec.vehicle].action is None:
                     raise RuntimeError(f"step {step} got no action")
             samples = list(sim.counters()[spec.vehicle].round_trip_ms)[warmup:]
-        return _quantiles(samples)
+        return percentiles(samples)
     finally:
         session.close()
         agent.wait(30)
+
+
+def run_fleet(
+    detrive: str, vehicles: int, width: int, height: int, steps: int, window_ms: int | None
+) -> dict:
+    """Unpaced lockstep with `vehicles` vehicles: the fake simulator in this
+    process against `detrive serve --policy echo-step`; every action checked."""
+    port = _free_port()
+    world = f"fleet{vehicles}"
+    with tempfile.TemporaryDirectory() as tmp:
+        metrics = Path(tmp) / "agent.json"
+        cmd = [
+            detrive,
+            "serve",
+            "--world",
+            world,
+            "--policy",
+            "echo-step",
+            "--exit-with-world",
+            "--report-every-s",
+            "0",
+            "--connect",
+            f"tcp/127.0.0.1:{port}",
+            "--metrics-json",
+            str(metrics),
+        ]
+        if window_ms is not None:
+            cmd += ["--batch-window-ms", str(window_ms)]
+        agent = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            sim = fake.run(
+                fake.parser().parse_args(
+                    [
+                        "--world",
+                        world,
+                        "--vehicles",
+                        str(vehicles),
+                        "--steps",
+                        str(steps),
+                        "--width",
+                        str(width),
+                        "--height",
+                        str(height),
+                        "--expect",
+                        "echo-step",
+                        "--listen",
+                        f"tcp/127.0.0.1:{port}",
+                    ]
+                )
+            )
+        finally:
+            agent.wait(60)
+        report = json.loads(metrics.read_text())
+    if sim["mismatches"] or sim["applied"] != vehicles * steps:
+        raise RuntimeError(
+            f"fleet of {vehicles}: {sim['applied']} of {vehicles * steps} actions, "
+            f"{sim['mismatches']} mismatches"
+        )
+    return {
+        "vehicles": vehicles,
+        "batch_window_ms": window_ms,
+        "steps_per_s": sim["steps_per_s"],
+        "vehicle_steps_per_s": sim["steps_per_s"] * vehicles,
+        "round_trip_ms": sim["round_trip_ms"],
+        "batch_sizes": report["batch_sizes"],
+    }
+
+
+def fleet_main(args: argparse.Namespace) -> int:
+    rows = [
+        run_fleet(args.detrive, n, args.width, args.height, args.fleet_steps, args.batch_window_ms)
+        for n in args.fleet
+    ]
+    print(f"lockstep, unpaced, {args.width}x{args.height} RGB8, echo-step, {args.fleet_steps} steps")
+    print(
+        f"{'vehicles':>8} {'steps/s':>8} {'veh-steps/s':>12} {'rt p50 ms':>10} {'rt p99 ms':>10}  batch sizes"
+    )
+    for r in rows:
+        rt = r["round_trip_ms"]
+        print(
+            f"{r['vehicles']:>8} {r['steps_per_s']:>8.0f} {r['vehicle_steps_per_s']:>12.0f} "
+            f"{rt['p50_ms']:>10.2f} {rt['p99_ms']:>10.2f}  {r['batch_sizes']}"
+        )
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -170,7 +255,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--warmup", type=int, default=100)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
+    ap.add_argument(
+        "--fleet",
+        type=lambda v: [int(n) for n in v.split(",")],
+        metavar="N,N,...",
+        help="instead: steps/s and batch sizes for these vehicle counts (e.g. 1,8,32)",
+    )
+    ap.add_argument("--fleet-steps", type=int, default=200, help="steps per fleet run (default: %(default)s)")
+    ap.add_argument(
+        "--batch-window-ms", type=int, help="pass --batch-window-ms to detrive serve (fleet runs)"
+    )
     args = ap.parse_args(argv)
+    if args.fleet:
+        return fleet_main(args)
 
     # The raw payload: the frame's pixels plus what the three protocol messages add.
     h = p.Header("bench", "ego0", 0, 0, 0.0, 0)

@@ -30,7 +30,7 @@ from .net import ZenohArgs, add_zenoh_args
 from .protocol.wire import to_f32
 from .runtime import Simulator
 
-__all__ = ["echo_step_controls", "main", "run"]
+__all__ = ["echo_step_controls", "main", "parser", "percentiles", "run"]
 
 
 def echo_step_controls(step: int) -> p.Controls:
@@ -38,7 +38,7 @@ def echo_step_controls(step: int) -> p.Controls:
     return p.Controls(to_f32((step % 199 - 99) / 100), to_f32((step % 100) / 100), 0.0)
 
 
-def _percentiles(values: list[float]) -> dict[str, float]:
+def percentiles(values: list[float]) -> dict[str, float]:
     if not values:
         return {"count": 0, "p50_ms": 0.0, "p99_ms": 0.0, "max_ms": 0.0}
     a = np.sort(np.asarray(values))
@@ -159,7 +159,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         **{k: v for k, v in totals.items() if k != "applied"},
         "mismatches": len(mismatches),
         "first_mismatches": mismatches[:5],
-        "round_trip_ms": _percentiles(round_trips),
+        "round_trip_ms": percentiles(round_trips),
         "per_vehicle": per_vehicle,
     }
 
