@@ -123,6 +123,15 @@ fn main() -> ExitCode {
     }
 }
 
+/// The async runtime of the Zenoh commands: two workers, named threads.
+fn io_runtime() -> std::io::Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .thread_name("detrive-io")
+        .enable_all()
+        .build()
+}
+
 /// Ctrl-C or SIGTERM.
 async fn stop_signal() {
     let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).ok();
@@ -165,25 +174,15 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         } => {
             let config = serve.config()?;
             let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));
-            let runtime = tokio::runtime::Builder::new_multi_thread()
-                .worker_threads(2)
-                .thread_name("detrive-io")
-                .enable_all()
-                .build()?;
-            let report = runtime.block_on(async move {
-                let session = zenoh.open().await?;
-                let shutdown = async move {
-                    match duration_s {
-                        Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
-                        None => stop_signal().await,
-                    }
-                };
-                let report = detrive_bridge::serve(&session, config, policy, shutdown).await;
-                if let Err(e) = session.close().await {
-                    tracing::warn!(error = %e, "closing the zenoh session");
+            let shutdown = async move {
+                match duration_s {
+                    Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
+                    None => stop_signal().await,
                 }
-                report
-            })?;
+            };
+            let report = io_runtime()?.block_on(zenoh.with_session(async |session| {
+                detrive_bridge::serve(session, config, policy, shutdown).await
+            }))?;
             let json = serde_json::to_string_pretty(&report)?;
             if let Some(path) = &serve.metrics_json {
                 std::fs::write(path, &json)
@@ -198,26 +197,10 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             reply,
             reply_bytes,
         } => {
-            let runtime = tokio::runtime::Builder::new_multi_thread()
-                .worker_threads(2)
-                .thread_name("detrive-io")
-                .enable_all()
-                .build()?;
-            let answered = runtime.block_on(async {
-                let session = zenoh.open().await?;
-                let answered = detrive_bridge::raw_echo::run(
-                    &session,
-                    &request,
-                    &reply,
-                    reply_bytes,
-                    stop_signal(),
-                )
-                .await;
-                if let Err(e) = session.close().await {
-                    tracing::warn!(error = %e, "closing the zenoh session");
-                }
-                answered
-            })?;
+            let answered = io_runtime()?.block_on(zenoh.with_session(async |session| {
+                detrive_bridge::raw_echo::run(session, &request, &reply, reply_bytes, stop_signal())
+                    .await
+            }))?;
             eprintln!("raw-echo: answered {answered} samples");
             Ok(ExitCode::SUCCESS)
         }

@@ -59,22 +59,6 @@ pub struct ZenohArgs {
 }
 
 impl ZenohArgs {
-    /// Peer mode that listens on `endpoint`, for tests and examples.
-    pub fn listening(endpoint: impl Into<String>) -> Self {
-        Self {
-            listen: vec![endpoint.into()],
-            ..Self::default()
-        }
-    }
-
-    /// Peer mode that connects to `endpoint`, for tests and examples.
-    pub fn connecting(endpoint: impl Into<String>) -> Self {
-        Self {
-            connect: vec![endpoint.into()],
-            ..Self::default()
-        }
-    }
-
     /// The Zenoh configuration these flags describe.
     pub fn config(&self) -> Result<Config, BridgeError> {
         let mut config = match &self.zenoh_config {
@@ -117,6 +101,20 @@ impl ZenohArgs {
             reason: e.to_string(),
         })
     }
+
+    /// Opens a session, runs `job` on it, then closes the session (closing
+    /// explicitly flushes what is still queued; a failure to close is logged).
+    pub async fn with_session<T>(
+        &self,
+        job: impl AsyncFnOnce(&Session) -> Result<T, BridgeError>,
+    ) -> Result<T, BridgeError> {
+        let session = self.open().await?;
+        let result = job(&session).await;
+        if let Err(e) = session.close().await {
+            tracing::warn!(error = %e, "closing the zenoh session");
+        }
+        result
+    }
 }
 
 fn json_list(items: &[String]) -> String {
@@ -156,9 +154,11 @@ mod tests {
 
     #[test]
     fn a_bad_endpoint_is_a_clear_error() {
-        let err = ZenohArgs::connecting("not an endpoint")
-            .config()
-            .unwrap_err();
+        let args = ZenohArgs {
+            connect: vec!["not an endpoint".into()],
+            ..ZenohArgs::default()
+        };
+        let err = args.config().unwrap_err();
         assert!(err.to_string().contains("connect/endpoints"), "{err}");
     }
 
