@@ -9,7 +9,7 @@
 //! * [`control`]: the PID controllers and the waypoint-to-control mapping;
 //! * [`doctor`]: checks that libtorch loads and runs on this machine;
 //! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors;
-//! * [`model`]: the network, sub-network by sub-network (the planning head so far).
+//! * [`model`]: the network, sub-network by sub-network, its configs and checkpoints.
 
 pub mod control;
 pub mod doctor;
