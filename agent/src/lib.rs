@@ -9,9 +9,11 @@
 //! * [`control`]: the PID controllers and the waypoint-to-control mapping;
 //! * [`doctor`]: checks that libtorch loads and runs on this machine;
 //! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors;
-//! * [`model`]: the network, sub-network by sub-network, its configs and checkpoints.
+//! * [`model`]: the network, sub-network by sub-network, its configs and checkpoints;
+//! * [`policy`]: the model as the bridge's `Policy` (preprocessing, batching, PID per vehicle).
 
 pub mod control;
 pub mod doctor;
 pub mod inspect;
 pub mod model;
+pub mod policy;

@@ -3,11 +3,16 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod model_cmd;
+
 use clap::{Parser, Subcommand};
+use detrive_agent::model::checkpoint;
+use detrive_agent::policy::ModelPolicy;
 use detrive_agent::{doctor, inspect};
 use detrive_bridge::ZenohArgs;
 use detrive_bridge::cli::ServeArgs;
-use detrive_bridge::policy::{Scripted, ScriptedKind};
+use detrive_bridge::policy::{Policy, Scripted, ScriptedKind};
+use model_cmd::{DeviceArg, ModelCommand};
 
 /// Detrive: a Zenoh sim-to-agent bridge with the Detrive driving agent.
 ///
@@ -42,28 +47,45 @@ enum Command {
     ///
     /// Waits for the simulator of --world, claims the chosen vehicles
     /// (refused if another agent holds one), then answers every step of
-    /// every vehicle with an action that echoes the step. Stops on Ctrl-C
-    /// and prints the final metrics.
+    /// every vehicle with the policy's action, echoing the step. Stops on
+    /// Ctrl-C and prints the final metrics.
     ///
-    /// The policies today are the conformance kit's scripted ones (the
-    /// Detrive model joins with the agent-model issue):
-    /// `constant`, `echo-step` (controls encode the step, so a simulator can
-    /// check each applied action), `slow` (echo-step after --slow-ms) and
-    /// `failing` (every batch fails: the bridge must brake, log and count).
+    /// With --checkpoint the policy is that model (Detrive or CILRS): one
+    /// batched forward pass per step, PID control per vehicle. Without it,
+    /// one of the conformance kit's scripted policies: `constant`,
+    /// `echo-step` (controls encode the step, so a simulator can check each
+    /// applied action), `slow` (echo-step after --slow-ms) and `failing`
+    /// (every batch fails: the bridge must brake, log and count).
     ///
-    /// Example, with the fake simulator of the conformance kit:
+    /// Examples, with the fake simulator of the conformance kit:
     ///
     ///   python -m detrive_sim.fake --vehicles 8 --listen tcp/127.0.0.1:7447 --expect echo-step
     ///
     ///   detrive serve --policy echo-step --connect tcp/127.0.0.1:7447
+    ///
+    ///   detrive serve --checkpoint compact.safetensors --connect tcp/127.0.0.1:7447
     Serve {
         #[command(flatten)]
         zenoh: ZenohArgs,
         #[command(flatten)]
         serve: ServeArgs,
-        /// The policy to drive with.
-        #[arg(long, value_enum, default_value = "echo-step")]
+        /// A scripted policy to drive with (when no --checkpoint is given).
+        #[arg(
+            long,
+            value_enum,
+            default_value = "echo-step",
+            conflicts_with = "checkpoint"
+        )]
         policy: ScriptedKind,
+        /// Drive with this model checkpoint (.safetensors, config embedded).
+        #[arg(long)]
+        checkpoint: Option<PathBuf>,
+        /// Where the model runs.
+        #[arg(long, value_enum, default_value = "cpu")]
+        device: DeviceArg,
+        /// libtorch intra-op threads for the model.
+        #[arg(long, default_value_t = 2)]
+        threads: i32,
         /// Delay per batch of the `slow` policy, milliseconds.
         #[arg(long, default_value_t = 100)]
         slow_ms: u64,
@@ -101,6 +123,13 @@ enum Command {
         /// Payload files (one message each).
         #[arg(required = true)]
         files: Vec<PathBuf>,
+    },
+    /// Model configs and checkpoints: print, initialise, describe, run, time.
+    ///
+    /// Example: `detrive model init --config compact --out compact.safetensors`
+    Model {
+        #[command(subcommand)]
+        command: ModelCommand,
     },
 }
 
@@ -146,6 +175,32 @@ async fn stop_signal() {
     }
 }
 
+/// Serves until the shutdown signal (or `duration_s`), then prints the metrics.
+fn serve_with<P: Policy>(
+    zenoh: ZenohArgs,
+    serve: ServeArgs,
+    policy: P,
+    duration_s: Option<f64>,
+) -> anyhow::Result<()> {
+    let config = serve.config()?;
+    let shutdown = async move {
+        match duration_s {
+            Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
+            None => stop_signal().await,
+        }
+    };
+    let report = io_runtime()?.block_on(zenoh.with_session(async |session| {
+        detrive_bridge::serve(session, config, policy, shutdown).await
+    }))?;
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(path) = &serve.metrics_json {
+        std::fs::write(path, &json)
+            .map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))?;
+    }
+    println!("{json}");
+    Ok(())
+}
+
 fn run(command: Command) -> anyhow::Result<ExitCode> {
     match command {
         Command::Doctor { device } => {
@@ -169,26 +224,33 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             zenoh,
             serve,
             policy,
+            checkpoint: model,
+            device,
+            threads,
             slow_ms,
             duration_s,
         } => {
-            let config = serve.config()?;
-            let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));
-            let shutdown = async move {
-                match duration_s {
-                    Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
-                    None => stop_signal().await,
+            match model {
+                Some(path) => {
+                    tch::set_num_threads(threads);
+                    let model = checkpoint::load(&path, device.device()?, None)?;
+                    tracing::info!(
+                        "model {} from {} ({} parameters)",
+                        model.config().name,
+                        path.display(),
+                        model.parameter_count()
+                    );
+                    serve_with(zenoh, serve, ModelPolicy::new(model), duration_s)?;
                 }
-            };
-            let report = io_runtime()?.block_on(zenoh.with_session(async |session| {
-                detrive_bridge::serve(session, config, policy, shutdown).await
-            }))?;
-            let json = serde_json::to_string_pretty(&report)?;
-            if let Some(path) = &serve.metrics_json {
-                std::fs::write(path, &json)
-                    .map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))?;
+                None => {
+                    let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));
+                    serve_with(zenoh, serve, policy, duration_s)?;
+                }
             }
-            println!("{json}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Model { command } => {
+            model_cmd::run(command)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::RawEcho {

@@ -66,6 +66,7 @@ pub enum Normalisation {
     Imagenet,
     /// The released code's convention: ImageNet mean and std applied to
     /// 0..255 values (no division by 255), kept for weight compatibility.
+    #[serde(rename = "imagenet_on_255")]
     ImagenetOn255,
 }
 
