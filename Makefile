@@ -76,13 +76,14 @@ test-python: $(STAMPS)/venv
 lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
-	$(VENV)/bin/ruff check sim_adapters
-	$(VENV)/bin/ruff format --check sim_adapters
+	$(VENV)/bin/ruff check sim_adapters agent/tools
+	$(VENV)/bin/ruff format --check sim_adapters agent/tools
 
 bench: setup ## Benchmarks: codec (criterion), bridge vs raw Zenoh (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
+	$(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).

@@ -39,4 +39,10 @@ fn main() {
         "cargo:rustc-link-arg=-Wl,-rpath,{}",
         root.join("lib").display()
     );
+    // The CUDA half of libtorch registers its kernels from static
+    // initialisers: nothing references it by symbol, so the linker's
+    // --as-needed would drop it and `--device cuda` would find no device.
+    if root.join("lib/libtorch_cuda.so").is_file() {
+        println!("cargo:rustc-link-arg=-Wl,--no-as-needed,-ltorch_cuda,--as-needed");
+    }
 }

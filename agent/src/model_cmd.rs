@@ -163,6 +163,17 @@ fn random_inputs(config: &ModelConfig, batch: i64, device: Device) -> Inputs {
     }
 }
 
+/// The process's peak resident memory (`VmHWM`), MiB; NaN where unknown.
+fn peak_rss_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+            line.split_whitespace().nth(1)?.parse::<f64>().ok()
+        })
+        .map_or(f64::NAN, |kib| kib / 1024.0)
+}
+
 /// Runs one `model` subcommand.
 pub fn run(command: ModelCommand) -> anyhow::Result<()> {
     match command {
@@ -258,6 +269,7 @@ pub fn run(command: ModelCommand) -> anyhow::Result<()> {
             let report = serde_json::json!({
                 "config": model.config().name,
                 "parameters": model.parameter_count(),
+                "peak_rss_mib": peak_rss_mib(),
                 "rows": rows,
             });
             println!("{report}");

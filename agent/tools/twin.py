@@ -491,7 +491,34 @@ def cmd_bench(args: argparse.Namespace) -> None:
             }
         )
     params = sum(p.numel() for p in twin.parameters())
-    print(json.dumps({"config": twin.config["name"], "parameters": params, "rows": rows}))
+    report = {
+        "config": twin.config["name"],
+        "parameters": params,
+        "gflops_per_frame": flops_per_frame(twin) / 1e9,
+        "peak_rss_mib": peak_rss_mib(),
+        "rows": rows,
+    }
+    print(json.dumps(report))
+
+
+def flops_per_frame(twin: Twin) -> float:
+    """Floating-point operations of one frame's forward pass (a multiply-add is 2)."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    inputs = random_inputs(twin.config, 1, seed=0)
+    counter = FlopCounterMode(display=False)
+    # FlopCounterMode needs autograd on (it hooks the backward graph); the
+    # forward's count is the same.
+    with counter:
+        twin(inputs["images"], inputs["speed_mps"], inputs["command"], inputs["target_point"])
+    return float(counter.get_total_flops())
+
+
+def peak_rss_mib() -> float:
+    """The process's peak resident memory so far."""
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
 def main(argv: list[str] | None = None) -> None:

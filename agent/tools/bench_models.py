@@ -1,0 +1,77 @@
+"""Inference latency of the Rust model (tch) against its PyTorch twin, in
+one run, on the same machine, with the same thread count.
+
+Each side runs in a process of its own (``detrive model bench`` and
+``twin.py bench``) so that peak memory is per side. Prints a table and
+writes JSON; the ratio is tch / PyTorch per batch size (<= 1.0 means tch is
+at least as fast). A figure, never a gate.
+
+    python agent/tools/bench_models.py --configs compact,released-ii --batch 1,8
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def bench(command: list[str]) -> dict:
+    out = subprocess.run(command, check=True, capture_output=True, text=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--configs", default="compact,released-ii")
+    parser.add_argument("--batch", default="1,8")
+    parser.add_argument("--iters", type=int, default=20)
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--detrive", type=Path, default=ROOT / "target/release/detrive")
+    parser.add_argument("--json", type=Path, help="write the results here")
+    args = parser.parse_args(argv)
+    common = ["--batch", args.batch, "--iters", str(args.iters), "--threads", str(args.threads)]
+    results = []
+    for config in args.configs.split(","):
+        rust = bench([str(args.detrive), "model", "bench", "--config", config, *common])
+        torch = bench(
+            [sys.executable, str(ROOT / "agent/tools/twin.py"), "bench", "--config", config, *common]
+        )
+        for r, t in zip(rust["rows"], torch["rows"], strict=True):
+            results.append(
+                {
+                    "config": config,
+                    "parameters": rust["parameters"],
+                    "gflops_per_frame": torch["gflops_per_frame"],
+                    "batch": r["batch"],
+                    "tch_ms": r["median_ms"],
+                    "tch_range_ms": [r["min_ms"], r["max_ms"]],
+                    "pytorch_ms": t["median_ms"],
+                    "pytorch_range_ms": [t["min_ms"], t["max_ms"]],
+                    "tch_ms_per_frame": r["median_ms"] / r["batch"],
+                    "ratio": r["median_ms"] / t["median_ms"],
+                    "tch_peak_rss_mib": rust["peak_rss_mib"],
+                    "pytorch_peak_rss_mib": torch["peak_rss_mib"],
+                }
+            )
+    columns = ("config", 12), ("params", 11), ("GFLOP", 6), ("batch", 5), ("tch ms", 8)
+    columns += ("torch ms", 9), ("ms/frame", 9), ("ratio", 6), ("RSS MiB tch/torch", 18)
+    print(" ".join(f"{name:>{width}}" for name, width in columns))
+    for row in results:
+        print(
+            f"{row['config']:>12} {row['parameters']:>11,} {row['gflops_per_frame']:>6.2f}"
+            f" {row['batch']:>5} {row['tch_ms']:>8.1f} {row['pytorch_ms']:>9.1f}"
+            f" {row['tch_ms_per_frame']:>9.2f} {row['ratio']:>6.2f}"
+            f" {row['tch_peak_rss_mib']:>9.0f}/{row['pytorch_peak_rss_mib']:<8.0f}"
+        )
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({"threads": args.threads, "results": results}, indent=2))
+
+
+if __name__ == "__main__":
+    main()
