@@ -172,12 +172,14 @@ impl Drop for Proc {
     }
 }
 
-/// Resident memory of process `pid` in KiB (Linux `/proc`); `None` once it is gone.
+/// Anonymous resident memory of process `pid` in KiB (Linux `/proc`:
+/// heap and stacks, what a leak grows; shared-library pages that are
+/// faulted in as code first runs are left out); `None` once it is gone.
 pub fn rss_kib(pid: u32) -> Option<u64> {
     let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
     status
         .lines()
-        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .find_map(|l| l.strip_prefix("RssAnon:"))
         .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
 }
 

@@ -391,7 +391,7 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
     let early = samples[samples.len() / 4];
     let late = *samples.last().unwrap_or(&0);
     eprintln!(
-        "agent RSS {early} KiB at a quarter of the run, {late} KiB at the end; report: {report}"
+        "agent anonymous RSS {early} KiB at a quarter of the run, {late} KiB at the end; report: {report}"
     );
     assert!(
         late < early + 16 * 1024,
