@@ -1,0 +1,237 @@
+"""Scenarios and suites: named routes with seeds, traffic density and
+weather, split into train / validation / test.
+
+The test split uses a layout (``town2``) and seeds that neither the
+train nor the validation split contains, so a model is scored on roads it
+has never seen. A scenario is plain data: the world builds everything from
+it, so a scenario name and a seed reproduce an episode exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+__all__ = ["SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "scenario", "suite"]
+
+
+@dataclass(frozen=True)
+class EgoRoute:
+    """One ego vehicle's route: the nodes it passes, its start lane, lane changes."""
+
+    nodes: tuple[str, ...]
+    lane: int = 0
+    changes: tuple[tuple[float, str], ...] = ()
+    """(at_m, "left" | "right")."""
+    start_m: float = 6.0
+
+
+@dataclass(frozen=True)
+class PedestrianSpec:
+    """A pedestrian crossing ego route 0 at ``at_m`` metres along it."""
+
+    at_m: float
+    sudden: bool = False
+    """Step out when the ego vehicle is ``trigger_m`` away (else walk on a timer)."""
+    trigger_m: float = 18.0
+    speed_mps: float = 1.6
+    wait_s: float = 3.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything an episode is built from."""
+
+    name: str
+    layout: str
+    routes: tuple[EgoRoute, ...]
+    seed: int = 0
+    weather: str = "noon"
+    npcs: int = 0
+    pedestrians: tuple[PedestrianSpec, ...] = ()
+    split: str = "train"
+    lights_offset_s: float = 0.0
+    tags: tuple[str, ...] = field(default_factory=tuple)
+
+
+TOWN_ROUTES = {
+    "town-east-left": EgoRoute(("end0", "j00", "j10", "j11", "j12")),
+    "town-loop": EgoRoute(("j01", "j11", "j21", "j20", "j10", "j00")),
+    "town-north-right": EgoRoute(("j10", "j11", "j12", "j22", "end1")),
+    "town-cross": EgoRoute(("end2", "j02", "j12", "j11", "j10", "j20", "end3")),
+}
+
+
+def _base() -> list[Scenario]:
+    s: list[Scenario] = []
+    weathers = ("noon", "overcast", "sunset", "fog")
+    # Train: every layout, many seeds and weathers.
+    for k in range(8):
+        w = weathers[k % 4]
+        s.append(
+            Scenario(
+                f"straight-lanes-{k}",
+                "straight",
+                (EgoRoute(("a", "b"), lane=1, changes=((60.0, "left"), (170.0, "right"))),),
+                seed=100 + k,
+                weather=w,
+                npcs=3,
+                split="train",
+            )
+        )
+        s.append(
+            Scenario(
+                f"curve-{k}",
+                "curve",
+                (EgoRoute(("a", "b", "c")),),
+                seed=200 + k,
+                weather=w,
+                npcs=2,
+                split="train",
+            )
+        )
+        for nodes, turn in (
+            (("s", "x", "n"), "straight"),
+            (("s", "x", "w"), "left"),
+            (("s", "x", "e"), "right"),
+        ):
+            s.append(
+                Scenario(
+                    f"intersection-{turn}-{k}",
+                    "intersection",
+                    (EgoRoute(nodes),),
+                    seed=300 + k,
+                    weather=w,
+                    npcs=4,
+                    lights_offset_s=3.0 * k,
+                    split="train",
+                    pedestrians=(PedestrianSpec(60.0, sudden=k % 2 == 1),),
+                )
+            )
+        for name, route in TOWN_ROUTES.items():
+            s.append(
+                Scenario(
+                    f"{name}-{k}",
+                    "town",
+                    (route,),
+                    seed=400 + k,
+                    weather=w,
+                    npcs=6,
+                    lights_offset_s=2.0 * k,
+                    split="train",
+                    pedestrians=(PedestrianSpec(45.0, sudden=True),),
+                )
+            )
+    # Validation: the same layouts, other seeds, and the sudden-pedestrian scenario.
+    for k in range(3):
+        w = weathers[(k + 1) % 4]
+        s.append(
+            Scenario(
+                f"val-straight-{k}",
+                "straight",
+                (EgoRoute(("a", "b"), lane=1, changes=((80.0, "left"),)),),
+                seed=1100 + k,
+                weather=w,
+                npcs=3,
+                split="validation",
+            )
+        )
+        s.append(
+            Scenario(
+                f"val-intersection-left-{k}",
+                "intersection",
+                (EgoRoute(("e", "x", "s")),),
+                seed=1200 + k,
+                weather=w,
+                npcs=4,
+                lights_offset_s=5.0 * k,
+                split="validation",
+            )
+        )
+        s.append(
+            Scenario(
+                f"val-town-{k}",
+                "town",
+                (TOWN_ROUTES["town-cross"],),
+                seed=1300 + k,
+                weather=w,
+                npcs=6,
+                lights_offset_s=4.0 * k,
+                split="validation",
+                pedestrians=(PedestrianSpec(70.0, sudden=True),),
+            )
+        )
+        s.append(
+            Scenario(
+                f"val-pedestrian-{k}",
+                "straight",
+                (EgoRoute(("a", "b"), lane=1),),
+                seed=1400 + k,
+                weather=w,
+                split="validation",
+                pedestrians=(PedestrianSpec(90.0 + 20 * k, sudden=True),),
+                tags=("sudden-pedestrian",),
+            )
+        )
+    # Test: a layout no other split uses, and seeds no other split uses.
+    for k in range(3):
+        w = weathers[k % 4]
+        s.append(
+            Scenario(
+                f"test-town2-{k}",
+                "town2",
+                (EgoRoute(("t0", "t1", "t4", "t5")),),
+                seed=9000 + k,
+                weather=w,
+                npcs=5,
+                lights_offset_s=3.0 * k,
+                split="test",
+                pedestrians=(PedestrianSpec(40.0, sudden=True),),
+            )
+        )
+        s.append(
+            Scenario(
+                f"test-town2-long-{k}",
+                "town2",
+                (EgoRoute(("t3", "t4", "t1", "t2", "t5")),),
+                seed=9100 + k,
+                weather=w,
+                npcs=5,
+                split="test",
+            )
+        )
+        s.append(
+            Scenario(
+                f"test-pedestrian-{k}",
+                "curve",
+                (EgoRoute(("a", "b", "c")),),
+                seed=9200 + k,
+                weather=w,
+                split="test",
+                pedestrians=(PedestrianSpec(50.0 + 15 * k, sudden=True),),
+                tags=("sudden-pedestrian",),
+            )
+        )
+    return s
+
+
+SCENARIOS = {sc.name: sc for sc in _base()}
+SUITES = ("train", "validation", "test")
+
+
+def scenario(name: str) -> Scenario:
+    """A scenario by name, with a clear error listing close names."""
+    if name not in SCENARIOS:
+        close = [n for n in SCENARIOS if name.split("-")[0] in n][:8]
+        raise KeyError(f"no scenario {name!r}; e.g. {', '.join(close or list(SCENARIOS)[:8])} (see --list)")
+    return SCENARIOS[name]
+
+
+def suite(split: str) -> list[Scenario]:
+    """Every scenario of a split."""
+    if split not in SUITES:
+        raise KeyError(f"no suite {split!r}; suites: {', '.join(SUITES)}")
+    return [sc for sc in SCENARIOS.values() if sc.split == split]
+
+
+def with_seed(sc: Scenario, seed: int) -> Scenario:
+    return replace(sc, seed=seed)

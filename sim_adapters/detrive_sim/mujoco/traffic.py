@@ -1,0 +1,182 @@
+"""Kinematic traffic: traffic-light phases, cars that follow lanes with the
+intelligent driver model (IDM) and stop at red lights, and pedestrians
+that cross the road, on a timer or suddenly when an ego vehicle comes
+close (the paper's scenario). Everything is a pure function of its state
+and the seed, stepped at the control rate.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import protocol as p
+from .layout import LANE_WIDTH_M, STEP_M, Layout
+
+__all__ = ["Crossing", "Lights", "Pedestrian", "TrafficCar", "idm_acceleration"]
+
+GREEN_S, YELLOW_S, ALL_RED_S = 9.0, 2.0, 1.5
+
+
+class Lights:
+    """Fixed-time signal plans, one per signalled junction: two groups alternate."""
+
+    def __init__(self, layout: Layout, offset_s: float = 0.0) -> None:
+        self.layout = layout
+        self.offset_s = offset_s
+        self.cycle_s = 2 * (GREEN_S + YELLOW_S + ALL_RED_S)
+
+    def state(self, light_id: int, time_s: float) -> p.TrafficLightState:
+        light = self.layout.lights[light_id]
+        t = (time_s + self.offset_s) % self.cycle_s
+        half = GREEN_S + YELLOW_S + ALL_RED_S
+        if light.group == 1:
+            t = (t + half) % self.cycle_s
+        if t < GREEN_S:
+            return p.TrafficLightState.GREEN
+        if t < GREEN_S + YELLOW_S:
+            return p.TrafficLightState.YELLOW
+        return p.TrafficLightState.RED
+
+
+def idm_acceleration(v: float, v0: float, gap_m: float | None, v_lead: float) -> float:
+    """The intelligent driver model's acceleration, m/s^2."""
+    a_max, b, s0, t_headway = 1.5, 2.5, 2.5, 1.3
+    free = 1.0 - (v / max(v0, 0.1)) ** 4
+    if gap_m is None:
+        return a_max * free
+    s_star = s0 + max(0.0, v * t_headway + v * (v - v_lead) / (2 * math.sqrt(a_max * b)))
+    return a_max * (free - (s_star / max(gap_m, 0.1)) ** 2)
+
+
+@dataclass
+class TrafficCar:
+    """A car on a fixed chain of lanes."""
+
+    id: int
+    path: np.ndarray
+    """[n, 2] centre line it follows."""
+    lanes: np.ndarray
+    """[n] lane id of each path point."""
+    desired_mps: float
+    s: float = 0.0
+    v: float = 0.0
+    length_m: float = 4.4
+
+    def pose(self) -> tuple[np.ndarray, float]:
+        i = min(int(self.s / STEP_M), len(self.path) - 2)
+        t = self.s / STEP_M - i
+        xy = self.path[i] * (1 - t) + self.path[i + 1] * t
+        d = self.path[i + 1] - self.path[i]
+        return xy, float(math.atan2(d[1], d[0]))
+
+    @property
+    def done(self) -> bool:
+        return self.s >= (len(self.path) - 2) * STEP_M
+
+
+def random_path(
+    layout: Layout, rng: np.random.Generator, length_m: float = 1500.0
+) -> tuple[np.ndarray, np.ndarray]:
+    """A chain of lanes from a random road lane, following random successors."""
+    lane = layout.road_lanes()[rng.integers(len(layout.road_lanes()))]
+    points, lanes = [lane.points], [np.full(len(lane.points), lane.id)]
+    total = lane.length_m
+    while total < length_m and lane.successors:
+        lane = layout.lane(int(rng.choice(lane.successors)))
+        points.append(lane.points[1:])
+        lanes.append(np.full(len(lane.points) - 1, lane.id))
+        total += lane.length_m
+    return np.concatenate(points), np.concatenate(lanes)
+
+
+@dataclass
+class Crossing:
+    """Where and how a pedestrian crosses: from ``start`` to ``end`` (world, m)."""
+
+    start: np.ndarray
+    end: np.ndarray
+    speed_mps: float = 1.4
+    trigger_m: float | None = None
+    """Sudden crossing: start when an ego vehicle is this close (else on a timer)."""
+    wait_s: float = 4.0
+
+
+@dataclass
+class Pedestrian:
+    """A pedestrian walking back and forth on one crossing."""
+
+    id: int
+    crossing: Crossing
+    t: float = 0.0
+    """0 at start, 1 at end."""
+    direction: int = 1
+    waiting_s: float = 0.0
+    walking: bool = False
+    triggered: bool = False
+    heading: float = field(default=0.0)
+
+    def position(self) -> np.ndarray:
+        c = self.crossing
+        return c.start + (c.end - c.start) * self.t
+
+    def velocity(self) -> np.ndarray:
+        if not self.walking:
+            return np.zeros(2)
+        c = self.crossing
+        d = c.end - c.start
+        return d / np.linalg.norm(d) * c.speed_mps * self.direction
+
+    def step(self, dt: float, egos_xy: list[np.ndarray]) -> None:
+        c = self.crossing
+        length = float(np.linalg.norm(c.end - c.start))
+        if not self.walking:
+            if c.trigger_m is not None:
+                if not self.triggered and any(
+                    np.linalg.norm(e - self.position()) < c.trigger_m for e in egos_xy
+                ):
+                    self.triggered = self.walking = True
+                return
+            self.waiting_s += dt
+            if self.waiting_s >= c.wait_s:
+                self.walking, self.waiting_s = True, 0.0
+            return
+        self.t += self.direction * c.speed_mps * dt / length
+        if self.t >= 1.0 or self.t <= 0.0:
+            self.t = min(1.0, max(0.0, self.t))
+            self.walking = False
+            self.direction = -self.direction
+        d = (c.end - c.start) * self.direction
+        self.heading = math.atan2(d[1], d[0])
+
+
+def crossing_at(layout: Layout, lane_id: int, s_m: float, **kwargs) -> Crossing:
+    """A crossing across the road of a lane at arc length ``s_m``, sidewalk to sidewalk."""
+    lane = layout.lane(lane_id)
+    i = min(int(s_m / STEP_M), len(lane.points) - 1)
+    h = lane.headings[i]
+    right = np.array([math.sin(h), -math.cos(h)])
+    n_right = 1 + sum(1 for _ in _walk(layout, lane_id, "right"))
+    n_left = lane.index + 1 + _opposite_lanes(layout, lane)
+    start = lane.points[i] + right * (LANE_WIDTH_M * (n_right - 0.5) + 1.8)
+    end = lane.points[i] - right * (LANE_WIDTH_M * (n_left - 0.5) + 1.8)
+    return Crossing(start, end, **kwargs)
+
+
+def _walk(layout: Layout, lane_id: int, side: str):
+    lane = layout.lane(lane_id)
+    nxt = lane.right if side == "right" else lane.left
+    while nxt is not None:
+        yield nxt
+        lane = layout.lane(nxt)
+        nxt = lane.right if side == "right" else lane.left
+
+
+def _opposite_lanes(layout: Layout, lane) -> int:
+    return (
+        sum(1 for other in layout.road_lanes() if other.road == lane.road and other.id != lane.id)
+        - sum(1 for _ in _walk(layout, lane.id, "left"))
+        - sum(1 for _ in _walk(layout, lane.id, "right"))
+    )

@@ -1,0 +1,483 @@
+"""One MuJoCo driving world: the compiled scene, its ego cars, traffic,
+pedestrians and lights, stepped at the control rate (20 Hz, physics at
+5 ms), with each ego's route, infraction monitor and camera.
+
+Controls are applied as documented in :meth:`World.apply`: NaN becomes
+full brake, out-of-range values are clamped, and both are counted.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco
+import numpy as np
+
+from .. import protocol as p
+from . import layout as layout_mod
+from . import scene as scene_mod
+from .infractions import Limits, Monitor
+from .layout import JUNCTION_CLEARANCE_M, STEP_M
+from .route import Route, plan
+from .suites import Scenario
+from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
+
+__all__ = ["CONTROL_DT_S", "Actor", "Ego", "World"]
+
+CONTROL_DT_S = 0.05
+PHYSICS_STEPS = 10
+CACHE = Path(os.environ.get("DETRIVE_CACHE", Path.home() / ".cache" / "detrive"))
+CAMERA_FOVY_DEG = 60.0
+
+
+@dataclass
+class Actor:
+    """Ground truth of one thing an ego may see or hit, in the world frame."""
+
+    id: int
+    object_class: p.ObjectClass
+    xy: np.ndarray
+    yaw: float
+    velocity: np.ndarray
+    size_m: np.ndarray
+    """Length, width, height."""
+    z_m: float = 0.0
+    """Height of the box's bottom."""
+    geoms: list[int] = field(default_factory=list)
+    light_state: p.TrafficLightState | None = None
+
+
+@dataclass
+class Ego:
+    """One ego vehicle."""
+
+    name: str
+    route: Route
+    monitor: Monitor
+    body: int
+    geom: int
+    steer: list[int]
+    drive: list[int]
+    brake: list[int]
+    camera: int
+    applied: p.Controls = p.Controls.BRAKE
+    clamped: int = 0
+    invalid: int = 0
+
+
+class World:
+    """A scenario's world. ``vehicles`` egos; more than the scenario's routes
+    start one behind the other on them."""
+
+    def __init__(
+        self,
+        sc: Scenario,
+        *,
+        vehicles: int = 1,
+        width: int = 256,
+        height: int = 256,
+        limits: Limits | None = None,
+    ) -> None:
+        self.scenario = sc
+        self.layout = layout_mod.load(sc.layout)
+        self.rng = np.random.default_rng(sc.seed)
+        self.width, self.height = width, height
+        routes, starts = [], []
+        for i in range(vehicles):
+            spec = sc.routes[i % len(sc.routes)]
+            route = plan(
+                self.layout,
+                list(spec.nodes),
+                lane=spec.lane,
+                changes=[{"at_m": a, "to": t} for a, t in spec.changes],
+            )
+            start_m = spec.start_m + 14.0 * (vehicles // len(sc.routes) - 1 - i // len(sc.routes))
+            k = int(np.searchsorted(route.s, start_m))
+            routes.append(route)
+            starts.append((k, *route.points[k], route.heading(k)))
+        self.scene = scene_mod.build(
+            self.layout,
+            egos=[(x, y, yaw) for _, x, y, yaw in starts],
+            npcs=sc.npcs,
+            pedestrians=len(sc.pedestrians),
+            weather=scene_mod.WEATHERS[sc.weather],
+            seed=sc.seed,
+            cache=CACHE,
+            width=width,
+            height=height,
+        )
+        self.model = mujoco.MjModel.from_xml_string(self.scene.xml)
+        self.data = mujoco.MjData(self.model)
+        self.lights = Lights(self.layout, sc.lights_offset_s)
+        self.time_s = 0.0
+        self.step_index = 0
+        m = self.model
+        name = lambda kind, n: mujoco.mj_name2id(m, kind, n)  # noqa: E731
+        act = lambda n: name(mujoco.mjtObj.mjOBJ_ACTUATOR, n)  # noqa: E731
+        self.egos: list[Ego] = []
+        for i, (route, (k, *_)) in enumerate(zip(routes, starts, strict=True)):
+            ego = f"ego{i}"
+            monitor = Monitor(self.layout, route, limits or Limits())
+            monitor.index = k
+            self.egos.append(
+                Ego(
+                    ego,
+                    route,
+                    monitor,
+                    name(mujoco.mjtObj.mjOBJ_BODY, ego),
+                    name(mujoco.mjtObj.mjOBJ_GEOM, f"{ego}_body"),
+                    [act(f"{ego}_fl_steer"), act(f"{ego}_fr_steer")],
+                    [act(f"{ego}_rl_drive"), act(f"{ego}_rr_drive")],
+                    [act(f"{ego}_{t}_brake") for t in ("fl", "fr", "rl", "rr")],
+                    name(mujoco.mjtObj.mjOBJ_CAMERA, f"{ego}_front"),
+                )
+            )
+        # Traffic cars start spread over random lane chains, clear of the egos.
+        self.cars: list[TrafficCar] = []
+        for k in range(sc.npcs):
+            for _ in range(50):
+                path, lanes = random_path(self.layout, self.rng)
+                car = TrafficCar(k, path, lanes, desired_mps=float(self.rng.uniform(5.0, 8.0)))
+                car.s = float(self.rng.uniform(0, min(60.0, (len(path) - 2) * STEP_M)))
+                xy, _ = car.pose()
+                clear = all(np.linalg.norm(xy - e[1:3]) > 25 for e in starts) and all(
+                    np.linalg.norm(xy - c.pose()[0]) > 12 for c in self.cars
+                )
+                if clear:
+                    break
+            self.cars.append(car)
+        self.pedestrians = []
+        for k, spec in enumerate(sc.pedestrians):
+            route = routes[0]
+            i = self._crossing_index(route, spec.at_m)
+            lane = int(route.lanes[i])
+            lane_s = float(
+                np.argmin(np.linalg.norm(self.layout.lane(lane).points - route.points[i], axis=1)) * STEP_M
+            )
+            crossing = crossing_at(
+                self.layout,
+                lane,
+                lane_s,
+                speed_mps=spec.speed_mps * (1.6 if spec.sudden else 1.0),
+                trigger_m=spec.trigger_m if spec.sudden else None,
+                wait_s=spec.wait_s,
+            )
+            self.pedestrians.append(Pedestrian(k, crossing))
+        self._geom_owner: dict[int, tuple[p.CollisionTarget, int | None]] = {}
+        self._index_geoms()
+        self._light_geoms = {
+            light.id: [
+                name(mujoco.mjtObj.mjOBJ_GEOM, f"light{light.id}_{c}") for c in ("red", "yellow", "green")
+            ]
+            for light in self.layout.lights
+        }
+        self.renderer: mujoco.Renderer | None = None
+        self._place_actors()
+        mujoco.mj_forward(self.model, self.data)
+
+    # --- set-up ---------------------------------------------------------------
+
+    def _crossing_index(self, route: Route, at_m: float) -> int:
+        """The route point nearest ``at_m`` where a crossing fits: on a road lane,
+        clear of junctions (a crossing inside a junction would end on another road)."""
+        order = np.argsort(np.abs(route.s - at_m))
+        for i in order:
+            lane = self.layout.lane(int(route.lanes[i]))
+            if lane.index < 0:
+                continue
+            k = int(np.argmin(np.linalg.norm(lane.points - route.points[i], axis=1)))
+            if 12.0 / STEP_M < k < len(lane.points) - 16.0 / STEP_M:
+                return int(i)
+        raise ValueError(f"route of {self.scenario.name} has no room for a pedestrian crossing")
+
+    def _index_geoms(self) -> None:
+        m = self.model
+        for g in range(m.ngeom):
+            geom_name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+            if geom_name.startswith("npc"):
+                self._geom_owner[g] = (p.CollisionTarget.VEHICLE, 1000 + int(geom_name[3:].split("_")[0]))
+            elif geom_name.startswith("ped"):
+                self._geom_owner[g] = (p.CollisionTarget.PEDESTRIAN, 2000 + int(geom_name[3:].split("_")[0]))
+            elif geom_name.startswith("ego") and geom_name.endswith("_body"):
+                self._geom_owner[g] = (p.CollisionTarget.VEHICLE, int(geom_name[3:].split("_")[0]))
+            elif geom_name.startswith(("building", "light")):
+                self._geom_owner[g] = (p.CollisionTarget.STATIC, None)
+
+    # --- stepping ---------------------------------------------------------------
+
+    def apply(self, index: int, controls: p.Controls) -> None:
+        """Sets an ego's controls for the next step: NaN -> full brake, others clamped."""
+        ego = self.egos[index]
+        values = (controls.steer, controls.throttle, controls.brake)
+        if not all(math.isfinite(v) for v in values):
+            ego.invalid += 1
+            controls = p.Controls.BRAKE
+        else:
+            steer = min(1.0, max(-1.0, controls.steer))
+            throttle = min(1.0, max(0.0, controls.throttle))
+            brake = min(1.0, max(0.0, controls.brake))
+            if (steer, throttle, brake) != values:
+                ego.clamped += 1
+            controls = p.Controls(steer, throttle, brake)
+        ego.applied = controls
+        d = self.data
+        angle = -controls.steer * scene_mod.CAR.max_steer_rad  # positive steer is to the right
+        d.ctrl[ego.steer] = angle
+        d.ctrl[ego.drive] = controls.throttle if controls.brake < 0.05 else 0.0
+        d.ctrl[ego.brake] = controls.brake
+
+    def step(self) -> dict[int, list[p.EventKind]]:
+        """Advances the world by one control step; returns each ego's events."""
+        egos_xy = [self.ego_pose(i)[0] for i in range(len(self.egos))]
+        self._step_traffic(egos_xy)
+        self._place_actors()
+        mujoco.mj_step(self.model, self.data, nstep=PHYSICS_STEPS)
+        self.time_s += CONTROL_DT_S
+        self.step_index += 1
+        contacts = self._contacts()
+        events = {}
+        for i, ego in enumerate(self.egos):
+            xy, _ = self.ego_pose(i)
+            events[i] = ego.monitor.update(
+                time_s=self.time_s,
+                dt=CONTROL_DT_S,
+                xy=xy,
+                speed_mps=self.speed(i),
+                contacts=contacts.get(i, []),
+                light_state=lambda light: self.lights.state(light, self.time_s),
+            )
+        return events
+
+    def _step_traffic(self, egos_xy: list[np.ndarray]) -> None:
+        dt = CONTROL_DT_S
+        for ped in self.pedestrians:
+            ped.step(dt, egos_xy)
+        movers = [(c.pose()[0], c.v) for c in self.cars] + [
+            (xy, self.speed(i)) for i, xy in enumerate(egos_xy)
+        ]
+        for car in self.cars:
+            if car.s > (len(car.path) - 1) * STEP_M - 15.0:
+                self._respawn(car, egos_xy)
+                continue
+            gap, v_lead = self._leader_gap(car, movers)
+            a = idm_acceleration(car.v, car.desired_mps, gap, v_lead)
+            car.v = max(0.0, car.v + a * dt)
+            car.s += car.v * dt
+
+    def _respawn(self, car: TrafficCar, egos_xy: list[np.ndarray]) -> None:
+        """A car at the end of its lanes starts again elsewhere, out of the egos' sight."""
+        for _ in range(30):
+            path, lanes = random_path(self.layout, self.rng)
+            candidate = TrafficCar(car.id, path, lanes, car.desired_mps)
+            xy, _ = candidate.pose()
+            if all(np.linalg.norm(xy - e) > 40 for e in egos_xy) and all(
+                np.linalg.norm(xy - c.pose()[0]) > 12 for c in self.cars if c is not car
+            ):
+                car.path, car.lanes, car.s, car.v = path, lanes, 0.0, 0.0
+                return
+        car.v = 0.0
+
+    def _junction_busy(self, car: TrafficCar, movers, k_entry: int) -> bool:
+        """Whether another vehicle is inside the junction the car is about to enter."""
+        entry = car.path[min(int(car.s / STEP_M) + k_entry, len(car.path) - 1)]
+        own = car.pose()[0]
+        for node in self.layout.junctions:
+            centre = self.layout.nodes[node]
+            if np.linalg.norm(entry - centre) > JUNCTION_CLEARANCE_M + 2.0:
+                continue
+            for xy, _v in movers:
+                if np.linalg.norm(xy - own) > 0.5 and np.linalg.norm(xy - centre) < JUNCTION_CLEARANCE_M:
+                    return True
+        return False
+
+    def _leader_gap(self, car: TrafficCar, movers) -> tuple[float | None, float]:
+        """Distance to what is ahead on the car's path: vehicles, pedestrians, a red light."""
+        i = int(car.s / STEP_M)
+        ahead = car.path[i : i + int(40 / STEP_M)]
+        if len(ahead) < 2:
+            return None, 0.0
+        best: tuple[float | None, float] = (None, 0.0)
+
+        def consider(gap: float, v: float) -> None:
+            nonlocal best
+            if best[0] is None or gap < best[0]:
+                best = (gap, v)
+
+        own = car.pose()[0]
+        for xy, v in movers:
+            if np.linalg.norm(xy - own) < 0.5:
+                continue  # itself
+            d = np.linalg.norm(ahead - xy, axis=1)
+            k = int(np.argmin(d))
+            if d[k] < 2.0 and k > 0:
+                consider(k * STEP_M - car.length_m, v)
+        for ped in self.pedestrians:
+            d = np.linalg.norm(ahead - ped.position(), axis=1)
+            k = int(np.argmin(d))
+            if d[k] < 2.5:
+                consider(k * STEP_M - car.length_m / 2 - 1.5, 0.0)
+        lanes = car.lanes[i : i + len(ahead)]
+        for k in range(len(lanes) - 1):
+            lane = self.layout.lane(int(lanes[k]))
+            nxt = self.layout.lane(int(lanes[k + 1]))
+            if lanes[k + 1] != lanes[k] and nxt.road.endswith(":junction"):
+                red = (
+                    lane.light is not None
+                    and self.lights.state(lane.light, self.time_s) != p.TrafficLightState.GREEN
+                )
+                if k * STEP_M > 1.0 and (red or self._junction_busy(car, movers, k + 1)):
+                    consider(k * STEP_M - car.length_m / 2, 0.0)
+                break
+        return best
+
+    def _place_actors(self) -> None:
+        m, d = self.model, self.data
+        for car in self.cars:
+            body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"npc{car.id}")
+            mocap = m.body_mocapid[body]
+            if car.done:
+                d.mocap_pos[mocap] = (0, 0, -50)
+                continue
+            xy, yaw = car.pose()
+            d.mocap_pos[mocap] = (xy[0], xy[1], 0.0)
+            d.mocap_quat[mocap] = (math.cos(yaw / 2), 0, 0, math.sin(yaw / 2))
+        for ped in self.pedestrians:
+            body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"ped{ped.id}")
+            mocap = m.body_mocapid[body]
+            xy = ped.position()
+            d.mocap_pos[mocap] = (xy[0], xy[1], 0.0)
+            d.mocap_quat[mocap] = (math.cos(ped.heading / 2), 0, 0, math.sin(ped.heading / 2))
+        on = {
+            p.TrafficLightState.RED: (1, 0.1, 0.1, 1),
+            p.TrafficLightState.YELLOW: (1, 0.8, 0.1, 1),
+            p.TrafficLightState.GREEN: (0.1, 1, 0.3, 1),
+        }
+        order = (p.TrafficLightState.RED, p.TrafficLightState.YELLOW, p.TrafficLightState.GREEN)
+        for light_id, geoms in self._light_geoms.items():
+            state = self.lights.state(light_id, self.time_s)
+            for colour, g in zip(order, geoms, strict=True):
+                m.geom_rgba[g] = on[colour] if colour == state else (0.15, 0.15, 0.15, 1)
+
+    def _contacts(self) -> dict[int, list[tuple[p.CollisionTarget, int | None, float]]]:
+        d, m = self.data, self.model
+        by_geom = {ego.geom: i for i, ego in enumerate(self.egos)}
+        out: dict[int, list] = {}
+        force = np.zeros(6)
+        for c in range(d.ncon):
+            con = d.contact[c]
+            for mine, other in ((con.geom1, con.geom2), (con.geom2, con.geom1)):
+                if mine in by_geom and other in self._geom_owner:
+                    target, other_id = self._geom_owner[other]
+                    mujoco.mj_contactForce(m, d, c, force)
+                    out.setdefault(by_geom[mine], []).append(
+                        (target, other_id, float(abs(force[0]) * CONTROL_DT_S))
+                    )
+        return out
+
+    # --- observations ---------------------------------------------------------
+
+    def ego_pose(self, index: int) -> tuple[np.ndarray, float]:
+        """(x, y) and yaw of an ego's body."""
+        body = self.egos[index].body
+        xy = self.data.xpos[body][:2].copy()
+        r = self.data.xmat[body].reshape(3, 3)
+        return xy, float(math.atan2(r[1, 0], r[0, 0]))
+
+    def speed(self, index: int) -> float:
+        """Signed speed along the ego's heading, m/s."""
+        velocity = np.zeros(6)  # [angular, linear] in the body's own frame
+        mujoco.mj_objectVelocity(
+            self.model, self.data, mujoco.mjtObj.mjOBJ_XBODY, self.egos[index].body, velocity, 1
+        )
+        return float(velocity[3])
+
+    def route_target(self, index: int) -> tuple[p.NavCommand, tuple[float, float]]:
+        """The command and the target point in the ego frame (x forward, y left)."""
+        ego = self.egos[index]
+        xy, yaw = self.ego_pose(index)
+        t, command = ego.route.target(ego.monitor.index)
+        d = ego.route.points[t] - xy
+        c, s = math.cos(yaw), math.sin(yaw)
+        return command, (float(c * d[0] + s * d[1]), float(-s * d[0] + c * d[1]))
+
+    def render(self, index: int) -> np.ndarray:
+        """The ego's front camera, [h, w, 3] RGB8 (a view: copy to keep it)."""
+        if self.renderer is None:
+            self.renderer = mujoco.Renderer(self.model, self.height, self.width)
+        self.renderer.update_scene(self.data, camera=self.egos[index].camera)
+        return self.renderer.render()
+
+    def camera_spec(self) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]:
+        """Format, intrinsics and mount (optical frame: x right, y down, z forward)."""
+        fmt = p.ImageFormat.packed(self.width, self.height, p.Encoding.RGB8)
+        f = (self.height / 2) / math.tan(math.radians(CAMERA_FOVY_DEG) / 2)
+        intr = p.Intrinsics(f, f, self.width / 2, self.height / 2)
+        cam = self.egos[0].camera
+        pos = self.model.cam_pos[cam]
+        # MuJoCo's camera looks down its -z with y up; the optical frame has y down, z forward.
+        q = self.model.cam_quat[cam]
+        r = np.zeros(9)
+        mujoco.mju_quat2Mat(r, q)
+        r = r.reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, r.ravel())
+        w, x, y, z = quat
+        return (
+            fmt,
+            intr,
+            p.Pose3((float(pos[0]), float(pos[1]), float(pos[2])), (float(x), float(y), float(z), float(w))),
+        )
+
+    def actors(self, exclude_ego: int | None = None) -> list[Actor]:
+        """Every dynamic actor and traffic light, world frame."""
+        out: list[Actor] = []
+        for car in self.cars:
+            if car.done:
+                continue
+            xy, yaw = car.pose()
+            v = np.array([math.cos(yaw), math.sin(yaw)]) * car.v
+            out.append(
+                Actor(1000 + car.id, p.ObjectClass.VEHICLE, xy, yaw, v, np.array([4.4, 1.8, 1.45]), 0.2)
+            )
+        for ped in self.pedestrians:
+            out.append(
+                Actor(
+                    2000 + ped.id,
+                    p.ObjectClass.PEDESTRIAN,
+                    ped.position(),
+                    ped.heading,
+                    ped.velocity(),
+                    np.array([0.5, 0.5, 1.75]),
+                    0.05,
+                )
+            )
+        for i in range(len(self.egos)):
+            if i == exclude_ego:
+                continue
+            xy, yaw = self.ego_pose(i)
+            v = np.array([math.cos(yaw), math.sin(yaw)]) * self.speed(i)
+            out.append(Actor(i, p.ObjectClass.VEHICLE, xy, yaw, v, np.array([4.4, 1.8, 1.45]), 0.0))
+        for light in self.layout.lights:
+            out.append(
+                Actor(
+                    3000 + light.id,
+                    p.ObjectClass.TRAFFIC_LIGHT,
+                    light.position.copy(),
+                    light.heading,
+                    np.zeros(2),
+                    np.array([0.4, 0.6, 1.5]),
+                    4.35,
+                    light_state=self.lights.state(light.id, self.time_s),
+                )
+            )
+        return out
+
+    def close(self) -> None:
+        if self.renderer is not None:
+            self.renderer.close()
+            self.renderer = None
