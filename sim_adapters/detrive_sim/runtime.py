@@ -353,6 +353,22 @@ class Simulator:
             keys.events(self.world, header.vehicle), p.encode(p.Event(header, kind)), encoding=_ENCODING
         )
 
+    _PRIVILEGED_TOPICS: dict[type, str] = {
+        p.GroundTruthObjects: "objects",
+        p.BirdsEyeView: "bev",
+        p.ExpertLabel: "expert",
+        p.EgoState: "ego",
+    }
+
+    def publish_privileged(
+        self, message: p.GroundTruthObjects | p.BirdsEyeView | p.ExpertLabel | p.EgoState
+    ) -> None:
+        """Publishes ground truth on the vehicle's ``privileged/*`` key (never read by an agent under test)."""
+        topic = self._PRIVILEGED_TOPICS[type(message)]
+        key = keys.privileged(self.world, message.header.vehicle, topic)
+        pub = self._publisher(key, drop=False)
+        pub.put(p.encode(message))
+
     def publish_episode(self, header: p.Header, phase: p.EpisodePhase) -> None:
         self.session.put(
             keys.episode(self.world, header.vehicle), p.encode(p.Episode(header, phase)), encoding=_ENCODING

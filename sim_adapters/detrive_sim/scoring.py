@@ -107,7 +107,8 @@ def summarise(scores: list[RouteScore]) -> dict:
 
 def table(scores: list[RouteScore]) -> str:
     """A printable leaderboard table: one row per route, then the totals."""
-    head = f"{'route':<28} {'DS':>6} {'RC %':>6} {'IP':>5} {'ped':>4} {'veh':>4} {'stat':>4} {'red':>4} {'out m':>6}  end"
+    head = f"{'route':<28} {'DS':>6} {'RC %':>6} {'IP':>5} "
+    head += f"{'ped':>4} {'veh':>4} {'stat':>4} {'red':>4} {'out m':>6}  end"
     lines = [head, "-" * len(head)]
     for s in scores:
         i = s.infractions

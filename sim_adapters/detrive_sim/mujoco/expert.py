@@ -101,9 +101,11 @@ def decide(
             state = lights.state(lane.light, time_s)
             stop_gap = k * STEP_M - CAR.length_m / 2 - 0.5
             comfortable = speed_mps**2 / (2 * 3.0) < stop_gap
-            if state == p.TrafficLightState.RED or (state == p.TrafficLightState.YELLOW and comfortable):
-                if stop_gap > -1.0:
-                    leader(max(stop_gap, 0.05), 0.0)
+            stopping = state == p.TrafficLightState.RED or (
+                state == p.TrafficLightState.YELLOW and comfortable
+            )
+            if stopping and stop_gap > -1.0:
+                leader(max(stop_gap, 0.05), 0.0)
             break
     a = idm_acceleration(speed_mps, limit, gap, v_lead)
     target = float(np.clip(speed_mps + a * 1.0, 0.0, limit))

@@ -126,7 +126,7 @@ def _bezier(a: np.ndarray, c: np.ndarray, b: np.ndarray) -> np.ndarray:
 def _resample(points: np.ndarray) -> np.ndarray:
     seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
     s = np.concatenate(([0.0], np.cumsum(seg)))
-    n = max(2, int(round(s[-1] / STEP_M)) + 1)
+    n = max(2, round(float(s[-1]) / STEP_M) + 1)
     grid = np.linspace(0.0, s[-1], n)
     return np.stack([np.interp(grid, s, points[:, 0]), np.interp(grid, s, points[:, 1])], axis=1)
 

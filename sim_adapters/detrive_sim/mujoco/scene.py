@@ -112,6 +112,10 @@ def _ground_texture(layout: Layout, weather: Weather, cache: Path, seed: int) ->
     return path
 
 
+def _rgb(values) -> str:
+    return " ".join(f"{v:.3f}" for v in values)
+
+
 def _car_xml(name: str, pos: tuple[float, float], yaw: float, rgba: str, car: CarGeometry) -> str:
     r, hl, hw = car.wheel_radius_m, car.length_m / 2, car.width_m / 2
     x, y = pos
@@ -226,32 +230,34 @@ def build(
         f'<statistic extent="{extent:.1f}" center="{cx:.1f} {cy:.1f} 0"/>',
         f'<visual><quality shadowsize="0" offsamples="0"/><global offwidth="{max(width, 64)}" '
         f'offheight="{max(height, 64)}"/>'
-        f'<map znear="0.01" zfar="{3 * extent:.0f}" fogstart="{(weather.fog_m or 1e4) * 0.2:.0f}" '
-        f'fogend="{weather.fog_m or 1e4:.0f}"/>'
-        f'<headlight ambient="{weather.ambient} {weather.ambient} {weather.ambient}" diffuse="0.2 0.2 0.2"/>'
-        f'<rgba fog="{" ".join(map(str, weather.sky_bottom))} 1" haze="{" ".join(map(str, weather.sky_bottom))} 1"/>'
+        # Distances here are fractions of the extent: near 5 cm, far 600 m, fog in metres / extent.
+        f'<map znear="{0.05 / extent:.6f}" zfar="{600 / extent:.4f}" '
+        f'fogstart="{(weather.fog_m or 1e4) * 0.1 / extent:.4f}" fogend="{(weather.fog_m or 1e4) / extent:.4f}"/>'
+        f'<headlight ambient="{_rgb([weather.ambient] * 3)}" diffuse="0.2 0.2 0.2"/>'
+        f'<rgba fog="{_rgb(weather.sky_bottom)} 1" haze="{_rgb(weather.sky_bottom)} 1"/>'
         "</visual>",
         "<asset>",
-        f'<texture name="sky" type="skybox" builtin="gradient" rgb1="{" ".join(map(str, weather.sky_top))}" '
-        f'rgb2="{" ".join(map(str, weather.sky_bottom))}" width="256" height="256"/>',
+        f'<texture name="sky" type="skybox" builtin="gradient" rgb1="{_rgb(weather.sky_top)}" '
+        f'rgb2="{_rgb(weather.sky_bottom)}" width="256" height="256"/>',
         f'<texture name="ground" type="2d" file="{ground}"/>',
         '<material name="ground" texture="ground" texrepeat="1 1" texuniform="false"/>',
     ]
     for i in range(6):
         base = rng.uniform(0.35, 0.85, 3)
         parts.append(
-            f'<texture name="facade{i}" type="2d" builtin="checker" rgb1="{" ".join(f"{v:.2f}" for v in base)}" '
-            f'rgb2="{" ".join(f"{v * 0.55:.2f}" for v in base)}" width="64" height="64"/>'
-            f'<material name="facade{i}" texture="facade{i}" texrepeat="{rng.integers(3, 8)} {rng.integers(3, 8)}"/>'
+            f'<texture name="facade{i}" type="2d" builtin="checker" rgb1="{_rgb(base)}" '
+            f'rgb2="{_rgb(base * 0.55)}" width="64" height="64"/>'
+            f'<material name="facade{i}" texture="facade{i}" '
+            f'texrepeat="{rng.integers(3, 8)} {rng.integers(3, 8)}"/>'
         )
     parts += ["</asset>", "<worldbody>"]
     d = np.array(weather.sun_dir) / np.linalg.norm(weather.sun_dir)
     parts.append(
         f'<light name="sun" directional="true" castshadow="false" dir="{d[0]:.3f} {d[1]:.3f} {d[2]:.3f}" '
-        f'pos="{cx:.0f} {cy:.0f} 200" diffuse="{weather.sun_diffuse} {weather.sun_diffuse} {weather.sun_diffuse}"/>'
+        f'pos="{cx:.0f} {cy:.0f} 200" diffuse="{_rgb([weather.sun_diffuse] * 3)}"/>'
     )
     parts.append(
-        f'<geom name="ground" type="plane" size="{sx:.2f} {sy:.2f} 0.1" pos="{cx:.2f} {cy:.2f} 0" '
+        f'<geom name="ground" type="plane" size="{sx:.2f} {sy:.2f} 25" pos="{cx:.2f} {cy:.2f} 0" '
         f'material="ground" contype="1" conaffinity="1" friction="1.0 0.01 0.001"/>'
     )
     for i, (centre, half, _yaw) in enumerate(buildings):
@@ -265,13 +271,13 @@ def build(
         yaw = math.degrees(light.heading)
         parts.append(
             f'<body name="light{light.id}" pos="{x:.2f} {y:.2f} 0" euler="0 0 {yaw:.1f}">'
-            f'<geom name="light{light.id}_pole" type="cylinder" size="0.12 2.3" pos="0 0 2.3" rgba=".3 .3 .3 1" '
-            f'contype="0" conaffinity="2"/>'
-            f'<geom name="light{light.id}_head" type="box" size="0.2 0.3 0.75" pos="0 0 5.1" rgba=".1 .1 .1 1" '
-            f'contype="0" conaffinity="0"/>'
+            f'<geom name="light{light.id}_pole" type="cylinder" size="0.12 2.3" pos="0 0 2.3" '
+            f'rgba=".3 .3 .3 1" contype="0" conaffinity="2"/>'
+            f'<geom name="light{light.id}_head" type="box" size="0.2 0.3 0.75" pos="0 0 5.1" '
+            f'rgba=".1 .1 .1 1" contype="0" conaffinity="0"/>'
             + "".join(
-                f'<geom name="light{light.id}_{colour}" type="sphere" size="0.2" pos="-0.22 0 {5.55 - 0.45 * k:.2f}" '
-                f'rgba=".2 .2 .2 1" contype="0" conaffinity="0"/>'
+                f'<geom name="light{light.id}_{colour}" type="sphere" size="0.2" '
+                f'pos="-0.22 0 {5.55 - 0.45 * k:.2f}" rgba=".2 .2 .2 1" contype="0" conaffinity="0"/>'
                 for k, colour in enumerate(("red", "yellow", "green"))
             )
             + "</body>"
@@ -305,8 +311,8 @@ def build(
             )
         for tag in ("rl", "rr"):
             parts.append(
-                f'<motor name="{name}_{tag}_drive" joint="{name}_{tag}_roll" gear="{car.max_drive_torque_nm}" '
-                f'ctrlrange="0 1"/>'
+                f'<motor name="{name}_{tag}_drive" joint="{name}_{tag}_roll" '
+                f'gear="{car.max_drive_torque_nm}" ctrlrange="0 1"/>'
             )
         for tag in ("fl", "fr", "rl", "rr"):
             parts.append(

@@ -13,8 +13,6 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-os.environ.setdefault("MUJOCO_GL", "egl")
-
 import mujoco
 import numpy as np
 
@@ -196,9 +194,18 @@ class World:
         raise ValueError(f"route of {self.scenario.name} has no room for a pedestrian crossing")
 
     def _index_geoms(self) -> None:
+        """What each geom belongs to: for collisions, and the geoms of each actor for image boxes."""
         m = self.model
+        self.actor_geoms: dict[int, list[int]] = {}
         for g in range(m.ngeom):
             geom_name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
+            head = geom_name.split("_")[0]
+            for prefix, base in (("npc", 1000), ("ped", 2000), ("light", 3000), ("ego", 0)):
+                if head.startswith(prefix) and head[len(prefix) :].isdigit():
+                    if prefix == "ego" and not geom_name.endswith(("_body", "_cabin")):
+                        break
+                    self.actor_geoms.setdefault(base + int(head[len(prefix) :]), []).append(g)
+                    break
             if geom_name.startswith("npc"):
                 self._geom_owner[g] = (p.CollisionTarget.VEHICLE, 1000 + int(geom_name[3:].split("_")[0]))
             elif geom_name.startswith("ped"):
@@ -409,6 +416,8 @@ class World:
         """The ego's front camera, [h, w, 3] RGB8 (a view: copy to keep it)."""
         if self.renderer is None:
             self.renderer = mujoco.Renderer(self.model, self.height, self.width)
+            if scene_mod.WEATHERS[self.scenario.weather].fog_m is not None:
+                self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_FOG] = True
         self.renderer.update_scene(self.data, camera=self.egos[index].camera)
         return self.renderer.render()
 

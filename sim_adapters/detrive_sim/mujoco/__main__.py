@@ -1,0 +1,275 @@
+"""python -m detrive_sim.mujoco: MuJoCo driving scenes on the Detrive protocol.
+
+Commands:
+  run     drive a scenario or a whole suite, with agents over Zenoh or the expert
+  list    the scenarios of each suite, the layouts and the weathers
+  bench   steps per second (physics + render + publish), 1 and 4 egos, render alone
+  render  write one front-camera frame (and a top view) of a scenario to PNG
+
+Examples:
+  python -m detrive_sim.mujoco run --suite validation --driver expert
+  python -m detrive_sim.mujoco run --scenario town-cross-0 --listen tcp/127.0.0.1:7447
+      ./target/release/detrive serve --checkpoint compact.safetensors --connect tcp/127.0.0.1:7447
+  python -m detrive_sim.mujoco run --scenario val-town-0 --vehicles 4 --privileged objects,bev,expert
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import time
+from pathlib import Path
+
+from .. import protocol as p
+from .. import scoring
+from ..net import ZenohArgs, add_zenoh_args
+from ..runtime import Simulator
+from . import layout as layout_mod
+from . import run as run_mod
+from . import scene as scene_mod
+from . import suites
+
+log = logging.getLogger("detrive_sim.mujoco")
+
+
+def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
+    if args.scenario:
+        chosen = [suites.scenario(name) for name in args.scenario]
+    else:
+        chosen = suites.suite(args.suite)
+    if args.seed is not None:
+        chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
+    if args.limit:
+        chosen = chosen[: args.limit]
+    return chosen
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from .world import World
+
+    try:
+        scenarios = _scenarios(args)
+        worlds = iter(
+            World(sc, vehicles=args.vehicles, width=args.width, height=args.height) for sc in scenarios
+        )
+        first = next(worlds)
+    except (KeyError, ValueError) as err:
+        print(f"error: {err.args[0] if err.args else err}", file=sys.stderr)
+        return 2
+    opts = run_mod.RunOptions(
+        world_id=args.world,
+        vehicles=args.vehicles,
+        driver=args.driver,
+        width=args.width,
+        height=args.height,
+        privileged=args.privileged,
+        max_steps=args.max_steps,
+        pace=args.pace,
+    )
+    mode: p.StepMode = (
+        p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])
+        if args.step_mode == "lockstep"
+        else p.RealTime()
+    )
+    results = []
+    session = ZenohArgs.from_namespace(args).open()
+    try:
+        with Simulator(
+            session,
+            world=args.world,
+            vehicles=run_mod.vehicle_specs(first),
+            mode=mode,
+            control_rate_hz=20.0,
+            simulator=f"detrive_sim.mujoco {args.width}x{args.height}",
+        ) as sim:
+            if args.driver == "agent" and not sim.wait_for_claims(args.wait_agents_s):
+                log.warning(
+                    "not every vehicle was claimed within %.0f s; unclaimed ones get the fallback",
+                    args.wait_agents_s,
+                )
+            world = first
+            for episode, sc in enumerate(scenarios):
+                if episode > 0:
+                    world = next(worlds)
+                log.info(
+                    "episode %d of %d: %s (%s, seed %d, %s)",
+                    episode + 1,
+                    len(scenarios),
+                    sc.name,
+                    sc.layout,
+                    sc.seed,
+                    sc.weather,
+                )
+                results.append(run_mod.run_episode(sim, world, episode + args.first_episode, opts))
+                world.close()
+    finally:
+        session.close()
+    print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
+    run_mod.write_summary(args.summary_json, run_mod.summary(results))
+    return 0
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    del args
+    for split in suites.SUITES:
+        print(f"{split}:")
+        for sc in suites.suite(split):
+            peds = f", {len(sc.pedestrians)} pedestrian(s)" if sc.pedestrians else ""
+            print(f"  {sc.name:<28} {sc.layout:<13} seed {sc.seed:<5} {sc.weather:<9} {sc.npcs} cars{peds}")
+    print(f"layouts: {', '.join(sorted(layout_mod.BUILTIN))} (or a JSON file)")
+    print(f"weathers: {', '.join(scene_mod.WEATHERS)}")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .world import World
+
+    rows = []
+    sc = suites.scenario(args.scenario)
+    for n in args.vehicles:
+        world = World(sc, vehicles=n, width=args.width, height=args.height)
+        for i in range(n):
+            world.render(i)  # warm the renderer
+        t0 = time.perf_counter()
+        for _ in range(args.steps):
+            for i in range(n):
+                world.render(i)
+        render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
+        session = ZenohArgs.from_namespace(args).open()
+        try:
+            with Simulator(
+                session,
+                world=f"bench{n}",
+                vehicles=run_mod.vehicle_specs(world),
+                mode=p.RealTime(),
+                control_rate_hz=20.0,
+                simulator="detrive_sim.mujoco bench",
+            ) as sim:
+                opts = run_mod.RunOptions(
+                    world_id=f"bench{n}",
+                    vehicles=n,
+                    driver="expert",
+                    width=args.width,
+                    height=args.height,
+                    max_steps=args.steps,
+                )
+                result = run_mod.run_episode(sim, world, 0, opts)
+        finally:
+            session.close()
+        rows.append(
+            {
+                "vehicles": n,
+                "steps_per_s": result.steps / result.elapsed_s,
+                "render_ms": render_ms,
+                "steps": result.steps,
+            }
+        )
+        world.close()
+    print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
+    for r in rows:
+        print(
+            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f} {r['render_ms']:>10.2f}"
+        )
+    run_mod.write_summary(
+        args.summary_json, {"scenario": sc.name, "width": args.width, "height": args.height, "rows": rows}
+    )
+    return 0
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    import mujoco
+
+    from .maps import write_png
+    from .world import World
+
+    world = World(suites.scenario(args.scenario), width=args.width, height=args.height)
+    for _ in range(args.steps):
+        world.step()
+    write_png(Path(args.out), world.render(0).copy())
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:2] = world.ego_pose(0)[0]
+    cam.distance, cam.elevation, cam.azimuth = 70.0, -90.0, 90.0
+    assert world.renderer is not None
+    world.renderer.update_scene(world.data, camera=cam)
+    top = Path(args.out).with_name(Path(args.out).stem + "-top.png")
+    write_png(top, world.renderer.render().copy())
+    print(f"wrote {args.out} and {top}")
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="python -m detrive_sim.mujoco",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    sub = ap.add_subparsers(dest="command", required=True)
+    run = sub.add_parser(
+        "run", help="drive scenarios", formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    which = run.add_mutually_exclusive_group()
+    which.add_argument("--scenario", action="append", help="scenario name (repeatable; see `list`)")
+    which.add_argument(
+        "--suite", choices=suites.SUITES, default="validation", help="every scenario of a split"
+    )
+    run.add_argument("--seed", type=int, help="override every scenario's seed")
+    run.add_argument("--limit", type=int, help="only the first N scenarios")
+    run.add_argument(
+        "--driver",
+        choices=["agent", "expert"],
+        default="agent",
+        help="agent: actions from Zenoh; expert: the privileged autopilot drives",
+    )
+    run.add_argument("--world", default="mujoco", help="world id on the protocol")
+    run.add_argument("--vehicles", type=int, default=1, help="ego vehicles in the world")
+    run.add_argument("--width", type=int, default=256, help="camera width")
+    run.add_argument("--height", type=int, default=256, help="camera height")
+    run.add_argument("--step-mode", choices=["lockstep", "realtime"], default="lockstep")
+    run.add_argument("--deadline-ms", type=int, default=1000, help="lockstep deadline")
+    run.add_argument("--fallback", choices=["brake", "hold", "zero"], default="brake")
+    run.add_argument("--pace", action="store_true", help="real time: no faster than 20 Hz")
+    run.add_argument(
+        "--privileged",
+        type=run_mod.parse_privileged,
+        default=(),
+        help="comma-separated: objects, bev, expert, ego",
+    )
+    run.add_argument("--wait-agents-s", type=float, default=60.0, help="how long to wait for agents' claims")
+    run.add_argument("--max-steps", type=int, help="end each episode after N steps")
+    run.add_argument("--first-episode", type=int, default=0, help="episode number of the first scenario")
+    run.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
+    add_zenoh_args(run)
+    run.set_defaults(func=cmd_run)
+    lst = sub.add_parser("list", help="scenarios, layouts, weathers")
+    lst.set_defaults(func=cmd_list)
+    bench = sub.add_parser(
+        "bench", help="steps per second", formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    bench.add_argument("--scenario", default="val-town-0")
+    bench.add_argument("--vehicles", type=lambda s: [int(v) for v in s.split(",")], default=[1, 4])
+    bench.add_argument("--steps", type=int, default=200)
+    bench.add_argument("--width", type=int, default=256)
+    bench.add_argument("--height", type=int, default=256)
+    bench.add_argument("--summary-json", metavar="FILE")
+    add_zenoh_args(bench)
+    bench.set_defaults(func=cmd_bench)
+    render = sub.add_parser("render", help="one frame to PNG")
+    render.add_argument("--scenario", default="val-town-0")
+    render.add_argument("--steps", type=int, default=0, help="steps to simulate first")
+    render.add_argument("--width", type=int, default=256)
+    render.add_argument("--height", type=int, default=256)
+    render.add_argument("--out", default="frame.png")
+    render.set_defaults(func=cmd_render)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    args = parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
