@@ -32,7 +32,7 @@ class PedestrianSpec:
     at_m: float
     sudden: bool = False
     """Step out when the ego vehicle is ``trigger_m`` away (else walk on a timer)."""
-    trigger_m: float = 18.0
+    trigger_m: float = 30.0
     speed_mps: float = 1.6
     wait_s: float = 3.0
 

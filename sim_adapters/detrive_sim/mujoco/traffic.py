@@ -100,7 +100,10 @@ class Crossing:
     end: np.ndarray
     speed_mps: float = 1.4
     trigger_m: float | None = None
-    """Sudden crossing: start when an ego vehicle is this close (else on a timer)."""
+    """Sudden crossing: step out when an ego vehicle within this distance would reach the
+    crossing just as the pedestrian reaches its lane (else walk on a timer)."""
+    reach_m: float = LANE_WIDTH_M / 2 + 1.8
+    """Walk from the start to the centre of the nearest lane."""
     wait_s: float = 4.0
 
 
@@ -122,6 +125,14 @@ class Pedestrian:
         c = self.crossing
         return c.start + (c.end - c.start) * self.t
 
+    def _would_meet(self, ego_xy: np.ndarray, ego_speed: float) -> bool:
+        c = self.crossing
+        assert c.trigger_m is not None
+        distance = float(np.linalg.norm(ego_xy - self.position()))
+        if distance > c.trigger_m:
+            return False
+        return distance / max(ego_speed, 1.0) <= c.reach_m / c.speed_mps + 0.3
+
     def velocity(self) -> np.ndarray:
         if not self.walking:
             return np.zeros(2)
@@ -129,14 +140,13 @@ class Pedestrian:
         d = c.end - c.start
         return d / np.linalg.norm(d) * c.speed_mps * self.direction
 
-    def step(self, dt: float, egos_xy: list[np.ndarray]) -> None:
+    def step(self, dt: float, egos: list[tuple[np.ndarray, float]]) -> None:
+        """Advances by dt; ``egos`` are (position, speed) of the ego vehicles."""
         c = self.crossing
         length = float(np.linalg.norm(c.end - c.start))
         if not self.walking:
             if c.trigger_m is not None:
-                if not self.triggered and any(
-                    np.linalg.norm(e - self.position()) < c.trigger_m for e in egos_xy
-                ):
+                if not self.triggered and any(self._would_meet(xy, v) for xy, v in egos):
                     self.triggered = self.walking = True
                 return
             self.waiting_s += dt

@@ -262,8 +262,9 @@ class World:
 
     def _step_traffic(self, egos_xy: list[np.ndarray]) -> None:
         dt = CONTROL_DT_S
+        egos = [(xy, self.speed(i)) for i, xy in enumerate(egos_xy)]
         for ped in self.pedestrians:
-            ped.step(dt, egos_xy)
+            ped.step(dt, egos)
         movers = [(c.pose()[0], c.v) for c in self.cars] + [
             (xy, self.speed(i)) for i, xy in enumerate(egos_xy)
         ]

@@ -1,0 +1,369 @@
+"""The MuJoCo world: layouts and their errors, routes and commands, forced
+infractions that must produce exactly the right events, ground-truth image
+boxes against the segmentation render, control clamping, and the expert on
+the validation suite."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from detrive_sim import protocol as p
+from detrive_sim import scoring
+from detrive_sim.mujoco import expert, groundtruth, layout, route, suites
+from detrive_sim.mujoco.run import RunOptions, run_episode
+from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
+from detrive_sim.mujoco.world import World
+
+# --- layouts and routes ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", sorted(layout.BUILTIN))
+def test_every_builtin_layout_builds_a_connected_lane_graph(name: str) -> None:
+    lay = layout.load(name)
+    assert lay.road_lanes()
+    # Every lane's end meets the start of each successor within a few centimetres.
+    for lane in lay.lanes:
+        for succ in lane.successors:
+            gap = np.linalg.norm(lane.points[-1] - lay.lane(succ).points[0])
+            assert gap < 0.6, (name, lane.id, succ, gap)
+
+
+@pytest.mark.parametrize(
+    ("desc", "message"),
+    [
+        ({"nodes": [], "roads": []}, "missing field 'name'"),
+        (
+            {"name": "x", "nodes": [{"id": "a", "pos": [0, 0]}], "roads": [{"from": "a", "to": "b"}]},
+            "unknown node 'b'",
+        ),
+        ({"name": "x", "nodes": [{"id": "a", "pos": [0, "y"]}], "roads": []}, "nodes[0].pos"),
+        (
+            {
+                "name": "x",
+                "nodes": [{"id": "a", "pos": [0, 0]}, {"id": "b", "pos": [50, 0]}],
+                "roads": [{"from": "a", "to": "b", "lanes": 7}],
+            },
+            "1 to 3 lanes",
+        ),
+        (
+            {
+                "name": "x",
+                "nodes": [{"id": "a", "pos": [0, 0], "signal": True}, {"id": "b", "pos": [50, 0]}],
+                "roads": [{"from": "a", "to": "b"}],
+            },
+            "not a junction",
+        ),
+    ],
+)
+def test_malformed_layouts_are_refused_naming_the_field(desc: dict, message: str) -> None:
+    with pytest.raises(layout.LayoutError, match=message.replace("[", r"\[").replace("]", r"\]")):
+        layout.parse(desc)
+
+
+def test_a_layout_file_that_is_not_json_is_refused(tmp_path) -> None:
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    with pytest.raises(layout.LayoutError, match="not JSON"):
+        layout.load(str(bad))
+    with pytest.raises(layout.LayoutError, match="neither a built-in layout"):
+        layout.load("atlantis")
+
+
+def test_unknown_scenarios_and_nodes_are_clear_errors() -> None:
+    with pytest.raises(KeyError, match="no scenario 'town-nowhere'"):
+        suites.scenario("town-nowhere")
+    with pytest.raises(route.RouteError, match="unknown node 'zz'"):
+        route.plan(layout.load("town"), ["j00", "zz"])
+    with pytest.raises(route.RouteError, match="no road"):
+        route.plan(layout.load("town"), ["j00", "j22"])
+
+
+def test_route_commands_announce_turns_and_lane_changes() -> None:
+    r = route.plan(layout.load("intersection"), ["s", "x", "w"])
+    commands = [p.NavCommand(int(r.commands[t])) for t in r.targets]
+    assert p.NavCommand.TURN_LEFT in commands and p.NavCommand.TURN_RIGHT not in commands
+    r = route.plan(layout.load("intersection"), ["s", "x", "e"])
+    assert p.NavCommand.TURN_RIGHT in {p.NavCommand(int(r.commands[t])) for t in r.targets}
+    r = route.plan(layout.load("straight"), ["a", "b"], lane=1, changes=[{"at_m": 60, "to": "left"}])
+    assert p.NavCommand.CHANGE_LANE_LEFT in {p.NavCommand(int(r.commands[t])) for t in r.targets}
+    with pytest.raises(route.RouteError, match="no lane to its left"):
+        route.plan(layout.load("straight"), ["a", "b"], lane=0, changes=[{"at_m": 60, "to": "left"}])
+
+
+def test_the_test_split_uses_layouts_and_seeds_no_other_split_uses() -> None:
+    test = suites.suite("test")
+    others = suites.suite("train") + suites.suite("validation")
+    assert {sc.seed for sc in test}.isdisjoint({sc.seed for sc in others})
+    assert {sc.layout for sc in test} - {sc.layout for sc in others}
+
+
+# --- forced infractions ------------------------------------------------------------
+
+
+def drive(world: World, controls, steps: int) -> list[p.EventKind]:
+    events: list[p.EventKind] = []
+    for _ in range(steps):
+        if world.egos[0].monitor.ended is not None:
+            break
+        world.apply(0, controls(world))
+        events += world.step()[0]
+    return events
+
+
+def only(events: list[p.EventKind], kind: type) -> list:
+    return [e for e in events if isinstance(e, kind)]
+
+
+def test_running_into_a_crossing_pedestrian_is_exactly_one_pedestrian_collision() -> None:
+    sc = Scenario(
+        "t-ped",
+        "straight",
+        (EgoRoute(("a", "b"), lane=1),),
+        seed=5,
+        pedestrians=(PedestrianSpec(60.0, sudden=True),),
+    )
+    world = World(sc)
+    events = drive(world, lambda w: p.Controls(0.0, 0.6, 0.0), 400)
+    hits = only(events, p.Collision)
+    assert [h.target for h in hits] == [p.CollisionTarget.PEDESTRIAN], events
+    assert hits[0].other_id == 2000
+    score = scoring.score_route(
+        "t-ped",
+        events,
+        route_length_m=world.egos[0].route.length_m,
+        driven_m=1.0,
+        end=world.egos[0].monitor.ended or p.EndReason.ABORTED,
+    )
+    assert score.penalty == pytest.approx(0.5)
+
+
+def test_the_expert_stops_for_the_same_pedestrian() -> None:
+    sc = Scenario(
+        "t-ped",
+        "straight",
+        (EgoRoute(("a", "b"), lane=1),),
+        seed=5,
+        pedestrians=(PedestrianSpec(60.0, sudden=True),),
+    )
+    world = World(sc)
+    events = drive(world, lambda w: expert.decide_for(w, 0).controls, 1200)
+    assert not only(events, p.Collision)
+    assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
+
+
+def test_crossing_a_stop_line_on_red_is_exactly_one_red_light() -> None:
+    world = World(Scenario("t-red", "intersection", (EgoRoute(("s", "x", "n")),), seed=1))
+    world.lights.state = lambda light, t: p.TrafficLightState.RED  # forced: every light red
+    events = drive(world, lambda w: expert_steer_only(w, throttle=0.55), 900)
+    reds = only(events, p.RedLight)
+    assert len(reds) == 1, events
+    stop_lanes = {world.layout.lanes[i].light for i in world.egos[0].route.lanes.tolist()} - {None}
+    assert reds[0].light_id in stop_lanes
+    assert not only(events, p.Collision)
+
+
+def test_the_expert_waits_at_red_and_crosses_on_green() -> None:
+    world = World(
+        Scenario("t-light", "intersection", (EgoRoute(("s", "x", "n")),), seed=1, lights_offset_s=12.0)
+    )
+    events = drive(world, lambda w: expert.decide_for(w, 0).controls, 2000)
+    assert not only(events, p.RedLight)
+    assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
+
+
+def expert_steer_only(world: World, throttle: float) -> p.Controls:
+    """The expert's steering with a fixed throttle: follows the route, ignores everything."""
+    return p.Controls(expert.decide_for(world, 0).controls.steer, throttle, 0.0)
+
+
+def test_driving_off_the_road_is_outside_lanes_then_one_static_collision() -> None:
+    world = World(Scenario("t-off", "straight", (EgoRoute(("a", "b"), lane=1),), seed=2))
+    lane_y = float(world.egos[0].route.points[0][1])  # the straight road runs along x
+    events: list[p.EventKind] = []
+    outside_by_geometry = 0.0
+    xy = world.ego_pose(0)[0]
+    while world.egos[0].monitor.ended is None and world.step_index < 1500:
+        world.apply(0, p.Controls(0.35 if world.step_index < 60 else 0.0, 0.5, 0.0))
+        events += world.step()[0]
+        new = world.ego_pose(0)[0]
+        if abs(new[1] - lane_y) > 1.9:
+            outside_by_geometry += float(np.linalg.norm(new - xy))
+        xy = new
+    outside = only(events, p.OutsideRouteLanes)
+    assert outside_by_geometry > 10.0
+    assert sum(e.distance_m for e in outside) == pytest.approx(outside_by_geometry, rel=0.05)
+    # It ends against a building beside the road: one collision, however long it pushes.
+    hits = only(events, p.Collision)
+    assert [h.target for h in hits] == [p.CollisionTarget.STATIC], hits
+    assert world.speed(0) < 0.5
+
+
+def test_taking_the_wrong_turn_is_a_route_deviation() -> None:
+    world = World(
+        Scenario("t-dev", "intersection", (EgoRoute(("s", "x", "n")),), seed=3, lights_offset_s=12.0)
+    )
+    wrong = route.plan(world.layout, ["s", "x", "w"])
+    index = 0
+    events: list[p.EventKind] = []
+    while world.egos[0].monitor.ended is None and world.step_index < 2000:
+        xy, yaw = world.ego_pose(0)
+        index = wrong.project(xy, index)[0]
+        decision = expert.decide(
+            xy=xy,
+            yaw=yaw,
+            speed_mps=world.speed(0),
+            route=wrong,
+            index=index,
+            actors=[],
+            lights=world.lights,
+            time_s=world.time_s,
+            layout=world.layout,
+        )
+        world.apply(0, decision.controls)
+        events += world.step()[0]
+    deviation = only(events, p.RouteDeviation)
+    assert len(deviation) == 1 and deviation[0].distance_m > 30.0
+    assert world.egos[0].monitor.ended == p.EndReason.ROUTE_DEVIATION
+    assert not only(events, p.Collision)
+
+
+def test_standing_still_is_blocked_after_the_limit() -> None:
+    from detrive_sim.mujoco.infractions import Limits
+
+    world = World(
+        Scenario("t-still", "straight", (EgoRoute(("a", "b")),), seed=3), limits=Limits(blocked_s=5.0)
+    )
+    events = drive(world, lambda w: p.Controls.BRAKE, 200)
+    blocked = only(events, p.AgentBlocked)
+    assert len(blocked) == 1 and blocked[0].still_s == pytest.approx(5.0, abs=0.06)
+    assert world.egos[0].monitor.ended == p.EndReason.AGENT_BLOCKED
+
+
+# --- controls ---------------------------------------------------------------------
+
+
+def test_nan_controls_brake_and_out_of_range_ones_are_clamped_and_counted() -> None:
+    world = World(Scenario("t-ctl", "straight", (EgoRoute(("a", "b")),), seed=4))
+    world.apply(0, p.Controls(float("nan"), 0.5, 0.0))
+    assert world.egos[0].applied == p.Controls.BRAKE and world.egos[0].invalid == 1
+    world.apply(0, p.Controls(3.0, -1.0, 2.0))
+    assert world.egos[0].applied == p.Controls(1.0, 0.0, 1.0) and world.egos[0].clamped == 1
+    world.apply(0, p.Controls(0.2, 0.5, 0.0))
+    assert world.egos[0].clamped == 1 and world.egos[0].invalid == 1
+
+
+def test_positive_steer_turns_right() -> None:
+    world = World(Scenario("t-steer", "straight", (EgoRoute(("a", "b"), lane=1),), seed=4))
+    _, yaw0 = world.ego_pose(0)
+    drive(world, lambda w: p.Controls(0.5, 0.5, 0.0), 60)
+    _, yaw1 = world.ego_pose(0)
+    assert (yaw1 - yaw0 + math.pi) % (2 * math.pi) - math.pi < -0.1
+
+
+# --- ground truth -----------------------------------------------------------------
+
+
+def park(car, start: np.ndarray, end: np.ndarray) -> None:
+    """Puts a traffic car at ``start``, facing ``end``, standing still."""
+    n = int(np.linalg.norm(end - start) / layout.STEP_M) + 1
+    car.path = np.linspace(start, end, n)
+    car.lanes, car.s, car.v = np.zeros(n, dtype=int), 0.0, 0.0
+
+
+def test_image_boxes_agree_with_the_segmentation_render_within_2_px() -> None:
+    world = World(Scenario("t-gt", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=1))
+    ego_xy, yaw = world.ego_pose(0)
+    ahead = np.array([math.cos(yaw), math.sin(yaw)])
+    # The traffic car 14 m ahead, a little to the left, at an angle.
+    park(world.cars[0], ego_xy + ahead * 14 + [0, 1.2], ego_xy + ahead * 30 + [0, 5.2])
+    world._place_actors()
+    import mujoco
+
+    mujoco.mj_forward(world.model, world.data)
+    header = p.Header("w", "ego0", 0, 0, 0.0, 0)
+    found = [o for o in groundtruth.objects(world, 0, header).objects if o.id == 1000]
+    assert found and found[0].box_in_image is not None
+    box = found[0].box_in_image
+    seg = groundtruth._segmentation(world, 0)
+    mask = np.isin(seg, world.actor_geoms[1000])
+    rows, cols = np.nonzero(mask)
+    assert len(rows) > 200
+    seg_box = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
+    ours = (*box.min_px, *box.max_px)
+    assert np.allclose(ours, seg_box, atol=2.0), (ours, seg_box)
+    # Its 3D box is ahead and to the left in the ego frame.
+    assert 10 < found[0].box_in_ego.center_m[0] < 18 and found[0].box_in_ego.center_m[1] > 0
+
+
+def test_an_actor_behind_a_building_has_no_image_box_and_in_front_of_it_has_one() -> None:
+    import mujoco
+
+    world = World(Scenario("t-occ", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=1))
+    ego_xy, _ = world.ego_pose(0)
+    centre, half, _ = min(world.scene.buildings, key=lambda b: np.linalg.norm(b[0][:2] - ego_xy))
+    # Turn the ego to face the nearest building, then park a car behind it and in front of it.
+    to_building = centre[:2] - ego_xy
+    distance = float(np.linalg.norm(to_building))
+    direction = to_building / distance
+    heading = math.atan2(direction[1], direction[0])
+    qpos = world.model.jnt_qposadr[world.model.body_jntadr[world.egos[0].body]]
+    world.data.qpos[qpos + 3 : qpos + 7] = (math.cos(heading / 2), 0, 0, math.sin(heading / 2))
+    side = np.array([-direction[1], direction[0]])
+    seen = {}
+    for where, along in (("behind", distance + float(np.linalg.norm(half[:2])) + 4.0), ("in front", 6.5)):
+        spot = ego_xy + direction * along
+        park(world.cars[0], spot - side * 2, spot + side * 2)
+        world._place_actors()
+        mujoco.mj_forward(world.model, world.data)
+        objs = {o.id: o for o in groundtruth.objects(world, 0, p.Header("w", "ego0", 0, 0, 0.0, 0)).objects}
+        seen[where] = objs[1000].box_in_image
+    assert seen["behind"] is None and seen["in front"] is not None, seen
+
+
+def test_birds_eye_view_has_the_road_under_the_ego_and_the_route_ahead() -> None:
+    world = World(Scenario("t-bev", "straight", (EgoRoute(("a", "b"), lane=1),), seed=7, npcs=0))
+    bev = groundtruth.BirdsEye(world)
+    bev.record()
+    msg = bev.render(0, p.Header("w", "ego0", 0, 0, 0.0, 0))
+    msg = p.decode(p.encode(msg), p.BirdsEyeView)  # it is a valid protocol message
+    planes = msg.planes()
+    col, row = int(msg.ego_px[0]), int(msg.ego_px[1])
+    road, route_plane = (
+        planes[groundtruth.BEV_CHANNELS.index("road")],
+        planes[groundtruth.BEV_CHANNELS.index("route")],
+    )
+    assert road[row, col] == 255 and road[row, col + 60] == 0  # 12 m to the right is off the road
+    assert route_plane[row - 50, col] == 255  # 10 m ahead
+    assert planes[groundtruth.BEV_CHANNELS.index("lane_markings")].any()
+
+
+def test_expert_labels_are_four_waypoints_ahead_half_a_second_apart() -> None:
+    world = World(Scenario("t-wp", "straight", (EgoRoute(("a", "b"), lane=1),), seed=8))
+    drive(world, lambda w: expert.decide_for(w, 0).controls, 80)
+    speed = world.speed(0)
+    labels = expert.waypoint_labels(world, 0)
+    assert len(labels) == 4
+    xs = [x for x, _ in labels]
+    assert all(b > a for a, b in zip(xs, xs[1:], strict=False))
+    assert labels[0][0] == pytest.approx(speed * 0.5, rel=0.35)
+    assert all(abs(y) < 1.0 for _, y in labels)
+
+
+# --- the expert on the validation suite ----------------------------------------------
+
+
+def test_the_expert_drives_the_validation_suite_with_a_driving_score_of_at_least_95(tmp_path) -> None:
+    results = [
+        run_episode(None, World(sc), k, RunOptions(driver="expert"))
+        for k, sc in enumerate(suites.suite("validation"))
+    ]
+    scores = [s for r in results for s in r.scores]
+    total = scoring.summarise(scores)
+    (tmp_path / "validation.json").write_text(json.dumps(total))
+    print(scoring.table(scores))
+    assert len(scores) == len(suites.suite("validation"))
+    assert total["driving_score"] >= 95.0, scoring.table(scores)
