@@ -54,16 +54,23 @@ build: $(STAMPS)/venv ## Build the workspace in release mode.
 	cargo build --release --workspace
 
 DEMO_PORT ?= 17447
-demo: setup ## The main job: a demo on the embedded default set-up.
-	@echo "Detrive demo, bridge stage: 8 vehicles in lockstep at 20 Hz over Zenoh (peer mode, loopback),"
-	@echo "the conformance kit's fake simulator against 'detrive serve' with the echo-step policy."
-	@echo "The demo drive of the trained Detrive agent in MuJoCo replaces this with the learning issue."
-	@./target/release/detrive serve --world demo --policy echo-step --exit-with-world --report-every-s 5 \
-	    --connect tcp/127.0.0.1:$(DEMO_PORT) --metrics-json $(STAMPS)/demo-agent.json > /dev/null & agent=$$!; \
-	cd sim_adapters && ../$(PY) -m detrive_sim.fake --world demo --vehicles 8 --steps 400 --pace \
-	    --expect echo-step --require-all --listen tcp/127.0.0.1:$(DEMO_PORT) \
-	    --summary-json ../$(STAMPS)/demo-sim.json > /dev/null; status=$$?; wait $$agent; \
-	echo "summaries: $(STAMPS)/demo-sim.json (simulator), $(STAMPS)/demo-agent.json (agent)"; exit $$status
+demo: setup ## The main job: a demo drive on the embedded default (MuJoCo).
+	@echo "Detrive demo. 1) The privileged expert drives the MuJoCo validation suite (real physics,"
+	@echo "   camera, traffic, lights, pedestrians), published on Zenoh, scored by the leaderboard rules."
+	@cd sim_adapters && ../$(PY) -m detrive_sim.mujoco run --suite validation --driver expert \
+	    --listen tcp/127.0.0.1:$(DEMO_PORT) --summary-json ../$(STAMPS)/demo-expert.json > /dev/null
+	@echo "2) 'detrive serve' drives two MuJoCo egos in lockstep with a compact Detrive model over Zenoh."
+	@echo "   The model is freshly initialised: trained weights arrive with the learning issue, so expect"
+	@echo "   a poor score; what this shows is the whole loop, camera to waypoints to PID to physics."
+	@./target/release/detrive model init --config compact --out $(STAMPS)/demo-compact.safetensors
+	@./target/release/detrive serve --world demo --checkpoint $(STAMPS)/demo-compact.safetensors \
+	    --exit-with-world --report-every-s 10 --connect tcp/127.0.0.1:$(DEMO_PORT) \
+	    --metrics-json $(STAMPS)/demo-agent.json > /dev/null & agent=$$!; \
+	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco run --world demo --scenario val-town-0 --vehicles 2 \
+	    --max-steps 400 --listen tcp/127.0.0.1:$(DEMO_PORT) \
+	    --summary-json ../$(STAMPS)/demo-model.json > /dev/null; status=$$?; wait $$agent; \
+	echo "summaries: $(STAMPS)/demo-expert.json, $(STAMPS)/demo-model.json (simulator), $(STAMPS)/demo-agent.json (agent)"; \
+	exit $$status
 
 test: setup test-rust test-python ## Run the whole test suite.
 
@@ -79,11 +86,12 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	$(VENV)/bin/ruff check sim_adapters agent/tools
 	$(VENV)/bin/ruff format --check sim_adapters agent/tools
 
-bench: setup ## Benchmarks: codec (criterion), bridge vs raw Zenoh (figures, not gates).
+bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
+	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).

@@ -23,6 +23,7 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import zenoh
 
@@ -353,7 +354,7 @@ class Simulator:
             keys.events(self.world, header.vehicle), p.encode(p.Event(header, kind)), encoding=_ENCODING
         )
 
-    _PRIVILEGED_TOPICS: dict[type, str] = {
+    _PRIVILEGED_TOPICS: ClassVar[dict[type, str]] = {
         p.GroundTruthObjects: "objects",
         p.BirdsEyeView: "bev",
         p.ExpertLabel: "expert",
@@ -363,7 +364,10 @@ class Simulator:
     def publish_privileged(
         self, message: p.GroundTruthObjects | p.BirdsEyeView | p.ExpertLabel | p.EgoState
     ) -> None:
-        """Publishes ground truth on the vehicle's ``privileged/*`` key (never read by an agent under test)."""
+        """Publishes ground truth on the vehicle's ``privileged/*`` key.
+
+        Those keys are for the expert and the recorder, never for an agent under evaluation.
+        """
         topic = self._PRIVILEGED_TOPICS[type(message)]
         key = keys.privileged(self.world, message.header.vehicle, topic)
         pub = self._publisher(key, drop=False)

@@ -5,6 +5,7 @@ the validation suite."""
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 
@@ -85,7 +86,8 @@ def test_unknown_scenarios_and_nodes_are_clear_errors() -> None:
 def test_route_commands_announce_turns_and_lane_changes() -> None:
     r = route.plan(layout.load("intersection"), ["s", "x", "w"])
     commands = [p.NavCommand(int(r.commands[t])) for t in r.targets]
-    assert p.NavCommand.TURN_LEFT in commands and p.NavCommand.TURN_RIGHT not in commands
+    assert p.NavCommand.TURN_LEFT in commands
+    assert p.NavCommand.TURN_RIGHT not in commands
     r = route.plan(layout.load("intersection"), ["s", "x", "e"])
     assert p.NavCommand.TURN_RIGHT in {p.NavCommand(int(r.commands[t])) for t in r.targets}
     r = route.plan(layout.load("straight"), ["a", "b"], lane=1, changes=[{"at_m": 60, "to": "left"}])
@@ -226,7 +228,8 @@ def test_taking_the_wrong_turn_is_a_route_deviation() -> None:
         world.apply(0, decision.controls)
         events += world.step()[0]
     deviation = only(events, p.RouteDeviation)
-    assert len(deviation) == 1 and deviation[0].distance_m > 30.0
+    assert len(deviation) == 1
+    assert deviation[0].distance_m > 30.0
     assert world.egos[0].monitor.ended == p.EndReason.ROUTE_DEVIATION
     assert not only(events, p.Collision)
 
@@ -239,7 +242,8 @@ def test_standing_still_is_blocked_after_the_limit() -> None:
     )
     events = drive(world, lambda w: p.Controls.BRAKE, 200)
     blocked = only(events, p.AgentBlocked)
-    assert len(blocked) == 1 and blocked[0].still_s == pytest.approx(5.0, abs=0.06)
+    assert len(blocked) == 1
+    assert blocked[0].still_s == pytest.approx(5.0, abs=0.06)
     assert world.egos[0].monitor.ended == p.EndReason.AGENT_BLOCKED
 
 
@@ -249,11 +253,14 @@ def test_standing_still_is_blocked_after_the_limit() -> None:
 def test_nan_controls_brake_and_out_of_range_ones_are_clamped_and_counted() -> None:
     world = World(Scenario("t-ctl", "straight", (EgoRoute(("a", "b")),), seed=4))
     world.apply(0, p.Controls(float("nan"), 0.5, 0.0))
-    assert world.egos[0].applied == p.Controls.BRAKE and world.egos[0].invalid == 1
+    assert world.egos[0].applied == p.Controls.BRAKE
+    assert world.egos[0].invalid == 1
     world.apply(0, p.Controls(3.0, -1.0, 2.0))
-    assert world.egos[0].applied == p.Controls(1.0, 0.0, 1.0) and world.egos[0].clamped == 1
+    assert world.egos[0].applied == p.Controls(1.0, 0.0, 1.0)
+    assert world.egos[0].clamped == 1
     world.apply(0, p.Controls(0.2, 0.5, 0.0))
-    assert world.egos[0].clamped == 1 and world.egos[0].invalid == 1
+    assert world.egos[0].clamped == 1
+    assert world.egos[0].invalid == 1
 
 
 def test_positive_steer_turns_right() -> None:
@@ -286,7 +293,8 @@ def test_image_boxes_agree_with_the_segmentation_render_within_2_px() -> None:
     mujoco.mj_forward(world.model, world.data)
     header = p.Header("w", "ego0", 0, 0, 0.0, 0)
     found = [o for o in groundtruth.objects(world, 0, header).objects if o.id == 1000]
-    assert found and found[0].box_in_image is not None
+    assert found
+    assert found[0].box_in_image is not None
     box = found[0].box_in_image
     seg = groundtruth._segmentation(world, 0)
     mask = np.isin(seg, world.actor_geoms[1000])
@@ -296,7 +304,8 @@ def test_image_boxes_agree_with_the_segmentation_render_within_2_px() -> None:
     ours = (*box.min_px, *box.max_px)
     assert np.allclose(ours, seg_box, atol=2.0), (ours, seg_box)
     # Its 3D box is ahead and to the left in the ego frame.
-    assert 10 < found[0].box_in_ego.center_m[0] < 18 and found[0].box_in_ego.center_m[1] > 0
+    assert 10 < found[0].box_in_ego.center_m[0] < 18
+    assert found[0].box_in_ego.center_m[1] > 0
 
 
 def test_an_actor_behind_a_building_has_no_image_box_and_in_front_of_it_has_one() -> None:
@@ -321,7 +330,8 @@ def test_an_actor_behind_a_building_has_no_image_box_and_in_front_of_it_has_one(
         mujoco.mj_forward(world.model, world.data)
         objs = {o.id: o for o in groundtruth.objects(world, 0, p.Header("w", "ego0", 0, 0, 0.0, 0)).objects}
         seen[where] = objs[1000].box_in_image
-    assert seen["behind"] is None and seen["in front"] is not None, seen
+    assert seen["behind"] is None, seen
+    assert seen["in front"] is not None, seen
 
 
 def test_birds_eye_view_has_the_road_under_the_ego_and_the_route_ahead() -> None:
@@ -336,7 +346,8 @@ def test_birds_eye_view_has_the_road_under_the_ego_and_the_route_ahead() -> None
         planes[groundtruth.BEV_CHANNELS.index("road")],
         planes[groundtruth.BEV_CHANNELS.index("route")],
     )
-    assert road[row, col] == 255 and road[row, col + 60] == 0  # 12 m to the right is off the road
+    assert road[row, col] == 255
+    assert road[row, col + 60] == 0  # 12 m to the right is off the road
     assert route_plane[row - 50, col] == 255  # 10 m ahead
     assert planes[groundtruth.BEV_CHANNELS.index("lane_markings")].any()
 
@@ -348,7 +359,7 @@ def test_expert_labels_are_four_waypoints_ahead_half_a_second_apart() -> None:
     labels = expert.waypoint_labels(world, 0)
     assert len(labels) == 4
     xs = [x for x, _ in labels]
-    assert all(b > a for a, b in zip(xs, xs[1:], strict=False))
+    assert all(b > a for a, b in itertools.pairwise(xs))
     assert labels[0][0] == pytest.approx(speed * 0.5, rel=0.35)
     assert all(abs(y) < 1.0 for _, y in labels)
 
@@ -367,3 +378,92 @@ def test_the_expert_drives_the_validation_suite_with_a_driving_score_of_at_least
     print(scoring.table(scores))
     assert len(scores) == len(suites.suite("validation"))
     assert total["driving_score"] >= 95.0, scoring.table(scores)
+
+
+# --- on the protocol -------------------------------------------------------------------
+
+
+def test_an_episode_on_zenoh_publishes_sensors_privileged_keys_events_and_episode_marks() -> None:
+    import socket
+    import time
+
+    from detrive_sim.mujoco import run as run_mod
+    from detrive_sim.net import ZenohArgs
+    from detrive_sim.runtime import Simulator
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    sim_session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"]).open()
+    observer = ZenohArgs(connect=[f"tcp/127.0.0.1:{port}"]).open()
+    received: dict[str, list] = {}
+
+    def on_sample(sample) -> None:
+        name = p.keys.parse(str(sample.key_expr)).name
+        kind = name.replace("privileged_", "privileged/")
+        received.setdefault(kind, []).append(p.decode_any(sample.payload.to_bytes()))
+
+    try:
+        sub = observer.declare_subscriber("detrive/v1/mj-test/**", on_sample)
+        probe = observer.declare_subscriber(
+            "detrive-probe/mj", lambda s: received.setdefault("probe", []).append(1)
+        )
+        deadline = time.monotonic() + 10
+        while "probe" not in received:
+            assert time.monotonic() < deadline
+            sim_session.put("detrive-probe/mj", b"x")
+            time.sleep(0.05)
+        world = World(
+            Scenario("t-zenoh", "intersection", (EgoRoute(("s", "x", "n")),), seed=9, npcs=2),
+            width=96,
+            height=96,
+        )
+        opts = run_mod.RunOptions(
+            world_id="mj-test",
+            driver="expert",
+            width=96,
+            height=96,
+            privileged=("objects", "bev", "expert", "ego"),
+            max_steps=12,
+        )
+        with Simulator(
+            sim_session,
+            world="mj-test",
+            vehicles=run_mod.vehicle_specs(world),
+            mode=p.Lockstep(200, p.Fallback.BRAKE),
+            control_rate_hz=20.0,
+            simulator="test",
+        ) as sim:
+            result = run_mod.run_episode(sim, world, 3, opts)
+        deadline = time.monotonic() + 10
+        while len(received.get("privileged/expert", [])) < 12 or len(received.get("episode", [])) < 2:
+            assert time.monotonic() < deadline, {k: len(v) for k, v in received.items()}
+            time.sleep(0.05)
+        sub.undeclare()
+        probe.undeclare()
+    finally:
+        observer.close()
+        sim_session.close()
+    assert result.steps == 12
+    for kind in (
+        "camera",
+        "speed",
+        "route",
+        "privileged/objects",
+        "privileged/bev",
+        "privileged/expert",
+        "privileged/ego",
+    ):
+        assert len(received[kind]) == 12, kind
+    frame = received["camera"][0]
+    assert frame.format.width == 96
+    assert frame.pixels().shape == (96, 96, 3)
+    assert frame.pixels().std() > 5
+    labels = received["privileged/expert"]
+    assert all(len(lab.waypoints_in_ego_m) == 4 for lab in labels)
+    starts = [e for e in received["episode"] if isinstance(e.phase, p.EpisodeStart)]
+    assert starts
+    assert starts[0].header.episode == 3
+    assert starts[0].phase.scenario == "t-zenoh"
+    progress = [e for e in received["events"] if isinstance(e.kind, p.RouteProgress)]
+    assert len(progress) == 12

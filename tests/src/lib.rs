@@ -204,6 +204,16 @@ pub fn fake_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
     Proc::spawn("fake simulator", &mut cmd)
 }
 
+/// `python -m detrive_sim.mujoco run` listening on `port`, with extra arguments.
+pub fn mujoco_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
+    let mut cmd = std::process::Command::new(python()?);
+    cmd.current_dir(repo_root().join("sim_adapters"))
+        .args(["-m", "detrive_sim.mujoco", "run", "--listen"])
+        .arg(format!("tcp/127.0.0.1:{port}"))
+        .args(args);
+    Proc::spawn("mujoco simulator", &mut cmd)
+}
+
 /// `detrive serve` connecting to `port`, with extra arguments.
 pub fn agent(port: u16, args: &[&str]) -> Result<Proc, String> {
     let mut cmd = std::process::Command::new(binary("detrive")?);

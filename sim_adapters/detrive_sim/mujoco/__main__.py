@@ -34,10 +34,7 @@ log = logging.getLogger("detrive_sim.mujoco")
 
 
 def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
-    if args.scenario:
-        chosen = [suites.scenario(name) for name in args.scenario]
-    else:
-        chosen = suites.suite(args.suite)
+    chosen = [suites.scenario(name) for name in args.scenario] if args.scenario else suites.suite(args.suite)
     if args.seed is not None:
         chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
     if args.limit:
@@ -169,7 +166,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
     for r in rows:
         print(
-            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f} {r['render_ms']:>10.2f}"
+            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f}"
+            f" {r['render_ms']:>10.2f}"
         )
     run_mod.write_summary(
         args.summary_json, {"scenario": sc.name, "width": args.width, "height": args.height, "rows": rows}

@@ -209,7 +209,7 @@ class BirdsEye:
         col = self.ego_px[0] - left * self.ppm
         row = self.ego_px[1] - fwd * self.ppm
         r = radius_m * self.ppm
-        k = int(math.ceil(r))
+        k = math.ceil(r)
         oy, ox = np.mgrid[-k : k + 1, -k : k + 1]
         keep = oy**2 + ox**2 <= r * r
         rr = (np.round(row)[:, None] + oy[keep][None, :]).astype(int).ravel()

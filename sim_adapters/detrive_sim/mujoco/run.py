@@ -96,19 +96,22 @@ def run_episode(sim: Simulator | None, world: World, episode: int, opts: RunOpti
         headers = [p.Header(world_id, vid, episode, step, world.time_s, time.time_ns()) for vid in ids]
         if bev is not None:
             bev.record()
-        for i, h in enumerate(headers):
-            if world.egos[i].monitor.ended is not None:
-                continue
-            if sim is not None:
-                pixels = world.render(i)
+        if sim is not None:
+            # Render every camera first, then publish back to back: the agent's
+            # batch window then sees all vehicles of the step together.
+            live = [i for i in range(len(world.egos)) if world.egos[i].monitor.ended is None]
+            frames = {i: world.render(i) for i in live}  # a new array per call
+            for i in live:
+                h = headers[i]
                 command, target = world.route_target(i)
                 sim.publish_step(
                     header=h,
-                    cameras=[p.CameraFrame(h, p.SensorId("front"), fmt, intr, mount, pixels)],
+                    cameras=[p.CameraFrame(h, p.SensorId("front"), fmt, intr, mount, frames[i])],
                     speed=p.Speed(h, world.speed(i)),
                     route=p.Route(h, command, target, None),
                 )
-                _publish_privileged(sim, world, i, h, opts, bev, previous_velocity)
+            for i in live:
+                _publish_privileged(sim, world, i, headers[i], opts, bev, previous_velocity)
         if opts.driver == "expert":
             if sim is not None:
                 sim.collect()  # nobody claims in expert runs; keeps the counters honest

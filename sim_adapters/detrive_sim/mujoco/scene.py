@@ -220,6 +220,7 @@ def build(
     cx, cy, sx, sy = (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2, (y1 - y0) / 2
     ground = _ground_texture(layout, weather, cache, seed)
     extent = max(sx, sy) * 2
+    fog_m = weather.fog_m or 1e4
     body_colours = [".75 .1 .1 1", ".1 .3 .7 1", ".85 .85 .85 1", ".1 .1 .12 1", ".8 .6 .1 1", ".2 .55 .3 1"]
     cloth = [".2 .3 .6 1", ".6 .2 .2 1", ".25 .25 .25 1", ".7 .6 .2 1", ".3 .5 .3 1"]
     buildings = _buildings(layout, rng, 40)
@@ -232,7 +233,7 @@ def build(
         f'offheight="{max(height, 64)}"/>'
         # Distances here are fractions of the extent: near 5 cm, far 600 m, fog in metres / extent.
         f'<map znear="{0.05 / extent:.6f}" zfar="{600 / extent:.4f}" '
-        f'fogstart="{(weather.fog_m or 1e4) * 0.1 / extent:.4f}" fogend="{(weather.fog_m or 1e4) / extent:.4f}"/>'
+        f'fogstart="{fog_m * 0.1 / extent:.4f}" fogend="{fog_m / extent:.4f}"/>'
         f'<headlight ambient="{_rgb([weather.ambient] * 3)}" diffuse="0.2 0.2 0.2"/>'
         f'<rgba fog="{_rgb(weather.sky_bottom)} 1" haze="{_rgb(weather.sky_bottom)} 1"/>'
         "</visual>",
