@@ -467,3 +467,27 @@ def test_an_episode_on_zenoh_publishes_sensors_privileged_keys_events_and_episod
     assert starts[0].phase.scenario == "t-zenoh"
     progress = [e for e in received["events"] if isinstance(e.kind, p.RouteProgress)]
     assert len(progress) == 12
+
+
+def test_the_cli_refuses_a_malformed_layout_and_an_unknown_scenario_before_starting(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    bad = tmp_path / "bad.json"
+    bad.write_text(
+        '{"name": "bad", "nodes": [{"id": "a", "pos": [0, 0]}], "roads": [{"from": "a", "to": "q"}]}'
+    )
+    for args, message in (
+        (["--layout", str(bad), "--route", "a,q"], "unknown node 'q'"),
+        (["--scenario", "val-nowhere-9"], "no scenario 'val-nowhere-9'"),
+    ):
+        out = subprocess.run(
+            [sys.executable, "-m", "detrive_sim.mujoco", "run", "--driver", "expert", *args],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=False,
+        )
+        assert out.returncode == 2, out.stderr
+        assert message in out.stderr
+        assert "episode 1" not in out.stderr  # nothing started

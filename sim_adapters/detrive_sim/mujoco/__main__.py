@@ -26,6 +26,7 @@ from .. import scoring
 from ..net import ZenohArgs, add_zenoh_args
 from ..runtime import Simulator
 from . import layout as layout_mod
+from . import route as route_mod
 from . import run as run_mod
 from . import scene as scene_mod
 from . import suites
@@ -34,6 +35,22 @@ log = logging.getLogger("detrive_sim.mujoco")
 
 
 def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
+    if args.layout:
+        if not args.route:
+            raise ValueError("--layout needs --route: the nodes to drive through, comma-separated")
+        lay = layout_mod.load(args.layout)  # refuses a malformed file before anything starts
+        nodes = tuple(args.route.split(","))
+        route_mod.plan(lay, list(nodes))  # and a route the layout cannot drive
+        return [
+            suites.Scenario(
+                f"custom-{lay.name}",
+                args.layout,
+                (suites.EgoRoute(nodes),),
+                seed=args.seed or 0,
+                weather=args.weather,
+                npcs=args.npcs,
+            )
+        ]
     chosen = [suites.scenario(name) for name in args.scenario] if args.scenario else suites.suite(args.suite)
     if args.seed is not None:
         chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
@@ -51,7 +68,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             World(sc, vehicles=args.vehicles, width=args.width, height=args.height) for sc in scenarios
         )
         first = next(worlds)
-    except (KeyError, ValueError) as err:
+    except (KeyError, ValueError, layout_mod.LayoutError, route_mod.RouteError) as err:
         print(f"error: {err.args[0] if err.args else err}", file=sys.stderr)
         return 2
     opts = run_mod.RunOptions(
@@ -212,6 +229,10 @@ def parser() -> argparse.ArgumentParser:
     which.add_argument(
         "--suite", choices=suites.SUITES, default="validation", help="every scenario of a split"
     )
+    run.add_argument("--layout", help="your own layout (JSON file or built-in name), with --route")
+    run.add_argument("--route", help="with --layout: the nodes to drive through, e.g. a,x,n")
+    run.add_argument("--npcs", type=int, default=4, help="with --layout: traffic cars")
+    run.add_argument("--weather", choices=list(scene_mod.WEATHERS), default="noon", help="with --layout")
     run.add_argument("--seed", type=int, help="override every scenario's seed")
     run.add_argument("--limit", type=int, help="only the first N scenarios")
     run.add_argument(
