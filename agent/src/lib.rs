@@ -10,10 +10,12 @@
 //! * [`doctor`]: checks that libtorch loads and runs on this machine;
 //! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors;
 //! * [`model`]: the network, sub-network by sub-network, its configs and checkpoints;
-//! * [`policy`]: the model as the bridge's `Policy` (preprocessing, batching, PID per vehicle).
+//! * [`policy`]: the model as the bridge's `Policy` (preprocessing, batching, PID per vehicle);
+//! * [`train`]: imitation training from collected shards.
 
 pub mod control;
 pub mod doctor;
 pub mod inspect;
 pub mod model;
 pub mod policy;
+pub mod train;

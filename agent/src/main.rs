@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod eval_cmd;
 mod model_cmd;
+mod train_cmd;
 
 use clap::{Parser, Subcommand};
 use detrive_agent::model::checkpoint;
@@ -124,6 +126,19 @@ enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
+    /// Drive a suite over the bridge and score it by the leaderboard rules.
+    ///
+    /// Starts the simulator (`python -m detrive_sim.mujoco run`) as its own
+    /// process and serves it with --policy (a checkpoint) from this one, or
+    /// lets the expert drive (`--policy expert`); writes OUT/results.json
+    /// (`global` and `routes`) and prints the table.
+    ///
+    /// Example: `detrive eval --suite test --policy models/compact.safetensors --out runs/eval`
+    Eval(eval_cmd::EvalArgs),
+    /// Train a model by imitation from collected shards.
+    ///
+    /// Example: `detrive train --config compact --data data/mujoco-train --out runs/compact`
+    Train(train_cmd::TrainArgs),
     /// Model configs and checkpoints: print, initialise, describe, run, time.
     ///
     /// Example: `detrive model init --config compact --out compact.safetensors`
@@ -182,6 +197,18 @@ fn serve_with<P: Policy>(
     policy: P,
     duration_s: Option<f64>,
 ) -> anyhow::Result<()> {
+    let json = serve_report(zenoh, &serve, policy, duration_s)?;
+    println!("{json}");
+    Ok(())
+}
+
+/// Serves and returns the final metrics as JSON (also written to --metrics-json).
+fn serve_report<P: Policy>(
+    zenoh: ZenohArgs,
+    serve: &ServeArgs,
+    policy: P,
+    duration_s: Option<f64>,
+) -> anyhow::Result<String> {
     let config = serve.config()?;
     let shutdown = async move {
         match duration_s {
@@ -197,8 +224,7 @@ fn serve_with<P: Policy>(
         std::fs::write(path, &json)
             .map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))?;
     }
-    println!("{json}");
-    Ok(())
+    Ok(json)
 }
 
 fn run(command: Command) -> anyhow::Result<ExitCode> {
@@ -247,6 +273,14 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                     serve_with(zenoh, serve, policy, duration_s)?;
                 }
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Eval(args) => {
+            eval_cmd::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Train(args) => {
+            train_cmd::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Model { command } => {

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from . import protocol as p
 
-__all__ = ["PENALTIES", "RouteScore", "score_route", "summarise", "table"]
+__all__ = ["PENALTIES", "RouteScore", "results", "score_route", "summarise", "table"]
 
 PENALTIES = {
     "collisions_pedestrian": 0.50,
@@ -49,10 +49,20 @@ def score_route(
     name: str, events: list[p.EventKind], *, route_length_m: float, driven_m: float, end: p.EndReason
 ) -> RouteScore:
     """Scores one route from its events, in order."""
-    counts = dict.fromkeys((*PENALTIES, "route_deviation", "agent_blocked", "route_timeout"), 0)
+    counts = dict.fromkeys(
+        (*PENALTIES, "outside_route_lanes", "route_deviation", "agent_blocked", "route_timeout"), 0
+    )
     completed = 0.0
     outside = 0.0
+    # Steps end with their RouteProgress; an excursion outside the lanes is a run of steps outside.
+    outside_this_step = outside_last_step = False
     for kind in events:
+        if isinstance(kind, p.OutsideRouteLanes):
+            if not (outside_this_step or outside_last_step):
+                counts["outside_route_lanes"] += 1
+            outside_this_step = True
+        elif isinstance(kind, p.RouteProgress):
+            outside_last_step, outside_this_step = outside_this_step, False
         if isinstance(kind, p.Collision):
             counts[COLLISION_KEYS[kind.target]] += 1
         elif isinstance(kind, p.RedLight):
@@ -102,6 +112,34 @@ def summarise(scores: list[RouteScore]) -> dict:
         "km_driven": km,
         "infractions_per_km": {k: sum(s.infractions[k] for s in scores) / km for k in keys},
         "outside_lanes_per_km": sum(s.outside_lanes_m for s in scores) / 1000.0 / km,
+    }
+
+
+def results(scores: list[RouteScore]) -> dict:
+    """The results file: ``global`` figures and one entry per route (DS and RC in 0-100)."""
+    total = summarise(scores)
+    return {
+        "global": {
+            "driving_score": total["driving_score"],
+            "route_completion": total["route_completion"],
+            "infraction_penalty": total["infraction_penalty"],
+            "km_driven": total["km_driven"],
+            "infractions_per_km": total["infractions_per_km"],
+        },
+        "routes": [
+            {
+                "route": s.name,
+                "route_length_m": s.route_length_m,
+                "driving_score": s.driving_score,
+                "route_completion": 100.0 * s.completion,
+                "infraction_penalty": s.penalty,
+                "status": s.end,
+                "driven_m": s.driven_m,
+                "outside_lanes_m": s.outside_lanes_m,
+                "infractions": s.infractions,
+            }
+            for s in scores
+        ],
     }
 
 

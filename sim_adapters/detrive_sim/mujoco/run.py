@@ -194,8 +194,7 @@ def summary(results: list[EpisodeResult]) -> dict[str, Any]:
     steps = sum(r.steps for r in results)
     elapsed = sum(r.elapsed_s for r in results)
     return {
-        "leaderboard": scoring.summarise(scores),
-        "routes": [asdict(s) for s in scores],
+        **scoring.results(scores),
         "episodes": [r.to_json() for r in results],
         "steps": steps,
         "steps_per_s": steps / elapsed if elapsed > 0 else 0.0,

@@ -1,0 +1,236 @@
+//! `detrive eval`: a suite driven over the bridge, simulator and agent as
+//! separate processes, scored by the leaderboard rules into `results.json`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+use anyhow::{Context, bail};
+use detrive_agent::model::checkpoint;
+use detrive_agent::policy::ModelPolicy;
+use detrive_bridge::ZenohArgs;
+use detrive_bridge::cli::ServeArgs;
+use serde_json::Value;
+
+use crate::model_cmd::DeviceArg;
+
+/// Which simulator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Sim {
+    /// `python -m detrive_sim.mujoco` (the embedded default).
+    Mujoco,
+    /// The SUMO adapter (not built yet: the SUMO issue).
+    Sumo,
+}
+
+/// Flags of `detrive eval`.
+#[derive(clap::Args, Debug)]
+pub struct EvalArgs {
+    /// The simulator.
+    #[arg(long, value_enum, default_value = "mujoco")]
+    sim: Sim,
+    /// The split to drive: train, validation or test.
+    #[arg(long, default_value = "test")]
+    suite: String,
+    /// Only these scenarios (repeatable) instead of the whole suite.
+    #[arg(long)]
+    scenario: Vec<String>,
+    /// A checkpoint (Detrive or CILRS), or `expert` for the privileged autopilot.
+    #[arg(long)]
+    policy: String,
+    /// Output directory: results.json, the simulator's summary, logs.
+    #[arg(long)]
+    out: PathBuf,
+    /// End each route after this many steps (default: the leaderboard's own end rules).
+    #[arg(long)]
+    max_steps: Option<u64>,
+    /// The project's Python (default: .venv/bin/python beside the repository of this binary).
+    #[arg(long)]
+    python: Option<PathBuf>,
+    /// Where the model runs.
+    #[arg(long, value_enum, default_value = "cpu")]
+    device: DeviceArg,
+    /// libtorch intra-op threads.
+    #[arg(long, default_value_t = 2)]
+    threads: i32,
+}
+
+/// The repository root of this binary (target/<profile>/detrive), if it is one.
+fn repo_root() -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let root = exe.parent()?.parent()?.parent()?.to_path_buf();
+    root.join("sim_adapters").is_dir().then_some(root)
+}
+
+fn free_port() -> anyhow::Result<u16> {
+    Ok(std::net::TcpListener::bind("127.0.0.1:0")?
+        .local_addr()?
+        .port())
+}
+
+/// Runs `detrive eval`; returns the results.
+pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
+    if args.sim == Sim::Sumo {
+        bail!("--sim sumo: the SUMO adapter is not built yet (see the README's status table)");
+    }
+    let root =
+        repo_root().context("cannot find the repository (sim_adapters/) beside this binary")?;
+    let python = args
+        .python
+        .clone()
+        .unwrap_or_else(|| root.join(".venv/bin/python"));
+    if !python.is_file() {
+        bail!(
+            "{} is missing: run `make setup`, or pass --python",
+            python.display()
+        );
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let expert = args.policy == "expert";
+    let model = if expert {
+        None
+    } else {
+        tch::set_num_threads(args.threads);
+        let path = Path::new(&args.policy);
+        Some(
+            checkpoint::load(path, args.device.device()?, None)
+                .with_context(|| format!("--policy {}", path.display()))?,
+        )
+    };
+    let port = free_port()?;
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let summary = args.out.join("simulator.json");
+    let mut sim = Command::new(&python);
+    sim.current_dir(root.join("sim_adapters"))
+        .args([
+            "-m",
+            "detrive_sim.mujoco",
+            "run",
+            "--world",
+            "eval",
+            "--listen",
+            &endpoint,
+        ])
+        .arg("--summary-json")
+        .arg(&summary)
+        .args(["--driver", if expert { "expert" } else { "agent" }]);
+    if args.scenario.is_empty() {
+        sim.args(["--suite", &args.suite]);
+    }
+    for scenario in &args.scenario {
+        sim.args(["--scenario", scenario]);
+    }
+    if let Some(n) = args.max_steps {
+        sim.args(["--max-steps", &n.to_string()]);
+    }
+    let log = std::fs::File::create(args.out.join("simulator.log"))?;
+    sim.stdout(Stdio::null()).stderr(log);
+    let mut child = sim
+        .spawn()
+        .with_context(|| format!("starting {}", python.display()))?;
+    eprintln!(
+        "evaluating {} on the {} suite ({}); simulator log: {}",
+        args.policy,
+        if args.scenario.is_empty() {
+            args.suite.as_str()
+        } else {
+            "chosen scenarios of the"
+        },
+        endpoint,
+        args.out.join("simulator.log").display()
+    );
+    if let Some(model) = model {
+        let zenoh = ZenohArgs {
+            connect: vec![endpoint.clone()],
+            ..ZenohArgs::default()
+        };
+        // The serving flags' own defaults, with these set: parsed like the command line.
+        #[derive(clap::Parser)]
+        struct Flags {
+            #[command(flatten)]
+            serve: ServeArgs,
+        }
+        let serve = <Flags as clap::Parser>::try_parse_from([
+            "eval",
+            "--world",
+            "eval",
+            "--exit-with-world",
+            "--wait-s",
+            "120",
+            "--report-every-s",
+            "30",
+        ])?
+        .serve;
+        let report = crate::serve_report(zenoh, &serve, ModelPolicy::new(model), None)?;
+        std::fs::write(args.out.join("agent.json"), report)?;
+    }
+    let status = loop {
+        if let Some(status) = child.try_wait()? {
+            break status;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    if !status.success() {
+        bail!(
+            "the simulator failed ({status}); see {}",
+            args.out.join("simulator.log").display()
+        );
+    }
+    let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
+    let results = serde_json::json!({
+        "policy": args.policy,
+        "sim": "mujoco",
+        "suite": if args.scenario.is_empty() { Value::from(args.suite.clone()) } else { Value::from(args.scenario.clone()) },
+        "global": summary["global"],
+        "routes": summary["routes"],
+        "steps": summary["steps"],
+        "fallbacks": summary["fallbacks"],
+    });
+    let path = args.out.join("results.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&results)?)?;
+    print_table(&results);
+    eprintln!("wrote {}", path.display());
+    Ok(results)
+}
+
+fn print_table(results: &Value) {
+    eprintln!(
+        "{:<28} {:>6} {:>6} {:>5}  status",
+        "route", "DS", "RC %", "IP"
+    );
+    for r in results["routes"].as_array().into_iter().flatten() {
+        eprintln!(
+            "{:<28} {:>6.1} {:>6.1} {:>5.2}  {}",
+            r["route"].as_str().unwrap_or("?"),
+            r["driving_score"].as_f64().unwrap_or(f64::NAN),
+            r["route_completion"].as_f64().unwrap_or(f64::NAN),
+            r["infraction_penalty"].as_f64().unwrap_or(f64::NAN),
+            r["status"].as_str().unwrap_or("?")
+        );
+    }
+    let g = &results["global"];
+    eprintln!(
+        "{:<28} {:>6.1} {:>6.1} {:>5.2}  ({:.2} km)",
+        "driving score (mean)",
+        g["driving_score"].as_f64().unwrap_or(f64::NAN),
+        g["route_completion"].as_f64().unwrap_or(f64::NAN),
+        g["infraction_penalty"].as_f64().unwrap_or(f64::NAN),
+        g["km_driven"].as_f64().unwrap_or(f64::NAN)
+    );
+    if let Some(per_km) = g["infractions_per_km"].as_object() {
+        let shown: Vec<String> = per_km
+            .iter()
+            .filter(|(_, v)| v.as_f64().unwrap_or(0.0) > 0.0)
+            .map(|(k, v)| format!("{k} {:.2}", v.as_f64().unwrap_or(0.0)))
+            .collect();
+        eprintln!(
+            "infractions per km: {}",
+            if shown.is_empty() {
+                "none".into()
+            } else {
+                shown.join(", ")
+            }
+        );
+    }
+}

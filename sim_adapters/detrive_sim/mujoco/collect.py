@@ -1,0 +1,207 @@
+"""Training data from the expert: drive scenarios, record the student's
+inputs and the expert's waypoints, write safetensors shards.
+
+Each sample holds what the model reads and what it must predict:
+``images`` [3, h, w] uint8 (the 256x256 camera averaged down 2x2, which is
+what the policy's bilinear resize makes of it), ``speed_mps``, ``command``
+(``NavCommand`` index), ``target_point`` and ``waypoints`` [4, 2] in the
+reference frame (x right, y backwards), and the expert's ``controls``
+(steer, throttle, brake; the CILRS target).
+
+Noise injection (as in the reference work): now and then the applied
+steering is perturbed for about a second, so the data holds recovery
+states. The label is always the expert's own plan: for clean stretches its
+logged future positions, for perturbed ones a rollout of the expert from
+the perturbed state on a copy of the simulation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import protocol as p
+from . import expert as expert_mod
+from . import suites
+from .world import World
+
+__all__ = ["Sample", "collect_scenario", "main"]
+
+log = logging.getLogger("detrive_sim.mujoco.collect")
+
+LABEL_STEPS = (10, 20, 30, 40)
+"""Future control steps of the 4 waypoints: 0.5 s apart at 20 Hz."""
+
+
+@dataclass
+class Sample:
+    image: np.ndarray
+    speed_mps: float
+    command: int
+    target_point: tuple[float, float]
+    controls: tuple[float, float, float]
+    step: int
+    pose: tuple[float, float, float]
+    """x, y, yaw at the sample (for labels from the logged future)."""
+    waypoints: np.ndarray | None = None
+    """[4, 2] reference frame, set at once for perturbed states."""
+
+
+def reference_from_ego(forward: float, left: float) -> tuple[float, float]:
+    return (-left, -forward)
+
+
+def downsample(image: np.ndarray, factor: int) -> np.ndarray:
+    """[h, w, 3] -> [3, h/f, w/f] by averaging f x f blocks (bilinear at an exact 1/f)."""
+    if factor == 1:
+        return np.ascontiguousarray(image.transpose(2, 0, 1))
+    h, w, c = image.shape
+    pooled = image.reshape(h // factor, factor, w // factor, factor, c).mean(axis=(1, 3))
+    return np.ascontiguousarray(np.round(pooled).astype(np.uint8).transpose(2, 0, 1))
+
+
+def collect_scenario(
+    sc: suites.Scenario,
+    *,
+    every: int,
+    factor: int,
+    noise_rate: float,
+    rng: np.random.Generator,
+    max_steps: int = 4000,
+) -> list[Sample]:
+    """Drives one scenario with the (noisy) expert and returns its labelled samples."""
+    world = World(sc)
+    samples: list[Sample] = []
+    poses: list[tuple[float, float, float]] = []
+    noisy_until = -1
+    noise = 0.0
+    noisy_steps: set[int] = set()
+    while world.egos[0].monitor.ended is None and world.step_index < max_steps:
+        step = world.step_index
+        xy, yaw = world.ego_pose(0)
+        poses.append((float(xy[0]), float(xy[1]), yaw))
+        decision = expert_mod.decide_for(world, 0)
+        if step > noisy_until and rng.random() < noise_rate:
+            noisy_until = step + int(rng.integers(10, 25))
+            noise = float(rng.choice([-1, 1]) * rng.uniform(0.15, 0.4))
+        perturbed = step <= noisy_until
+        if perturbed:
+            noisy_steps.add(step)
+        if step % every == 0:
+            command, target = world.route_target(0)
+            sample = Sample(
+                downsample(world.render(0), factor),
+                world.speed(0),
+                int(command),
+                reference_from_ego(*target),
+                (decision.controls.steer, decision.controls.throttle, decision.controls.brake),
+                step,
+                poses[-1],
+            )
+            if perturbed:
+                labels = expert_mod.waypoint_labels(world, 0)
+                sample.waypoints = np.array([reference_from_ego(f, lft) for f, lft in labels], np.float32)
+            samples.append(sample)
+        controls = decision.controls
+        if perturbed:
+            controls = p.Controls(
+                float(np.clip(controls.steer + noise, -1, 1)), controls.throttle, controls.brake
+            )
+        world.apply(0, controls)
+        world.step()
+    xy, yaw = world.ego_pose(0)
+    poses.append((float(xy[0]), float(xy[1]), yaw))
+    world.close()
+    # Clean stretches: the expert's own logged future, in the sample's ego frame.
+    kept = []
+    for s in samples:
+        if s.waypoints is None:
+            horizon = range(s.step, s.step + LABEL_STEPS[-1] + 1)
+            if s.step + LABEL_STEPS[-1] >= len(poses) or any(k in noisy_steps for k in horizon):
+                continue  # the future is too short or was perturbed: no clean label
+            x0, y0, yaw0 = s.pose
+            c, sn = math.cos(yaw0), math.sin(yaw0)
+            wps = []
+            for k in LABEL_STEPS:
+                x, y, _ = poses[s.step + k]
+                dx, dy = x - x0, y - y0
+                wps.append(reference_from_ego(c * dx + sn * dy, -sn * dx + c * dy))
+            s.waypoints = np.array(wps, np.float32)
+        kept.append(s)
+    return kept
+
+
+def write_shard(path: Path, samples: list[Sample], meta: dict) -> None:
+    from safetensors.numpy import save_file
+
+    tensors = {
+        "images": np.stack([s.image for s in samples]),
+        "speed_mps": np.array([s.speed_mps for s in samples], np.float32),
+        "command": np.array([s.command for s in samples], np.int64),
+        "target_point": np.array([s.target_point for s in samples], np.float32),
+        "waypoints": np.stack([s.waypoints for s in samples]).astype(np.float32),
+        "controls": np.array([s.controls for s in samples], np.float32),
+    }
+    tmp = path.with_suffix(".partial")
+    save_file(tensors, str(tmp), metadata={"detrive.dataset": json.dumps(meta)})
+    tmp.replace(path)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(
+        prog="python -m detrive_sim.mujoco.collect",
+        description=__doc__.split("\n\n")[0],
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    which = ap.add_mutually_exclusive_group()
+    which.add_argument("--suite", choices=suites.SUITES, default="train")
+    which.add_argument("--scenario", action="append")
+    ap.add_argument("--out", type=Path, required=True, help="directory of shards (one per scenario)")
+    ap.add_argument("--every", type=int, default=2, help="record every N-th control step")
+    ap.add_argument("--size", type=int, default=128, help="stored image size (the 256 camera averaged down)")
+    ap.add_argument("--noise-rate", type=float, default=0.02, help="chance per step to start a perturbation")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--part", default="0/1", help="K/N: take every N-th scenario starting at K (parallel runs)"
+    )
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    scenarios = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
+    k, n = (int(v) for v in args.part.split("/"))
+    scenarios = scenarios[k::n]
+    args.out.mkdir(parents=True, exist_ok=True)
+    factor = 256 // args.size
+    total, start = 0, time.perf_counter()
+    for i, sc in enumerate(scenarios):
+        shard = args.out / f"{sc.name}.safetensors"
+        if shard.is_file():
+            log.info("%s: already collected, skipped", sc.name)
+            continue
+        rng = np.random.default_rng([args.seed, sc.seed])
+        samples = collect_scenario(sc, every=args.every, factor=factor, noise_rate=args.noise_rate, rng=rng)
+        if samples:
+            write_shard(
+                shard, samples, {"scenario": sc.name, "seed": sc.seed, "every": args.every, "size": args.size}
+            )
+        total += len(samples)
+        log.info(
+            "[%d/%d] %s: %d samples (%d in all, %.0f s)",
+            i + 1,
+            len(scenarios),
+            sc.name,
+            len(samples),
+            total,
+            time.perf_counter() - start,
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
