@@ -53,24 +53,18 @@ $(STAMPS)/venv: sim_adapters/requirements.txt sim_adapters/pyproject.toml
 build: $(STAMPS)/venv ## Build the workspace in release mode.
 	cargo build --release --workspace
 
-DEMO_PORT ?= 17447
-demo: setup ## The main job: a demo drive on the embedded default (MuJoCo).
-	@echo "Detrive demo. 1) The privileged expert drives the MuJoCo validation suite (real physics,"
-	@echo "   camera, traffic, lights, pedestrians), published on Zenoh, scored by the leaderboard rules."
-	@cd sim_adapters && ../$(PY) -m detrive_sim.mujoco run --suite validation --driver expert \
-	    --listen tcp/127.0.0.1:$(DEMO_PORT) --summary-json ../$(STAMPS)/demo-expert.json > /dev/null
-	@echo "2) 'detrive serve' drives two MuJoCo egos in lockstep with a compact Detrive model over Zenoh."
-	@echo "   The model is freshly initialised: trained weights arrive with the learning issue, so expect"
-	@echo "   a poor score; what this shows is the whole loop, camera to waypoints to PID to physics."
-	@./target/release/detrive model init --config compact --out $(STAMPS)/demo-compact.safetensors
-	@./target/release/detrive serve --world demo --checkpoint $(STAMPS)/demo-compact.safetensors \
-	    --exit-with-world --report-every-s 10 --connect tcp/127.0.0.1:$(DEMO_PORT) \
-	    --metrics-json $(STAMPS)/demo-agent.json > /dev/null & agent=$$!; \
-	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco run --world demo --scenario val-town-0 --vehicles 2 \
-	    --max-steps 400 --listen tcp/127.0.0.1:$(DEMO_PORT) \
-	    --summary-json ../$(STAMPS)/demo-model.json > /dev/null; status=$$?; wait $$agent; \
-	echo "summaries: $(STAMPS)/demo-expert.json, $(STAMPS)/demo-model.json (simulator), $(STAMPS)/demo-agent.json (agent)"; \
-	exit $$status
+SHIPPED_MODEL := models/compact-mujoco.safetensors
+DEMO_ROUTES := --scenario test-town2-0 --scenario test-pedestrian-0
+demo: setup ## The main job: the shipped Detrive model drives MuJoCo test routes over Zenoh, scored.
+	@echo "Detrive demo: the shipped compact Detrive model ($(SHIPPED_MODEL), trained here on the"
+	@echo "expert's MuJoCo data) drives two routes of the test split, which no training run saw:"
+	@echo "the simulator (python -m detrive_sim.mujoco) and the agent (detrive) are separate processes"
+	@echo "talking over Zenoh in lockstep; the leaderboard rules score every route."
+	./target/release/detrive eval --policy $(SHIPPED_MODEL) $(DEMO_ROUTES) --out runs/demo-model
+	@echo "For comparison, the privileged expert on the same routes:"
+	./target/release/detrive eval --policy expert $(DEMO_ROUTES) --out runs/demo-expert
+	@echo "results: runs/demo-model/results.json, runs/demo-expert/results.json; logs beside them;"
+	@echo "the model's training log and loss curve: models/compact-mujoco/train_log.json, loss.svg"
 
 test: setup test-rust test-python ## Run the whole test suite.
 

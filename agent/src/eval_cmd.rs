@@ -6,7 +6,7 @@ use std::process::{Command, Stdio};
 use std::time::Duration;
 
 use anyhow::{Context, bail};
-use detrive_agent::model::checkpoint;
+use detrive_agent::model::{Model, checkpoint};
 use detrive_agent::policy::ModelPolicy;
 use detrive_bridge::ZenohArgs;
 use detrive_bridge::cli::ServeArgs;
@@ -56,16 +56,65 @@ pub struct EvalArgs {
 }
 
 /// The repository root of this binary (target/<profile>/detrive), if it is one.
-fn repo_root() -> Option<PathBuf> {
+pub fn repo_root() -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
     let root = exe.parent()?.parent()?.parent()?.to_path_buf();
     root.join("sim_adapters").is_dir().then_some(root)
 }
 
-fn free_port() -> anyhow::Result<u16> {
-    Ok(std::net::TcpListener::bind("127.0.0.1:0")?
+/// A loopback endpoint for a child process to listen on.
+pub fn free_endpoint() -> anyhow::Result<String> {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")?
         .local_addr()?
-        .port())
+        .port();
+    Ok(format!("tcp/127.0.0.1:{port}"))
+}
+
+/// Serves `world` at `endpoint` with `model` until the simulator leaves;
+/// writes the agent's final metrics to `report`.
+pub fn serve_child_world(
+    endpoint: &str,
+    world: &str,
+    model: Model,
+    report: &Path,
+) -> anyhow::Result<()> {
+    let zenoh = ZenohArgs {
+        connect: vec![endpoint.to_owned()],
+        ..ZenohArgs::default()
+    };
+    // The serving flags' own defaults, with these set: parsed like the command line.
+    #[derive(clap::Parser)]
+    struct Flags {
+        #[command(flatten)]
+        serve: ServeArgs,
+    }
+    let serve = <Flags as clap::Parser>::try_parse_from([
+        "serve",
+        "--world",
+        world,
+        "--exit-with-world",
+        "--wait-s",
+        "120",
+        "--report-every-s",
+        "60",
+    ])?
+    .serve;
+    let json = crate::serve_report(zenoh, &serve, ModelPolicy::new(model), None)?;
+    std::fs::write(report, json).with_context(|| format!("writing {}", report.display()))
+}
+
+/// Waits for a child process; an error names its log when it failed.
+pub fn wait_child(child: &mut std::process::Child, what: &str, log: &Path) -> anyhow::Result<()> {
+    let status = loop {
+        if let Some(status) = child.try_wait()? {
+            break status;
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    if !status.success() {
+        bail!("{what} failed ({status}); see {}", log.display());
+    }
+    Ok(())
 }
 
 /// Runs `detrive eval`; returns the results.
@@ -98,8 +147,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
                 .with_context(|| format!("--policy {}", path.display()))?,
         )
     };
-    let port = free_port()?;
-    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let endpoint = free_endpoint()?;
     let summary = args.out.join("simulator.json");
     let mut sim = Command::new(&python);
     sim.current_dir(root.join("sim_adapters"))
@@ -141,42 +189,9 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         args.out.join("simulator.log").display()
     );
     if let Some(model) = model {
-        let zenoh = ZenohArgs {
-            connect: vec![endpoint.clone()],
-            ..ZenohArgs::default()
-        };
-        // The serving flags' own defaults, with these set: parsed like the command line.
-        #[derive(clap::Parser)]
-        struct Flags {
-            #[command(flatten)]
-            serve: ServeArgs,
-        }
-        let serve = <Flags as clap::Parser>::try_parse_from([
-            "eval",
-            "--world",
-            "eval",
-            "--exit-with-world",
-            "--wait-s",
-            "120",
-            "--report-every-s",
-            "30",
-        ])?
-        .serve;
-        let report = crate::serve_report(zenoh, &serve, ModelPolicy::new(model), None)?;
-        std::fs::write(args.out.join("agent.json"), report)?;
+        serve_child_world(&endpoint, "eval", model, &args.out.join("agent.json"))?;
     }
-    let status = loop {
-        if let Some(status) = child.try_wait()? {
-            break status;
-        }
-        std::thread::sleep(Duration::from_millis(200));
-    };
-    if !status.success() {
-        bail!(
-            "the simulator failed ({status}); see {}",
-            args.out.join("simulator.log").display()
-        );
-    }
+    wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
     let results = serde_json::json!({
         "policy": args.policy,

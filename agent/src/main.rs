@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod dagger_cmd;
 mod eval_cmd;
 mod model_cmd;
 mod train_cmd;
@@ -135,6 +136,10 @@ enum Command {
     ///
     /// Example: `detrive eval --suite test --policy models/compact.safetensors --out runs/eval`
     Eval(eval_cmd::EvalArgs),
+    /// DAgger: the student drives, the expert labels, mix half and half, retrain.
+    ///
+    /// Example: `detrive dagger --init runs/compact/best.safetensors --data data/mujoco-train --out runs/dagger`
+    Dagger(dagger_cmd::DaggerArgs),
     /// Train a model by imitation from collected shards.
     ///
     /// Example: `detrive train --config compact --data data/mujoco-train --out runs/compact`
@@ -277,6 +282,10 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Eval(args) => {
             eval_cmd::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Dagger(args) => {
+            dagger_cmd::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Train(args) => {

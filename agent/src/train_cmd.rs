@@ -55,7 +55,12 @@ pub struct TrainArgs {
     device: DeviceArg,
 }
 
-fn progress_line(p: &train::Progress, started: &Instant) {
+fn progress_line(p: &train::Progress, started: &Instant, last: &mut Instant) {
+    // At most four updates a second, and always the last step of an epoch.
+    if last.elapsed().as_millis() < 250 && p.step != p.steps {
+        return;
+    }
+    *last = Instant::now();
     let width = 24;
     let filled = (p.step * width).div_ceil(p.steps.max(1)).min(width);
     let left_steps = (p.epochs - p.epoch) * p.steps + (p.steps - p.step);
@@ -123,6 +128,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         checkpoint_every_steps: args.checkpoint_every_steps,
     };
     let mut epoch_started = (0usize, Instant::now());
+    let mut last_line = Instant::now();
     let log = train::train(&mut model, &data, &split, &options, &args.out, log, |p| {
         if p.epoch != epoch_started.0 {
             if epoch_started.0 != 0 {
@@ -130,7 +136,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             }
             epoch_started = (p.epoch, Instant::now());
         }
-        progress_line(&p, &epoch_started.1);
+        progress_line(&p, &epoch_started.1, &mut last_line);
     })?;
     eprintln!();
     for e in &log.epochs {

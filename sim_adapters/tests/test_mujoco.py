@@ -120,15 +120,21 @@ def only(events: list[p.EventKind], kind: type) -> list:
     return [e for e in events if isinstance(e, kind)]
 
 
-def test_running_into_a_crossing_pedestrian_is_exactly_one_pedestrian_collision() -> None:
-    sc = Scenario(
-        "t-ped",
-        "straight",
-        (EgoRoute(("a", "b"), lane=1),),
-        seed=5,
-        pedestrians=(PedestrianSpec(60.0, sudden=True),),
+def sudden_pedestrian() -> World:
+    """A straight road and a pedestrian who steps out 60 m along the route."""
+    return World(
+        Scenario(
+            "t-ped",
+            "straight",
+            (EgoRoute(("a", "b"), lane=1),),
+            seed=5,
+            pedestrians=(PedestrianSpec(60.0, sudden=True),),
+        )
     )
-    world = World(sc)
+
+
+def test_running_into_a_crossing_pedestrian_is_exactly_one_pedestrian_collision() -> None:
+    world = sudden_pedestrian()
     events = drive(world, lambda w: p.Controls(0.0, 0.6, 0.0), 400)
     hits = only(events, p.Collision)
     assert [h.target for h in hits] == [p.CollisionTarget.PEDESTRIAN], events
@@ -144,14 +150,7 @@ def test_running_into_a_crossing_pedestrian_is_exactly_one_pedestrian_collision(
 
 
 def test_the_expert_stops_for_the_same_pedestrian() -> None:
-    sc = Scenario(
-        "t-ped",
-        "straight",
-        (EgoRoute(("a", "b"), lane=1),),
-        seed=5,
-        pedestrians=(PedestrianSpec(60.0, sudden=True),),
-    )
-    world = World(sc)
+    world = sudden_pedestrian()
     events = drive(world, lambda w: expert.decide_for(w, 0).controls, 1200)
     assert not only(events, p.Collision)
     assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED

@@ -204,6 +204,25 @@ pub fn fake_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
     Proc::spawn("fake simulator", &mut cmd)
 }
 
+/// A freshly initialised checkpoint of a model preset, written by `detrive model init`
+/// into a scratch directory of this process.
+pub fn init_checkpoint(config: &str) -> Result<PathBuf, String> {
+    let dir = std::env::temp_dir().join(format!("detrive-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let path = dir.join(format!("{config}.safetensors"));
+    if !path.is_file() {
+        let status = std::process::Command::new(binary("detrive")?)
+            .args(["model", "init", "--config", config, "--out"])
+            .arg(&path)
+            .status()
+            .map_err(|e| e.to_string())?;
+        if !status.success() {
+            return Err(format!("detrive model init --config {config} failed"));
+        }
+    }
+    Ok(path)
+}
+
 /// `python -m detrive_sim.mujoco run` listening on `port`, with extra arguments.
 pub fn mujoco_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
     let mut cmd = std::process::Command::new(python()?);

@@ -4,19 +4,12 @@
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{agent, binary, fake_simulator, free_port};
+use detrive_tests::{agent, fake_simulator, free_port, init_checkpoint};
 use serde_json::Value;
 
 #[test]
 fn a_compact_checkpoint_drives_every_step_of_four_vehicles() -> Result<()> {
-    let dir = std::env::temp_dir().join(format!("detrive-model-serve-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let checkpoint = dir.join("compact.safetensors");
-    let status = std::process::Command::new(binary("detrive").map_err(|e| anyhow!(e))?)
-        .args(["model", "init", "--config", "compact", "--out"])
-        .arg(&checkpoint)
-        .status()?;
-    ensure!(status.success(), "detrive model init failed");
+    let checkpoint = init_checkpoint("compact").map_err(|e| anyhow!(e))?;
 
     let port = free_port()?;
     // 256x256 frames: the policy resizes them to the compact model's 128x128.

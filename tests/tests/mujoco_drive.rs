@@ -5,19 +5,16 @@
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{agent, binary, free_port, mujoco_simulator};
+use detrive_tests::{agent, free_port, init_checkpoint, mujoco_simulator};
 use serde_json::Value;
 
 #[test]
 fn a_model_drives_two_mujoco_egos_in_lockstep_every_step_answered() -> Result<()> {
-    let dir = std::env::temp_dir().join(format!("detrive-mujoco-drive-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let checkpoint = dir.join("compact.safetensors");
-    let status = std::process::Command::new(binary("detrive").map_err(|e| anyhow!(e))?)
-        .args(["model", "init", "--config", "compact", "--out"])
-        .arg(&checkpoint)
-        .status()?;
-    ensure!(status.success(), "detrive model init failed");
+    let checkpoint = init_checkpoint("compact").map_err(|e| anyhow!(e))?;
+    let dir = checkpoint
+        .parent()
+        .map(std::path::Path::to_path_buf)
+        .unwrap_or_default();
     let summary = dir.join("summary.json");
     let port = free_port()?;
     let summary_arg = summary.to_string_lossy().into_owned();

@@ -241,6 +241,25 @@ const COMPACT_IMAGE: ImageConfig = ImageConfig {
     normalisation: Normalisation::Imagenet,
 };
 
+const RESNET_50: BackboneConfig = BackboneConfig {
+    depth: 50,
+    base_width: 64,
+};
+
+/// DETR's own sizes, shared by the paper and the release.
+const DETR_BASE: DetrConfig = DetrConfig {
+    d_model: 256,
+    heads: 8,
+    encoder_layers: 6,
+    decoder_layers: 6,
+    feedforward_dim: 2048,
+    dropout: 0.1,
+    queries: 100,
+    classes: crate::model::OBJECT_CLASSES,
+    positional: Positional::Sine,
+    box_head: BoxHead::Mlp,
+};
+
 const COMPACT_BACKBONE: BackboneConfig = BackboneConfig {
     depth: 18,
     base_width: 32,
@@ -272,23 +291,9 @@ impl ModelConfig {
         Self {
             name: "paper".into(),
             image: IMAGE_256,
-            backbone: BackboneConfig {
-                depth: 50,
-                base_width: 64,
-            },
+            backbone: RESNET_50,
             architecture: Architecture::Detrive {
-                detr: DetrConfig {
-                    d_model: 256,
-                    heads: 8,
-                    encoder_layers: 6,
-                    decoder_layers: 6,
-                    feedforward_dim: 2048,
-                    dropout: 0.1,
-                    queries: 100,
-                    classes: crate::model::OBJECT_CLASSES,
-                    positional: Positional::Sine,
-                    box_head: BoxHead::Mlp,
-                },
+                detr: DETR_BASE,
                 fusion: FusionConfig {
                     labels: LabelFeature::Argmax,
                     layout: DetectionLayout::PerQuery,
@@ -316,19 +321,9 @@ impl ModelConfig {
                 normalisation: Normalisation::ImagenetOn255,
                 ..IMAGE_256
             },
-            backbone: BackboneConfig {
-                depth: 50,
-                base_width: 64,
-            },
+            backbone: RESNET_50,
             architecture: Architecture::Detrive {
                 detr: DetrConfig {
-                    d_model: 256,
-                    heads: 8,
-                    encoder_layers: 6,
-                    decoder_layers: 6,
-                    feedforward_dim: 2048,
-                    dropout: 0.1,
-                    queries: 100,
                     // COCO's 91 ids: the release starts from DETR's demo weights.
                     classes: 91,
                     positional: Positional::Learned {
@@ -337,6 +332,7 @@ impl ModelConfig {
                         feature_scale: 0.1,
                     },
                     box_head: BoxHead::Linear,
+                    ..DETR_BASE
                 },
                 fusion: FusionConfig {
                     labels: LabelFeature::Argmax,
@@ -366,11 +362,8 @@ impl ModelConfig {
                     encoder_layers: 2,
                     decoder_layers: 2,
                     feedforward_dim: 512,
-                    dropout: 0.1,
                     queries: 16,
-                    classes: crate::model::OBJECT_CLASSES,
-                    positional: Positional::Sine,
-                    box_head: BoxHead::Mlp,
+                    ..DETR_BASE
                 },
                 fusion: FusionConfig {
                     labels: LabelFeature::Objectness,

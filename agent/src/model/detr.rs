@@ -10,7 +10,7 @@ use tch::{Kind, Tensor, nn, nn::Module};
 
 use crate::model::config::{BackboneConfig, BoxHead, DetrConfig, Positional};
 use crate::model::resnet::ResNet;
-use crate::model::transformer::{Positions, Transformer, TransformerConfig};
+use crate::model::transformer::{Positions, Transformer};
 
 /// What the perception module returns.
 #[derive(Debug)]
@@ -45,14 +45,6 @@ impl Detr {
     /// Creates the parameters under `p`.
     pub fn new(p: &nn::Path<'_>, backbone: &BackboneConfig, config: &DetrConfig) -> Self {
         let d = config.d_model;
-        let transformer = TransformerConfig {
-            d_model: d,
-            heads: config.heads,
-            encoder_layers: config.encoder_layers,
-            decoder_layers: config.decoder_layers,
-            feedforward_dim: config.feedforward_dim,
-            dropout: config.dropout,
-        };
         let uniform = nn::Init::Uniform { lo: 0.0, up: 1.0 }; // torch.rand, as the release
         let learned = match config.positional {
             Positional::Sine => None,
@@ -91,7 +83,7 @@ impl Detr {
                 1,
                 Default::default(),
             ),
-            transformer: Transformer::new(&(p / "transformer"), &transformer),
+            transformer: Transformer::new(&(p / "transformer"), config),
             query_pos: p.var("query_pos", &[config.queries, d], uniform),
             learned,
             linear_class: nn::linear(

@@ -8,22 +8,7 @@
 
 use tch::{Tensor, nn, nn::Module};
 
-/// Sizes of the transformer.
-#[derive(Debug, Clone, Copy)]
-pub struct TransformerConfig {
-    /// Width.
-    pub d_model: i64,
-    /// Attention heads.
-    pub heads: i64,
-    /// Encoder layers.
-    pub encoder_layers: usize,
-    /// Decoder layers.
-    pub decoder_layers: usize,
-    /// Feed-forward width.
-    pub feedforward_dim: i64,
-    /// Dropout (training only).
-    pub dropout: f64,
-}
+use crate::model::config::DetrConfig;
 
 /// `nn.MultiheadAttention`: packed input projection, output projection.
 #[derive(Debug)]
@@ -98,7 +83,7 @@ struct FeedForward {
 }
 
 impl FeedForward {
-    fn new(p: &nn::Path<'_>, config: &TransformerConfig) -> Self {
+    fn new(p: &nn::Path<'_>, config: &DetrConfig) -> Self {
         let (d, ff) = (config.d_model, config.feedforward_dim);
         Self {
             linear1: nn::linear(p / "linear1", d, ff, Default::default()),
@@ -129,7 +114,7 @@ struct EncoderLayer {
 }
 
 impl EncoderLayer {
-    fn new(p: nn::Path<'_>, config: &TransformerConfig) -> Self {
+    fn new(p: nn::Path<'_>, config: &DetrConfig) -> Self {
         let d = config.d_model;
         Self {
             self_attn: Attention::new(&p / "self_attn", d, config.heads, config.dropout),
@@ -161,7 +146,7 @@ struct DecoderLayer {
 }
 
 impl DecoderLayer {
-    fn new(p: nn::Path<'_>, config: &TransformerConfig) -> Self {
+    fn new(p: nn::Path<'_>, config: &DetrConfig) -> Self {
         let d = config.d_model;
         Self {
             self_attn: Attention::new(&p / "self_attn", d, config.heads, config.dropout),
@@ -218,7 +203,7 @@ pub struct Transformer {
 
 impl Transformer {
     /// Creates the parameters under `p` (`encoder.*`, `decoder.*`).
-    pub fn new(p: &nn::Path<'_>, config: &TransformerConfig) -> Self {
+    pub fn new(p: &nn::Path<'_>, config: &DetrConfig) -> Self {
         let encoder = (0..config.encoder_layers)
             .map(|i| EncoderLayer::new(p / "encoder" / "layers" / i, config))
             .collect();

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import protocol as p
+from ..net import ZenohArgs
 from . import expert as expert_mod
 from . import suites
 from .world import World
@@ -138,6 +139,67 @@ def collect_scenario(
     return kept
 
 
+def collect_student(
+    sim,
+    sc: suites.Scenario,
+    episode: int,
+    *,
+    world_id: str,
+    every: int,
+    factor: int,
+    max_steps: int,
+) -> tuple[list[Sample], dict]:
+    """DAgger: the student (an agent over Zenoh) drives; every recorded state is
+    labelled by the expert's rollout from that state. Returns the samples and
+    the episode's outcome."""
+    world = World(sc)
+    fmt, intr, mount = world.camera_spec()
+    vid = p.VehicleId("ego0")
+    wid = p.WorldId(world_id)
+    samples: list[Sample] = []
+    collisions = 0
+    while world.egos[0].monitor.ended is None and world.step_index < max_steps:
+        step = world.step_index
+        header = p.Header(wid, vid, episode, step, world.time_s, time.time_ns())
+        pixels = world.render(0)
+        command, target = world.route_target(0)
+        sim.publish_step(
+            header=header,
+            cameras=[p.CameraFrame(header, p.SensorId("front"), fmt, intr, mount, pixels)],
+            speed=p.Speed(header, world.speed(0)),
+            route=p.Route(header, command, target, None),
+        )
+        if step % every == 0:
+            decision = expert_mod.decide_for(world, 0)
+            labels = expert_mod.waypoint_labels(world, 0)
+            xy, yaw = world.ego_pose(0)
+            samples.append(
+                Sample(
+                    downsample(pixels, factor),
+                    world.speed(0),
+                    int(command),
+                    reference_from_ego(*target),
+                    (decision.controls.steer, decision.controls.throttle, decision.controls.brake),
+                    step,
+                    (float(xy[0]), float(xy[1]), yaw),
+                    np.array([reference_from_ego(f, lft) for f, lft in labels], np.float32),
+                )
+            )
+        applied = sim.collect()[vid]
+        world.apply(0, applied.controls)
+        events = world.step()[0]
+        collisions += sum(isinstance(e, p.Collision) for e in events)
+    outcome = {
+        "scenario": sc.name,
+        "steps": world.step_index,
+        "completion": world.egos[0].monitor.completion,
+        "collisions": collisions,
+        "end": (world.egos[0].monitor.ended or p.EndReason.ABORTED).name.lower(),
+    }
+    world.close()
+    return samples, outcome
+
+
 def write_shard(path: Path, samples: list[Sample], meta: dict) -> None:
     from safetensors.numpy import save_file
 
@@ -178,6 +240,8 @@ def main(argv: list[str] | None = None) -> int:
     scenarios = scenarios[k::n]
     args.out.mkdir(parents=True, exist_ok=True)
     factor = 256 // args.size
+    if args.student:
+        return _main_student(args, scenarios, factor)
     total, start = 0, time.perf_counter()
     for i, sc in enumerate(scenarios):
         shard = args.out / f"{sc.name}.safetensors"
@@ -200,6 +264,55 @@ def main(argv: list[str] | None = None) -> int:
             total,
             time.perf_counter() - start,
         )
+    return 0
+
+
+def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], factor: int) -> int:
+    from ..runtime import Simulator
+    from .run import vehicle_specs
+
+    session = ZenohArgs.from_namespace(args).open()
+    outcomes = []
+    total, start = 0, time.perf_counter()
+    try:
+        first = World(scenarios[0])
+        specs = vehicle_specs(first)
+        first.close()
+        with Simulator(
+            session,
+            world=args.world,
+            vehicles=specs,
+            mode=p.Lockstep(10_000, p.Fallback.BRAKE),
+            control_rate_hz=20.0,
+            simulator="detrive_sim.mujoco.collect --student",
+        ) as sim:
+            if not sim.wait_for_claims(args.wait_agents_s):
+                log.error("no agent claimed the vehicle within %.0f s", args.wait_agents_s)
+                return 1
+            for i, sc in enumerate(scenarios):
+                samples, outcome = collect_student(
+                    sim, sc, i, world_id=args.world, every=args.every, factor=factor, max_steps=args.max_steps
+                )
+                outcomes.append(outcome)
+                if samples:
+                    meta = {"scenario": sc.name, "seed": sc.seed, "every": args.every, "student": True}
+                    write_shard(args.out / f"{sc.name}.safetensors", samples, meta)
+                total += len(samples)
+                log.info(
+                    "[%d/%d] %s: student %.0f%%, %d collisions, %s; %d samples (%d in all, %.0f s)",
+                    i + 1,
+                    len(scenarios),
+                    sc.name,
+                    100 * outcome["completion"],
+                    outcome["collisions"],
+                    outcome["end"],
+                    len(samples),
+                    total,
+                    time.perf_counter() - start,
+                )
+    finally:
+        session.close()
+    (args.out / "student_outcomes.json").write_text(json.dumps(outcomes, indent=2))
     return 0
 
 

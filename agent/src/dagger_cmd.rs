@@ -1,0 +1,205 @@
+//! `detrive dagger`: the student drives, the expert labels the states it
+//! visits, the new data is mixed half and half with the old, retrain.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use anyhow::{Context, bail};
+use detrive_agent::model::checkpoint;
+use detrive_agent::train;
+use tch::Tensor;
+
+/// Flags of `detrive dagger`.
+#[derive(clap::Args, Debug)]
+pub struct DaggerArgs {
+    /// The student to start from (a checkpoint trained on expert data).
+    #[arg(long)]
+    init: PathBuf,
+    /// The data it was trained on (shard files or directories; repeatable).
+    #[arg(long, required = true)]
+    data: Vec<PathBuf>,
+    /// Output directory: iter<k>/new (the student's states), iter<k>/model.
+    #[arg(long)]
+    out: PathBuf,
+    /// DAgger iterations (the paper: 12).
+    #[arg(long, default_value_t = 3)]
+    iterations: usize,
+    /// The split the student drives.
+    #[arg(long, default_value = "train")]
+    suite: String,
+    /// Drive only every N-th scenario of the suite (1 = all).
+    #[arg(long, default_value_t = 1)]
+    scenario_stride: usize,
+    /// Record every N-th step the student drives.
+    #[arg(long, default_value_t = 4)]
+    every: u32,
+    /// End a student route after N steps.
+    #[arg(long, default_value_t = 1500)]
+    max_steps: u32,
+    /// Training epochs per iteration (fine-tuning from the previous student).
+    #[arg(long, default_value_t = 2)]
+    epochs: usize,
+    /// Samples per step.
+    #[arg(long, default_value_t = 32)]
+    batch: i64,
+    /// Learning rate of the fine-tuning.
+    #[arg(long, default_value_t = 1e-4)]
+    lr: f64,
+    /// Seed of the mixing and the training.
+    #[arg(long, default_value_t = 0)]
+    seed: i64,
+    /// The project's Python (default: .venv/bin/python beside the repository of this binary).
+    #[arg(long)]
+    python: Option<PathBuf>,
+}
+
+fn link_or_copy(from: &Path, to: &Path) -> std::io::Result<()> {
+    if to.exists() {
+        return Ok(());
+    }
+    let from = from.canonicalize()?;
+    std::os::unix::fs::symlink(&from, to).or_else(|_| std::fs::copy(&from, to).map(|_| ()))
+}
+
+/// Old shards chosen (deterministically) until they hold as many samples as the new ones.
+fn half_and_half(old: &[PathBuf], new_samples: i64, seed: i64) -> anyhow::Result<Vec<PathBuf>> {
+    let mut order: Vec<(u64, &PathBuf)> = old
+        .iter()
+        .map(|p| {
+            let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ seed as u64;
+            for b in p.to_string_lossy().bytes() {
+                h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            }
+            (h, p)
+        })
+        .collect();
+    order.sort();
+    let (mut chosen, mut count) = (Vec::new(), 0i64);
+    for (_, path) in order {
+        if count >= new_samples {
+            break;
+        }
+        let n = Tensor::read_safetensors(path)
+            .with_context(|| format!("reading {}", path.display()))?
+            .into_iter()
+            .find(|(name, _)| name == "speed_mps")
+            .map_or(0, |(_, t)| t.size()[0]);
+        count += n;
+        chosen.push(path.clone());
+    }
+    Ok(chosen)
+}
+
+/// Runs `detrive dagger`.
+pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
+    let root = crate::eval_cmd::repo_root()
+        .context("cannot find the repository (sim_adapters/) beside this binary")?;
+    let python = args
+        .python
+        .clone()
+        .unwrap_or_else(|| root.join(".venv/bin/python"));
+    if !python.is_file() {
+        bail!(
+            "{} is missing: run `make setup`, or pass --python",
+            python.display()
+        );
+    }
+    let mut student = args.init.clone();
+    let mut all_shards = train::dataset::shard_paths(&args.data)?;
+    for k in 1..=args.iterations {
+        let dir = args.out.join(format!("iter{k}"));
+        let new = dir.join("new");
+        std::fs::create_dir_all(&new)?;
+        eprintln!(
+            "dagger iteration {k}/{}: {} drives the {} suite",
+            args.iterations,
+            student.display(),
+            args.suite
+        );
+        // 1. The student drives; the expert labels.
+        let port = std::net::TcpListener::bind("127.0.0.1:0")?
+            .local_addr()?
+            .port();
+        let endpoint = format!("tcp/127.0.0.1:{port}");
+        let log = std::fs::File::create(dir.join("collect.log"))?;
+        let mut collector = Command::new(&python)
+            .current_dir(root.join("sim_adapters"))
+            .args([
+                "-m",
+                "detrive_sim.mujoco.collect",
+                "--student",
+                "--world",
+                "dagger",
+                "--listen",
+                &endpoint,
+            ])
+            .args([
+                "--suite",
+                &args.suite,
+                "--part",
+                &format!("0/{}", args.scenario_stride.max(1)),
+            ])
+            .args([
+                "--every",
+                &args.every.to_string(),
+                "--max-steps",
+                &args.max_steps.to_string(),
+            ])
+            .args(["--seed", &(args.seed + k as i64).to_string()])
+            .arg("--out")
+            .arg(&new)
+            .stdout(Stdio::null())
+            .stderr(log)
+            .spawn()
+            .context("starting the collector")?;
+        let model = checkpoint::load(&student, tch::Device::Cpu, None)?;
+        let image = model.config().image;
+        crate::eval_cmd::serve_child_world(&endpoint, "dagger", model, &dir.join("agent.json"))?;
+        crate::eval_cmd::wait_child(&mut collector, "the collector", &dir.join("collect.log"))?;
+        // 2. Half new, half old.
+        let new_shards = train::dataset::shard_paths(std::slice::from_ref(&new))?;
+        let new_samples = train::Dataset::load(&new_shards, (image.height, image.width))?.len();
+        let mix = dir.join("mix");
+        std::fs::create_dir_all(&mix)?;
+        for path in half_and_half(&all_shards, new_samples, args.seed + k as i64)? {
+            let name = path.file_name().map(PathBuf::from).unwrap_or_default();
+            link_or_copy(&path, &mix.join(name))?;
+        }
+        eprintln!(
+            "dagger iteration {k}: {new_samples} new samples, mixed with as many old ones; retraining"
+        );
+        // 3. Retrain from the current student.
+        #[derive(clap::Parser)]
+        struct TrainFlags {
+            #[command(flatten)]
+            train: crate::train_cmd::TrainArgs,
+        }
+        let model_dir = dir.join("model");
+        let init = student.to_string_lossy().into_owned();
+        let train_args = <TrainFlags as clap::Parser>::try_parse_from([
+            "train".to_owned(),
+            "--init".into(),
+            init,
+            "--data".into(),
+            new.to_string_lossy().into_owned(),
+            "--data".into(),
+            mix.to_string_lossy().into_owned(),
+            "--out".into(),
+            model_dir.to_string_lossy().into_owned(),
+            "--epochs".into(),
+            args.epochs.to_string(),
+            "--batch".into(),
+            args.batch.to_string(),
+            "--lr".into(),
+            args.lr.to_string(),
+            "--seed".into(),
+            (args.seed + k as i64).to_string(),
+        ])?
+        .train;
+        crate::train_cmd::run(train_args)?;
+        all_shards.extend(new_shards);
+        student = model_dir.join("best.safetensors");
+    }
+    eprintln!("dagger: final student {}", student.display());
+    Ok(())
+}

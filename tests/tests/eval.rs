@@ -1,0 +1,102 @@
+//! `detrive eval` end to end: the simulator and the agent as separate
+//! processes, `results.json` in the leaderboard's layout.
+
+use std::process::Command;
+
+use anyhow::{Result, anyhow, ensure};
+use detrive_tests::{binary, init_checkpoint};
+use serde_json::Value;
+
+fn eval(args: &[&str]) -> Result<(std::process::Output, std::path::PathBuf)> {
+    let out = std::env::temp_dir().join(format!(
+        "detrive-eval-{}-{}",
+        std::process::id(),
+        args.join("-").len()
+    ));
+    let _ = std::fs::remove_dir_all(&out);
+    let output = Command::new(binary("detrive").map_err(|e| anyhow!(e))?)
+        .arg("eval")
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .output()?;
+    Ok((output, out))
+}
+
+#[test]
+fn the_expert_scores_a_route_into_results_json() -> Result<()> {
+    let (output, out) = eval(&["--policy", "expert", "--scenario", "val-straight-0"])?;
+    ensure!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
+    assert_eq!(results["global"]["route_completion"], 100.0);
+    let per_km = results["global"]["infractions_per_km"]
+        .as_object()
+        .cloned()
+        .unwrap_or_default();
+    for key in [
+        "collisions_pedestrian",
+        "collisions_vehicle",
+        "collisions_layout",
+        "red_light",
+        "stop_sign",
+        "outside_route_lanes",
+        "route_deviation",
+        "route_timeout",
+        "agent_blocked",
+    ] {
+        assert!(per_km.contains_key(key), "{key} missing: {per_km:?}");
+    }
+    let routes = results["routes"].as_array().cloned().unwrap_or_default();
+    assert_eq!(routes.len(), 1);
+    assert_eq!(routes[0]["status"], "route_completed");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("driving score (mean)"));
+    Ok(())
+}
+
+#[test]
+fn a_checkpoint_drives_over_the_bridge_with_every_step_answered() -> Result<()> {
+    let checkpoint = init_checkpoint("compact").map_err(|e| anyhow!(e))?;
+    let path = checkpoint.to_string_lossy().into_owned();
+    let (output, out) = eval(&[
+        "--policy",
+        &path,
+        "--scenario",
+        "val-intersection-left-0",
+        "--max-steps",
+        "40",
+    ])?;
+    ensure!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    assert_eq!(results["steps"], 40, "{results:#}");
+    assert_eq!(results["fallbacks"], 0, "{results:#}");
+    assert_eq!(results["routes"][0]["status"], "aborted");
+    let agent: Value = serde_json::from_str(&std::fs::read_to_string(out.join("agent.json"))?)?;
+    assert_eq!(agent["steps_served"], 40);
+    Ok(())
+}
+
+#[test]
+fn a_missing_checkpoint_is_a_clear_error() -> Result<()> {
+    let (output, _) = eval(&[
+        "--policy",
+        "/nonexistent/model.safetensors",
+        "--scenario",
+        "val-straight-0",
+    ])?;
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("/nonexistent/model.safetensors"),
+        "{stderr}"
+    );
+    Ok(())
+}
