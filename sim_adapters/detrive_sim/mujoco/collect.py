@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import protocol as p
-from ..net import ZenohArgs
+from ..net import ZenohArgs, add_zenoh_args
 from . import expert as expert_mod
 from . import suites
 from .world import World
@@ -233,6 +233,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--part", default="0/1", help="K/N: take every N-th scenario starting at K (parallel runs)"
     )
+    ap.add_argument(
+        "--student",
+        action="store_true",
+        help="DAgger: an agent over Zenoh drives (connect it to --listen), the expert labels every state",
+    )
+    ap.add_argument("--world", default="dagger", help="with --student: the world id the agent serves")
+    ap.add_argument("--max-steps", type=int, default=1500, help="with --student: end a route after N steps")
+    ap.add_argument("--wait-agents-s", type=float, default=120.0)
+    add_zenoh_args(ap)
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     scenarios = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
