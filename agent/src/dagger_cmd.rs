@@ -110,6 +110,8 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
         let dir = args.out.join(format!("iter{k}"));
         let new = dir.join("new");
         std::fs::create_dir_all(&new)?;
+        // The collector runs in sim_adapters/: hand it an absolute path.
+        let new = new.canonicalize()?;
         eprintln!(
             "dagger iteration {k}/{}: {} drives the {} suite",
             args.iterations,

@@ -136,6 +136,12 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
+    // The simulator runs in sim_adapters/: hand it absolute paths.
+    let out = args
+        .out
+        .canonicalize()
+        .with_context(|| format!("resolving {}", args.out.display()))?;
+    let args = EvalArgs { out, ..args };
     let expert = args.policy == "expert";
     let model = if expert {
         None

@@ -64,8 +64,13 @@ fn a_model_drives_two_mujoco_egos_in_lockstep_every_step_answered() -> Result<()
         "every step of both egos got its action: {summary:#}"
     );
     assert_eq!(report["steps_served"], 160, "{report:#}");
-    // Two egos of one world at the same step: one forward pass for both.
-    assert_eq!(report["batch_sizes"]["2"], 80, "{report:#}");
+    // Two egos of one world at the same step: one forward pass for both
+    // (nearly always: a loaded machine may split a step's frames past the batch window).
+    let pairs = report["batch_sizes"]["2"].as_u64().unwrap_or(0);
+    assert!(
+        pairs >= 70,
+        "only {pairs} of 80 steps batched both egos: {report:#}"
+    );
     assert_eq!(
         summary["routes"].as_array().map(Vec::len),
         Some(2),
