@@ -56,8 +56,8 @@ build: $(STAMPS)/venv ## Build the workspace in release mode.
 SHIPPED_MODEL := models/compact-mujoco.safetensors
 DEMO_ROUTES := --scenario test-town2-0 --scenario test-pedestrian-0
 demo: setup ## The main job: the shipped Detrive model drives MuJoCo test routes over Zenoh, scored.
-	@echo "Detrive demo: the shipped compact Detrive model ($(SHIPPED_MODEL), trained here on the"
-	@echo "expert's MuJoCo data) drives two routes of the test split, which no training run saw:"
+	@echo "Detrive demo: the shipped compact Detrive model ($(SHIPPED_MODEL), trained here by imitation"
+	@echo "of the expert's MuJoCo data plus one DAgger iteration) drives two test routes no training saw:"
 	@echo "the simulator (python -m detrive_sim.mujoco) and the agent (detrive) are separate processes"
 	@echo "talking over Zenoh in lockstep; the leaderboard rules score every route."
 	./target/release/detrive eval --policy $(SHIPPED_MODEL) $(DEMO_ROUTES) --out runs/demo-model
