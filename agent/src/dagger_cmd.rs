@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use anyhow::{Context, bail};
+use anyhow::Context;
 use detrive_agent::model::checkpoint;
 use detrive_agent::train;
 use tch::Tensor;
@@ -92,18 +92,7 @@ fn half_and_half(old: &[PathBuf], new_samples: i64, seed: i64) -> anyhow::Result
 
 /// Runs `detrive dagger`.
 pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
-    let root = crate::eval_cmd::repo_root()
-        .context("cannot find the repository (sim_adapters/) beside this binary")?;
-    let python = args
-        .python
-        .clone()
-        .unwrap_or_else(|| root.join(".venv/bin/python"));
-    if !python.is_file() {
-        bail!(
-            "{} is missing: run `make setup`, or pass --python",
-            python.display()
-        );
-    }
+    let (root, python) = crate::eval_cmd::project_python(args.python.clone())?;
     let mut student = args.init.clone();
     let mut all_shards = train::dataset::shard_paths(&args.data)?;
     for k in 1..=args.iterations {

@@ -56,10 +56,24 @@ pub struct EvalArgs {
 }
 
 /// The repository root of this binary (target/<profile>/detrive), if it is one.
-pub fn repo_root() -> Option<PathBuf> {
+fn repo_root() -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
     let root = exe.parent()?.parent()?.parent()?.to_path_buf();
     root.join("sim_adapters").is_dir().then_some(root)
+}
+
+/// The repository root and its Python (`--python` if given, else `.venv/bin/python`).
+pub fn project_python(python: Option<PathBuf>) -> anyhow::Result<(PathBuf, PathBuf)> {
+    let root =
+        repo_root().context("cannot find the repository (sim_adapters/) beside this binary")?;
+    let python = python.unwrap_or_else(|| root.join(".venv/bin/python"));
+    if !python.is_file() {
+        bail!(
+            "{} is missing: run `make setup`, or pass --python",
+            python.display()
+        );
+    }
+    Ok((root, python))
 }
 
 /// A loopback endpoint for a child process to listen on.
@@ -122,18 +136,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     if args.sim == Sim::Sumo {
         bail!("--sim sumo: the SUMO adapter is not built yet (see the README's status table)");
     }
-    let root =
-        repo_root().context("cannot find the repository (sim_adapters/) beside this binary")?;
-    let python = args
-        .python
-        .clone()
-        .unwrap_or_else(|| root.join(".venv/bin/python"));
-    if !python.is_file() {
-        bail!(
-            "{} is missing: run `make setup`, or pass --python",
-            python.display()
-        );
-    }
+    let (root, python) = project_python(args.python.clone())?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     // The simulator runs in sim_adapters/: hand it absolute paths.
