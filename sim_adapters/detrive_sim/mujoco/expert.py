@@ -24,7 +24,7 @@ from .layout import STEP_M
 from .route import Route
 from .scene import CAR
 from .traffic import Lights, idm_acceleration
-from .world import CONTROL_DT_S, PHYSICS_STEPS, Actor, World
+from .world import CONTROL_DT_S, PHYSICS_STEPS, Actor, World, set_actuators
 
 __all__ = ["EXPERT_NAME", "Decision", "decide", "waypoint_labels"]
 
@@ -186,9 +186,7 @@ def waypoint_labels(
             layout=world.layout,
         )
         controls = decision.controls
-        data.ctrl[ego.steer] = -controls.steer * CAR.max_steer_rad
-        data.ctrl[ego.drive] = controls.throttle if controls.brake < 0.05 else 0.0
-        data.ctrl[ego.brake] = controls.brake
+        set_actuators(data, ego, controls)
         mujoco.mj_step(m, data, nstep=PHYSICS_STEPS)
         if k % steps_per_label == 0:
             d = data.xpos[body][:2] - xy0

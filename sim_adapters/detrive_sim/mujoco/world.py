@@ -8,6 +8,7 @@ full brake, out-of-range values are clamped, and both are counted.
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 from dataclasses import dataclass, field
@@ -66,6 +67,14 @@ class Ego:
     applied: p.Controls = p.Controls.BRAKE
     clamped: int = 0
     invalid: int = 0
+
+
+def set_actuators(data: mujoco.MjData, ego: Ego, controls: p.Controls) -> None:
+    """Writes valid controls to an ego's actuators (positive steer is to the right;
+    the drive is cut while braking). The one mapping for the world and the expert's rollouts."""
+    data.ctrl[ego.steer] = -controls.steer * scene_mod.CAR.max_steer_rad
+    data.ctrl[ego.drive] = controls.throttle if controls.brake < 0.05 else 0.0
+    data.ctrl[ego.brake] = controls.brake
 
 
 class World:
@@ -232,11 +241,7 @@ class World:
                 ego.clamped += 1
             controls = p.Controls(steer, throttle, brake)
         ego.applied = controls
-        d = self.data
-        angle = -controls.steer * scene_mod.CAR.max_steer_rad  # positive steer is to the right
-        d.ctrl[ego.steer] = angle
-        d.ctrl[ego.drive] = controls.throttle if controls.brake < 0.05 else 0.0
-        d.ctrl[ego.brake] = controls.brake
+        set_actuators(self.data, ego, controls)
 
     def step(self) -> dict[int, list[p.EventKind]]:
         """Advances the world by one control step; returns each ego's events."""
@@ -422,8 +427,15 @@ class World:
         self.renderer.update_scene(self.data, camera=self.egos[index].camera)
         return self.renderer.render()
 
+    @functools.cached_property
+    def _camera_spec(self) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]:
+        return self._compute_camera_spec()
+
     def camera_spec(self) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]:
-        """Format, intrinsics and mount (optical frame: x right, y down, z forward)."""
+        """Format, intrinsics and mount (optical frame: x right, y down, z forward); fixed per world."""
+        return self._camera_spec
+
+    def _compute_camera_spec(self) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]:
         fmt = p.ImageFormat.packed(self.width, self.height, p.Encoding.RGB8)
         f = (self.height / 2) / math.tan(math.radians(CAMERA_FOVY_DEG) / 2)
         intr = p.Intrinsics(f, f, self.width / 2, self.height / 2)
