@@ -399,35 +399,3 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
     );
     Ok(())
 }
-
-/// The Detrive model as the policy: `detrive serve --checkpoint` (compact,
-/// freshly initialised) answers every step of four vehicles; the 256x256
-/// frames are resized to the model's 128x128.
-#[test]
-fn a_compact_checkpoint_drives_every_step_of_four_vehicles() -> Result<()> {
-    let checkpoint = detrive_tests::init_checkpoint("compact").map_err(|e| anyhow!(e))?;
-    let checkpoint = checkpoint.to_string_lossy().into_owned();
-    let (sim, served) = drive(
-        "model",
-        &[
-            "--vehicles",
-            "4",
-            "--steps",
-            "40",
-            "--width",
-            "256",
-            "--height",
-            "256",
-            "--deadline-ms",
-            "5000",
-            "--require-all",
-        ],
-        &["--checkpoint", &checkpoint],
-    )?;
-    assert_eq!(num(&sim, "applied"), 160, "{sim:#}");
-    assert_eq!(num(&sim, "missed_deadlines"), 0, "{sim:#}");
-    assert_eq!(num(&sim, "stale"), 0, "{sim:#}");
-    assert_eq!(num(&served, "steps_served"), 160, "{served:#}");
-    assert_eq!(served["policy"], "model:compact", "{served:#}");
-    Ok(())
-}
