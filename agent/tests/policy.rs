@@ -15,15 +15,20 @@ use detrive_protocol::{
 };
 use tch::Device;
 
-/// The same weights every time: the seed is global to libtorch, so
-/// initialisations of parallel tests take turns.
-fn policy(config: ModelConfig) -> ModelPolicy {
+/// The same weights every time. libtorch's generator is global to the
+/// process, so every initialisation in this binary takes its turn here: a
+/// model built in a parallel test would otherwise draw numbers in between.
+fn seeded_model(config: ModelConfig) -> Model {
     static SEEDED: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _turn = SEEDED
         .lock()
         .unwrap_or_else(std::sync::PoisonError::into_inner);
     tch::manual_seed(9);
-    ModelPolicy::new(Model::new(config, Device::Cpu).unwrap())
+    Model::new(config, Device::Cpu).unwrap()
+}
+
+fn policy(config: ModelConfig) -> ModelPolicy {
+    ModelPolicy::new(seeded_model(config))
 }
 
 fn header(vehicle: &str, episode: u64, step: u64) -> Header {
@@ -197,7 +202,7 @@ fn bgr_and_rgba_frames_are_read_as_the_same_colours() {
 /// A compact model whose waypoints are 1 m apart, slightly to the right,
 /// whatever it sees: the PID controllers are then neither saturated nor idle.
 fn steady_policy() -> ModelPolicy {
-    let model = Model::new(ModelConfig::compact(), Device::Cpu).unwrap();
+    let model = seeded_model(ModelConfig::compact());
     let vars = model.var_store().variables();
     tch::no_grad(|| {
         let _ = vars["output.weight"].shallow_clone().zero_();
