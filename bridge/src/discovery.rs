@@ -6,6 +6,7 @@ use detrive_protocol::keys::{Key, Pattern};
 use detrive_protocol::{AgentId, VehicleId, WorldId, WorldInfo, codec};
 use zenoh::Session;
 use zenoh::liveliness::LivelinessToken;
+use zenoh::sample::SampleKind;
 
 use crate::error::{BridgeError, zenoh_err};
 
@@ -165,55 +166,73 @@ pub async fn find_world(
     Err(not_found())
 }
 
-/// Claims `vehicle` for `agent`: refused if another agent holds a claim.
-/// The claim lasts as long as the returned token.
+/// How long an agent waits for the simulator to answer a claim.
+pub const CLAIM_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// Claims `vehicle` for `agent`; the claim lasts as long as the returned
+/// token.
+///
+/// The simulator arbitrates (PROTOCOL.md section 3): it follows the first
+/// claim token it sees for a vehicle and names that agent with a holder
+/// token. This declares the claim token, then waits for the holder token:
+/// naming this agent, the vehicle is ours; naming another, the claim is
+/// withdrawn and refused. Asking the other agents for their tokens instead
+/// would race with the routing of those tokens, which reach this session
+/// through the simulator only once the peers have found each other.
 pub async fn claim(
     session: &Session,
     world: &WorldId,
     vehicle: &VehicleId,
     agent: &AgentId,
 ) -> Result<LivelinessToken, BridgeError> {
-    if let Some(holder) = holder(session, world, vehicle).await?
-        && holder != *agent
-    {
+    let holders = session
+        .liveliness()
+        .declare_subscriber(Pattern::world(world).vehicle(vehicle).holders())
+        .history(true)
+        .await
+        .map_err(zenoh_err("subscribing to the vehicle's holder"))?;
+    let key = Key::Claim {
+        world: world.clone(),
+        vehicle: vehicle.clone(),
+        agent: agent.clone(),
+    };
+    let token = session
+        .liveliness()
+        .declare_token(key.expr())
+        .await
+        .map_err(zenoh_err("declaring the claim token"))?;
+    let deadline = tokio::time::Instant::now() + CLAIM_TIMEOUT;
+    loop {
+        let sample = tokio::time::timeout_at(deadline, holders.recv_async())
+            .await
+            .map_err(|_| BridgeError::ClaimUnanswered {
+                world: world.clone(),
+                vehicle: vehicle.clone(),
+                waited_ms: CLAIM_TIMEOUT.as_millis() as u64,
+            })?
+            .map_err(|e| BridgeError::Zenoh {
+                what: "waiting for the vehicle's holder",
+                reason: e.to_string(),
+            })?;
+        if sample.kind() != SampleKind::Put {
+            continue;
+        }
+        let Ok(Key::Holder { agent: holder, .. }) = Key::parse(sample.key_expr().as_str()) else {
+            continue;
+        };
+        if holder == *agent {
+            return Ok(token);
+        }
+        token
+            .undeclare()
+            .await
+            .map_err(zenoh_err("withdrawing a refused claim"))?;
         return Err(BridgeError::AlreadyClaimed {
             world: world.clone(),
             vehicle: vehicle.clone(),
             holder,
         });
     }
-    let key = Key::Claim {
-        world: world.clone(),
-        vehicle: vehicle.clone(),
-        agent: agent.clone(),
-    };
-    session
-        .liveliness()
-        .declare_token(key.expr())
-        .await
-        .map_err(zenoh_err("declaring the claim token"))
-}
-
-/// The agent that holds the claim of `vehicle`, if any.
-pub async fn holder(
-    session: &Session,
-    world: &WorldId,
-    vehicle: &VehicleId,
-) -> Result<Option<AgentId>, BridgeError> {
-    let replies = session
-        .liveliness()
-        .get(Pattern::world(world).vehicle(vehicle).claims())
-        .timeout(Duration::from_secs(2))
-        .await
-        .map_err(zenoh_err("querying claims"))?;
-    while let Ok(reply) = replies.recv_async().await {
-        if let Ok(sample) = reply.result()
-            && let Ok(Key::Claim { agent, .. }) = Key::parse(sample.key_expr().as_str())
-        {
-            return Ok(Some(agent));
-        }
-    }
-    Ok(None)
 }
 
 #[cfg(test)]

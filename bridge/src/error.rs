@@ -55,6 +55,20 @@ pub enum BridgeError {
         /// The agent holding the claim.
         holder: AgentId,
     },
+    /// The simulator did not say which agent holds a claimed vehicle.
+    #[error(
+        "the simulator of world \"{world}\" did not answer the claim of vehicle \"{vehicle}\" \
+         within {waited_ms} ms (a simulator names the agent it follows with a holder token, \
+         PROTOCOL.md section 3; does it speak this version of the protocol?)"
+    )]
+    ClaimUnanswered {
+        /// The world.
+        world: WorldId,
+        /// The vehicle.
+        vehicle: VehicleId,
+        /// How long the agent waited.
+        waited_ms: u64,
+    },
     /// A message could not be encoded.
     #[error("encoding: {0}")]
     Codec(#[from] CodecError),

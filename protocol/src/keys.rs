@@ -87,6 +87,17 @@ pub enum Key {
         /// The agent holding the claim.
         agent: AgentId,
     },
+    /// `<world>/<vehicle>/holder/<agent>`: liveliness token of the simulator
+    /// while it applies that agent's actions to the vehicle: its answer to
+    /// the claims it has seen, which an agent waits for before it drives.
+    Holder {
+        /// The world.
+        world: WorldId,
+        /// The vehicle.
+        vehicle: VehicleId,
+        /// The agent whose claim the simulator follows.
+        agent: AgentId,
+    },
     /// `<world>/<vehicle>/camera/<sensor>`: [`crate::CameraFrame`]s.
     Camera {
         /// The world.
@@ -183,6 +194,11 @@ impl Key {
                 vehicle,
                 agent,
             } => format!("{ROOT}/{world}/{vehicle}/claim/{agent}"),
+            Self::Holder {
+                world,
+                vehicle,
+                agent,
+            } => format!("{ROOT}/{world}/{vehicle}/holder/{agent}"),
             Self::Camera {
                 world,
                 vehicle,
@@ -209,6 +225,7 @@ impl Key {
             Self::WorldPresence { .. } => "world_presence",
             Self::VehiclePresence { .. } => "vehicle_presence",
             Self::Claim { .. } => "claim",
+            Self::Holder { .. } => "holder",
             Self::Camera { .. } => "camera",
             Self::Speed { .. } => "speed",
             Self::Route { .. } => "route",
@@ -228,7 +245,10 @@ impl Key {
     pub fn message(&self) -> Option<MessageKind> {
         match self {
             Self::WorldInfo { .. } => Some(MessageKind::WorldInfo),
-            Self::WorldPresence { .. } | Self::VehiclePresence { .. } | Self::Claim { .. } => None,
+            Self::WorldPresence { .. }
+            | Self::VehiclePresence { .. }
+            | Self::Claim { .. }
+            | Self::Holder { .. } => None,
             Self::Camera { .. } => Some(MessageKind::CameraFrame),
             Self::Speed { .. } => Some(MessageKind::Speed),
             Self::Route { .. } => Some(MessageKind::Route),
@@ -246,6 +266,7 @@ impl Key {
             | Self::WorldPresence { world }
             | Self::VehiclePresence { world, .. }
             | Self::Claim { world, .. }
+            | Self::Holder { world, .. }
             | Self::Camera { world, .. }
             | Self::Speed { world, .. }
             | Self::Route { world, .. }
@@ -262,6 +283,7 @@ impl Key {
             Self::WorldInfo { .. } | Self::WorldPresence { .. } => None,
             Self::VehiclePresence { vehicle, .. }
             | Self::Claim { vehicle, .. }
+            | Self::Holder { vehicle, .. }
             | Self::Camera { vehicle, .. }
             | Self::Speed { vehicle, .. }
             | Self::Route { vehicle, .. }
@@ -289,6 +311,11 @@ impl Key {
                 vehicle: v.clone(),
             },
             Self::Claim {
+                world: w.clone(),
+                vehicle: v.clone(),
+                agent: agent.clone(),
+            },
+            Self::Holder {
                 world: w.clone(),
                 vehicle: v.clone(),
                 agent: agent.clone(),
@@ -364,6 +391,11 @@ impl Key {
                         sensor: SensorId::new(sensor).map_err(id_err)?,
                     }),
                     ["claim", agent] => Ok(Self::Claim {
+                        world,
+                        vehicle,
+                        agent: AgentId::new(agent).map_err(id_err)?,
+                    }),
+                    ["holder", agent] => Ok(Self::Holder {
                         world,
                         vehicle,
                         agent: AgentId::new(agent).map_err(id_err)?,
@@ -458,6 +490,11 @@ impl Pattern {
         format!("{}/claim/*", self.vehicle_prefix())
     }
 
+    /// The simulator's holder tokens of the matched vehicles.
+    pub fn holders(&self) -> String {
+        format!("{}/holder/*", self.vehicle_prefix())
+    }
+
     /// Every camera of the matched vehicles.
     pub fn cameras(&self) -> String {
         format!("{}/camera/*", self.vehicle_prefix())
@@ -519,7 +556,7 @@ mod tests {
         let sensor = SensorId::new("front").unwrap();
         let agent = AgentId::new("agent-7").unwrap();
         let keys = Key::every_family(&world, &vehicle, &sensor, &agent);
-        assert_eq!(keys.len(), 14);
+        assert_eq!(keys.len(), 15);
         for key in keys {
             assert_eq!(Key::parse(&key.expr()), Ok(key.clone()), "{key}");
         }

@@ -13,7 +13,9 @@ Actions for an old step or another episode, or from an agent that does not
 hold the vehicle's claim, are never applied: they are counted and recorded
 as ``ActionRejected`` events. Claims are followed through liveliness, so an
 agent that disappears stops being waited for, and a new one can claim the
-vehicle mid-episode.
+vehicle mid-episode. The simulator arbitrates between claims: it follows the
+first it sees and says so with a ``holder`` token naming that agent, which
+the agents wait for before they drive.
 """
 
 from __future__ import annotations
@@ -67,6 +69,9 @@ class _Vehicle:
     header: p.Header | None = None
     sent_at: float = 0.0
     holder: p.AgentId | None = None
+    claimants: list[p.AgentId] = field(default_factory=list)
+    """Agents with a claim token, in the order they were seen; the first holds."""
+    holder_token: tuple[p.AgentId, zenoh.LivelinessToken] | None = None
     pending: p.Action | None = None
     last_applied: p.Controls = p.Controls.BRAKE
     counters: VehicleCounters = field(default_factory=VehicleCounters)
@@ -95,6 +100,8 @@ class Simulator:
         self._rejections: list[tuple[p.Header, p.EventKind]] = []
         self._logged_bad_keys: set[str] = set()
         self._declared: list = []
+        self._holder_lock = threading.Lock()
+        self._closed = False
         self._publishers: dict[str, zenoh.Publisher] = {}
         self._start()
 
@@ -135,6 +142,12 @@ class Simulator:
 
     def close(self) -> None:
         """Withdraws the world: tokens, subscribers, publishers."""
+        with self._holder_lock:
+            self._closed = True
+            for v in self._vehicles.values():
+                if v.holder_token is not None:
+                    v.holder_token[1].undeclare()
+                    v.holder_token = None
         for d in reversed(self._declared):
             d.undeclare()
         for pub in self._publishers.values():
@@ -162,15 +175,43 @@ class Simulator:
             v = self._vehicles.get(parsed.vehicle) if parsed.vehicle else None
             if v is None or parsed.agent is None:
                 return
+            agent = parsed.agent
+            before = v.holder
             if sample.kind == zenoh.SampleKind.PUT:
-                if v.holder is None:
-                    v.holder = parsed.agent
-                    log.info("vehicle %s claimed by agent %s", parsed.vehicle, parsed.agent)
-            elif v.holder == parsed.agent:
-                v.holder = None
+                if agent not in v.claimants:
+                    v.claimants.append(agent)
+            elif agent in v.claimants:
+                v.claimants.remove(agent)
+            v.holder = v.claimants[0] if v.claimants else None
+            if v.holder != before:
                 v.pending = None
-                log.warning("agent %s left; vehicle %s is unclaimed", parsed.agent, parsed.vehicle)
+                if before is not None:
+                    log.warning("agent %s left vehicle %s", before, parsed.vehicle)
+                if v.holder is not None:
+                    log.info("vehicle %s claimed by agent %s", parsed.vehicle, v.holder)
             self._cond.notify_all()
+        self._sync_holder_token(p.VehicleId(parsed.vehicle))
+
+    def _sync_holder_token(self, vehicle: p.VehicleId) -> None:
+        """Makes the vehicle's holder token name its current holder.
+
+        Outside the state lock, so that no Zenoh declaration runs under it;
+        serialised, and always towards the newest holder, so callbacks that
+        race end in the same state.
+        """
+        v = self._vehicles[vehicle]
+        with self._holder_lock:
+            with self._cond:
+                want = v.holder
+            have = v.holder_token[0] if v.holder_token is not None else None
+            if want == have or self._closed:
+                return
+            if v.holder_token is not None:
+                v.holder_token[1].undeclare()
+                v.holder_token = None
+            if want is not None:
+                token = self.session.liveliness().declare_token(keys.holder(self.world, vehicle, want))
+                v.holder_token = (want, token)
 
     def _on_action(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)

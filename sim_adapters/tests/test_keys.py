@@ -13,8 +13,8 @@ def build(name: str, ids: dict) -> str:
         return keys.world_info(w)
     if name == "world_presence":
         return keys.world_presence(w)
-    if name == "claim":
-        return keys.claim(w, v, ids["agent"])
+    if name in ("claim", "holder"):
+        return getattr(keys, name)(w, v, ids["agent"])
     if name == "camera":
         return keys.camera(w, v, ids["sensor"])
     if name.startswith("privileged_"):
@@ -23,7 +23,7 @@ def build(name: str, ids: dict) -> str:
 
 
 def test_every_key_matches_rust(key_table: dict) -> None:
-    assert len(key_table["keys"]) == 14
+    assert len(key_table["keys"]) == 15
     for entry in key_table["keys"]:
         expr = build(entry["name"], key_table["ids"])
         assert expr == entry["expr"]
@@ -58,6 +58,7 @@ def test_patterns() -> None:
     assert keys.Pattern().cameras() == "detrive/v1/*/*/camera/*"
     assert keys.Pattern(w).speed() == "detrive/v1/town01/*/speed"
     assert keys.Pattern(w, v).claims() == "detrive/v1/town01/ego0/claim/*"
+    assert keys.Pattern(w, v).holders() == "detrive/v1/town01/ego0/holder/*"
     assert keys.Pattern().world_presence() == "detrive/v1/*/presence"
 
 

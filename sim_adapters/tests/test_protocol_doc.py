@@ -28,6 +28,7 @@ def test_key_table_matches_the_keys_module() -> None:
         keys.world_presence("WORLD"),
         keys.vehicle_presence("WORLD", "VEHICLE"),
         keys.claim("WORLD", "VEHICLE", "AGENT"),
+        keys.holder("WORLD", "VEHICLE", "AGENT"),
         keys.camera("WORLD", "VEHICLE", "SENSOR"),
         keys.speed("WORLD", "VEHICLE"),
         keys.route("WORLD", "VEHICLE"),

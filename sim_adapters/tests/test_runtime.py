@@ -126,6 +126,51 @@ def test_only_the_current_claimed_action_is_applied(sessions) -> None:
     sub.undeclare()
 
 
+def test_the_simulator_arbitrates_claims_with_a_holder_token(sessions) -> None:
+    """The first claim seen holds; the holder token names it, and follows the
+    claims as agents come and go; closing the world withdraws it."""
+    sim_session, agent_session = sessions
+    holders: list[str] = []
+    lock = threading.Lock()
+
+    def on_holder(sample: zenoh.Sample) -> None:
+        agent = keys.parse(str(sample.key_expr)).agent
+        with lock:
+            if sample.kind == zenoh.SampleKind.PUT:
+                holders.append(str(agent))
+            elif str(agent) in holders:
+                holders.remove(str(agent))
+
+    def now() -> list[str]:
+        with lock:
+            return list(holders)
+
+    live = agent_session.liveliness()
+    sub = live.declare_subscriber(keys.Pattern(WORLD, EGO).holders(), on_holder, history=True)
+    sim = Simulator(
+        sim_session,
+        world=WORLD,
+        vehicles=[spec()],
+        mode=p.Lockstep(300, p.Fallback.BRAKE),
+        control_rate_hz=20.0,
+        simulator="test",
+    )
+    first = live.declare_token(keys.claim(WORLD, EGO, "first"))
+    wait_until(lambda: now() == ["first"])
+    second = live.declare_token(keys.claim(WORLD, EGO, "second"))
+    # Once the simulator has seen the second claim, the first still holds.
+    wait_until(lambda: "second" in sim._vehicles[EGO].claimants)
+    assert now() == ["first"]
+    assert sim.claimed()[EGO] == "first"
+    first.undeclare()
+    wait_until(lambda: now() == ["second"])
+    assert sim.claimed()[EGO] == "second"
+    sim.close()
+    wait_until(lambda: now() == [])
+    second.undeclare()
+    sub.undeclare()
+
+
 def test_world_info_is_announced_and_queryable(sessions) -> None:
     sim_session, agent_session = sessions
     with Simulator(

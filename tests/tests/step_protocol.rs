@@ -258,6 +258,70 @@ fn a_second_claim_is_refused_naming_the_holder() -> Result<()> {
     Ok(())
 }
 
+/// Two agents claim the same vehicles at the same instant: the simulator
+/// follows one, the other is refused before it sends anything, and every
+/// step is applied from the one that won.
+#[test]
+fn agents_claiming_at_once_are_arbitrated_by_the_simulator() -> Result<()> {
+    let port = free_port()?;
+    let sim = fake_simulator(
+        port,
+        &[
+            "--world",
+            "race",
+            "--vehicles",
+            "2",
+            "--steps",
+            "60",
+            "--pace",
+            "--rate-hz",
+            "20",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
+    let args = |id: &'static str| ["--world", "race", "--exit-with-world", "--agent-id", id];
+    let a = agent(port, &args("a")).map_err(|e| anyhow!(e))?;
+    let b = agent(port, &args("b")).map_err(|e| anyhow!(e))?;
+    let sim_out = sim.finish(LONG).map_err(|e| anyhow!(e))?;
+    let outs = [
+        (
+            "a",
+            a.finish(Duration::from_secs(30)).map_err(|e| anyhow!(e))?,
+        ),
+        (
+            "b",
+            b.finish(Duration::from_secs(30)).map_err(|e| anyhow!(e))?,
+        ),
+    ];
+    let winners: Vec<&str> = outs
+        .iter()
+        .filter(|(_, o)| o.success)
+        .map(|(id, _)| *id)
+        .collect();
+    ensure!(
+        winners.len() == 1,
+        "winners {winners:?}: {:?}",
+        outs.map(|(_, o)| o.stderr)
+    );
+    let winner = winners[0];
+    let loser = outs
+        .iter()
+        .find(|(id, _)| *id != winner)
+        .expect("two agents");
+    ensure!(
+        loser
+            .1
+            .stderr
+            .contains(&format!("is already controlled by agent \"{winner}\"")),
+        "{}",
+        loser.1.stderr
+    );
+    let summary = json(&sim_out, "simulator")?;
+    assert_eq!(summary["applied_by_agent"][winner], 120, "{summary:#}");
+    assert_eq!(summary["not_claimed"], 0, "{summary:#}");
+    Ok(())
+}
+
 /// The agent is killed mid-episode: the simulator falls back within its
 /// deadline and keeps stepping; a restarted agent claims the vehicles and
 /// driving resumes.

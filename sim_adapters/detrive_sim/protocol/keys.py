@@ -23,6 +23,7 @@ __all__ = [
     "claim",
     "episode",
     "events",
+    "holder",
     "parse",
     "privileged",
     "route",
@@ -63,6 +64,11 @@ def vehicle_presence(world: WorldId, vehicle: VehicleId) -> str:
 
 def claim(world: WorldId, vehicle: VehicleId, agent: AgentId) -> str:
     return f"{_vehicle(world, vehicle)}/claim/{AgentId(agent)}"
+
+
+def holder(world: WorldId, vehicle: VehicleId, agent: AgentId) -> str:
+    """The simulator's token while it follows ``agent``'s claim of ``vehicle``."""
+    return f"{_vehicle(world, vehicle)}/holder/{AgentId(agent)}"
 
 
 def camera(world: WorldId, vehicle: VehicleId, sensor: SensorId) -> str:
@@ -158,6 +164,8 @@ def parse(key: str) -> ParsedKey:
             return ParsedKey("camera", world, vehicle, sensor=SensorId(topic[1]))
         if len(topic) == 2 and topic[0] == "claim":
             return ParsedKey("claim", world, vehicle, agent=AgentId(topic[1]))
+        if len(topic) == 2 and topic[0] == "holder":
+            return ParsedKey("holder", world, vehicle, agent=AgentId(topic[1]))
         if len(topic) == 2 and topic[0] == "privileged" and topic[1] in PRIVILEGED:
             return ParsedKey(f"privileged_{topic[1]}", world, vehicle)
     except IdError as e:
@@ -190,6 +198,9 @@ class Pattern:
 
     def claims(self) -> str:
         return f"{self._prefix()}/claim/*"
+
+    def holders(self) -> str:
+        return f"{self._prefix()}/holder/*"
 
     def cameras(self) -> str:
         return f"{self._prefix()}/camera/*"
