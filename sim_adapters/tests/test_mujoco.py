@@ -234,7 +234,7 @@ def test_taking_the_wrong_turn_is_a_route_deviation() -> None:
 
 
 def test_standing_still_is_blocked_after_the_limit() -> None:
-    from detrive_sim.mujoco.infractions import Limits
+    from detrive_sim.monitor import Limits
 
     world = World(
         Scenario("t-still", "straight", (EgoRoute(("a", "b")),), seed=3), limits=Limits(blocked_s=5.0)

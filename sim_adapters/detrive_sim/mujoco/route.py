@@ -1,7 +1,5 @@
-"""Routes over a layout's lane graph: the dense path an ego vehicle should
-drive, the navigation command at each point, the sparse target points the
-agent is given (CARLA's global plan, one every :data:`TARGET_SPACING_M` and
-at every junction entry and exit), and progress along the path.
+"""Routes over a layout's lane graph (the :class:`~detrive_sim.paths.Route`
+every adapter uses), and the stop lines along them.
 
 A route is written as the nodes it passes (``["end0", "j00", "j10"]``), the
 lane it starts in, and optional lane changes (``{"at_m": 80, "to":
@@ -10,64 +8,19 @@ lane it starts in, and optional lane changes (``{"at_m": 80, "to":
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from .. import protocol as p
+from ..paths import Route
 from .layout import STEP_M, Layout
 
-__all__ = ["Route", "RouteError", "plan"]
+__all__ = ["Route", "RouteError", "plan", "stops"]
 
-TARGET_SPACING_M = 25.0
 LANE_CHANGE_M = 20.0
 
 
 class RouteError(ValueError):
     """A route that the layout cannot drive."""
-
-
-@dataclass
-class Route:
-    """A planned route."""
-
-    points: np.ndarray
-    """[n, 2] world frame, every ~STEP_M metres."""
-    lanes: np.ndarray
-    """[n] the lane each point lies on (the target lane during a change)."""
-    commands: np.ndarray
-    """[n] ``NavCommand`` values: what to do at that point."""
-    s: np.ndarray
-    """[n] arc length from the start, metres."""
-    targets: np.ndarray
-    """Indices of the sparse target points into ``points``."""
-
-    @property
-    def length_m(self) -> float:
-        return float(self.s[-1])
-
-    def heading(self, i: int) -> float:
-        j = min(i + 1, len(self.points) - 1)
-        k = max(j - 1, 0)
-        d = self.points[j] - self.points[k]
-        return float(np.arctan2(d[1], d[0]))
-
-    def project(self, xy: np.ndarray, hint: int, window: int = 120) -> tuple[int, float]:
-        """(index of the nearest point, distance) searching from ``hint`` on."""
-        lo = max(0, hint - 10)
-        hi = min(len(self.points), hint + window)
-        d = np.linalg.norm(self.points[lo:hi] - xy, axis=1)
-        k = int(np.argmin(d))
-        return lo + k, float(d[k])
-
-    def target(self, index: int, min_ahead_m: float = 4.0) -> tuple[int, p.NavCommand]:
-        """The next sparse target beyond ``min_ahead_m`` of point ``index``, and its command."""
-        s_now = self.s[index]
-        for t in self.targets:
-            if self.s[t] > s_now + min_ahead_m:
-                return int(t), p.NavCommand(int(self.commands[t]))
-        last = len(self.points) - 1
-        return last, p.NavCommand(int(self.commands[last]))
 
 
 def _lane_between(layout: Layout, a: str, b: str, index: int) -> int:
@@ -138,18 +91,19 @@ def plan(layout: Layout, nodes: list[str], *, lane: int = 0, changes: list[dict]
         route_points, route_lanes, route_commands = _change_lane(
             layout, route_points, route_lanes, route_commands, s, change
         )
-    # The command of a junction is announced at its entry: the last road point before it.
-    entries = np.flatnonzero(np.diff(route_commands) != 0) + 1
-    for e in entries:
-        if route_commands[e] != int(p.NavCommand.FOLLOW_LANE) and route_commands[e - 1] == int(
-            p.NavCommand.FOLLOW_LANE
-        ):
-            route_commands[e - 1] = route_commands[e]
-    targets = set(np.arange(0, len(route_points), int(TARGET_SPACING_M / STEP_M)).tolist())
-    targets.update((entries - 1).tolist())
-    targets.update(entries.tolist())
-    targets.add(len(route_points) - 1)
-    return Route(route_points, route_lanes, route_commands, s, np.array(sorted(targets)))
+    return Route.build(route_points, route_lanes, route_commands, STEP_M)
+
+
+def stops(layout: Layout, route: Route) -> list[tuple[int, int]]:
+    """The stop line of each signalled lane on the route (its last route
+    point) and the light that guards it."""
+    out = []
+    lanes = route.lanes
+    for i in range(len(lanes) - 1):
+        lane = layout.lane(int(lanes[i]))
+        if lane.light is not None and lanes[i + 1] != lanes[i]:
+            out.append((i, lane.light))
+    return out
 
 
 def _link(layout: Layout, from_lane: int, to_lane: int) -> int | None:

@@ -18,11 +18,11 @@ import mujoco
 import numpy as np
 
 from .. import protocol as p
+from ..monitor import Limits, Monitor
 from . import layout as layout_mod
 from . import scene as scene_mod
-from .infractions import Limits, Monitor
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
-from .route import Route, plan
+from .route import Route, plan, stops
 from .suites import Scenario
 from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
 
@@ -129,7 +129,7 @@ class World:
         self.egos: list[Ego] = []
         for i, (route, (k, *_)) in enumerate(zip(routes, starts, strict=True)):
             ego = f"ego{i}"
-            monitor = Monitor(self.layout, route, limits or Limits())
+            monitor = Monitor(route, stops(self.layout, route), limits or Limits())
             monitor.index = k
             self.egos.append(
                 Ego(

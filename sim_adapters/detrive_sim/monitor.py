@@ -1,6 +1,8 @@
 """The leaderboard's criteria for one ego vehicle, evaluated every step
 from ground truth: collisions, red lights, driving outside the route's
-lanes, route deviation, being blocked, timeout, and route progress.
+lanes, route deviation, being blocked, timeout, and route progress. Every
+simulator adapter feeds the same monitor, so a route is judged alike in
+MuJoCo and in SUMO.
 
 Thresholds follow CARLA leaderboard 1.0 as DESIGN.md states them: route
 deviation 30 m, blocked 180 s below 0.1 m/s, timeout 0.8 s per metre of
@@ -15,15 +17,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import protocol as p
-from .layout import LANE_WIDTH_M, Layout
-from .route import Route
+from . import protocol as p
+from .paths import Route
 
 __all__ = ["Limits", "Monitor"]
 
 COLLISION_REARM_S = 1.0
-OUTSIDE_LANE_M = LANE_WIDTH_M / 2 + 0.15
-"""The car's centre this far from the route's centre line is outside its lanes."""
 
 
 @dataclass(frozen=True)
@@ -35,14 +34,19 @@ class Limits:
     blocked_speed_mps: float = 0.1
     timeout_s_per_m: float = 0.8
     timeout_base_s: float = 5.0
+    outside_lane_m: float = 3.5 / 2 + 0.15
+    """The car's centre this far from the route's centre line is outside its
+    lanes: half a lane (3.5 m by default) and a margin."""
 
 
 @dataclass
 class Monitor:
     """Evaluates one ego vehicle's route."""
 
-    layout: Layout
     route: Route
+    stops: list[tuple[int, int]]
+    """(route point of a stop line, its traffic light id), in route order:
+    passing that point while the light is red is running it."""
     limits: Limits = field(default_factory=Limits)
     index: int = 0
     """The route point reached (progress never goes back)."""
@@ -52,15 +56,6 @@ class Monitor:
     red_lights: int = 0
     ended: p.EndReason | None = None
     _xy: np.ndarray | None = None
-
-    def __post_init__(self) -> None:
-        # The stop line of each signalled lane on the route: the last route point of that lane.
-        self.stops: list[tuple[int, int]] = []
-        lanes = self.route.lanes
-        for i in range(len(lanes) - 1):
-            lane = self.layout.lane(int(lanes[i]))
-            if lane.light is not None and lanes[i + 1] != lanes[i]:
-                self.stops.append((i, lane.light))
 
     @property
     def allowed_s(self) -> float:
@@ -96,7 +91,7 @@ class Monitor:
                 events.append(p.RedLight(light))
         moved = 0.0 if self._xy is None else float(np.linalg.norm(xy - self._xy))
         self._xy = xy.copy()
-        if distance > OUTSIDE_LANE_M and moved > 0.0:
+        if distance > self.limits.outside_lane_m and moved > 0.0:
             self.outside_m += moved
             events.append(p.OutsideRouteLanes(moved))
         events.append(p.RouteProgress(float(self.route.s[self.index]), self.route.length_m))
