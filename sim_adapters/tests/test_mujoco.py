@@ -14,8 +14,8 @@ import pytest
 
 from detrive_sim import protocol as p
 from detrive_sim import scoring
+from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.mujoco import expert, groundtruth, layout, route, suites
-from detrive_sim.mujoco.run import RunOptions, run_episode
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
 from detrive_sim.mujoco.world import World
 
@@ -386,7 +386,7 @@ def test_an_episode_on_zenoh_publishes_sensors_privileged_keys_events_and_episod
     import socket
     import time
 
-    from detrive_sim.mujoco import run as run_mod
+    from detrive_sim import episodes as run_mod
     from detrive_sim.net import ZenohArgs
     from detrive_sim.runtime import Simulator
 

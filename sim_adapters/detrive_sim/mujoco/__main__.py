@@ -21,13 +21,13 @@ import sys
 import time
 from pathlib import Path
 
+from .. import episodes as run_mod
 from .. import protocol as p
 from .. import scoring
 from ..net import ZenohArgs, add_zenoh_args
 from ..runtime import Simulator
 from . import layout as layout_mod
 from . import route as route_mod
-from . import run as run_mod
 from . import scene as scene_mod
 from . import suites
 

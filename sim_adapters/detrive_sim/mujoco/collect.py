@@ -277,8 +277,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], factor: int) -> int:
+    from ..episodes import vehicle_specs
     from ..runtime import Simulator
-    from .run import vehicle_specs
 
     session = ZenohArgs.from_namespace(args).open()
     outcomes = []

@@ -394,6 +394,20 @@ class World:
 
     # --- observations ---------------------------------------------------------
 
+    control_dt_s = CONTROL_DT_S
+
+    def expert_controls(self, index: int) -> p.Controls:
+        """What the privileged autopilot does now."""
+        from .expert import decide_for
+
+        return decide_for(self, index).controls
+
+    def privileged(self, topics: tuple[str, ...]):
+        """The privileged messages of the topics asked for (``episodes.PrivilegedSource``)."""
+        from .privileged import Privileged
+
+        return Privileged(self, topics)
+
     def ego_pose(self, index: int) -> tuple[np.ndarray, float]:
         """(x, y) and yaw of an ego's body."""
         body = self.egos[index].body

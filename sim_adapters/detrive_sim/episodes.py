@@ -1,7 +1,10 @@
-"""Runs scenarios on the protocol: every step, each ego's camera, speed and
-route are published, the actions collected (lockstep or real time) or the
-expert asked, the world stepped, and the events published; each episode
-ends with its leaderboard score.
+"""Episodes on the protocol, for every adapter: every step, each ego's
+camera, speed and route are published, the actions collected (lockstep or
+real time) or the expert asked, the world stepped, and the events
+published; each episode ends with its leaderboard score.
+
+A world is anything with the shape of :class:`EpisodeWorld`: the MuJoCo and
+the SUMO worlds both are.
 """
 
 from __future__ import annotations
@@ -11,21 +14,28 @@ import json
 import logging
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
-from .. import protocol as p
-from .. import scoring
-from ..runtime import Simulator
-from . import expert as expert_mod
-from . import groundtruth
-from .suites import Scenario
-from .world import CONTROL_DT_S, World
+from . import protocol as p
+from . import scoring
+from .runtime import Simulator
 
-__all__ = ["EpisodeResult", "RunOptions", "run_episode", "vehicle_specs"]
+__all__ = [
+    "PRIVILEGED",
+    "EpisodeResult",
+    "EpisodeWorld",
+    "PrivilegedSource",
+    "RunOptions",
+    "parse_privileged",
+    "run_episode",
+    "summary",
+    "vehicle_specs",
+    "write_summary",
+]
 
-log = logging.getLogger("detrive_sim.mujoco")
+log = logging.getLogger("detrive_sim.episodes")
 
 PRIVILEGED = ("objects", "bev", "expert", "ego")
 
@@ -64,23 +74,56 @@ class EpisodeResult:
         return out
 
 
-def vehicle_specs(world: World) -> list[p.VehicleSpec]:
+class PrivilegedSource(Protocol):
+    """A world's privileged messages (ground truth, bird's-eye view, expert
+    labels) for the topics asked for; it may keep history between steps."""
+
+    def record(self) -> None:
+        """Called once per step before any :meth:`messages` (history)."""
+
+    def messages(self, index: int, header: p.Header) -> list[Any]:
+        """The privileged messages of ego ``index`` for this step."""
+
+
+class EpisodeWorld(Protocol):
+    """What :func:`run_episode` needs of a simulator's world."""
+
+    scenario: Any
+    """``name`` and ``seed``."""
+    egos: list[Any]
+    """``name``, ``route`` (a :class:`~detrive_sim.paths.Route`), ``monitor``
+    (a :class:`~detrive_sim.monitor.Monitor`), ``invalid`` and ``clamped``."""
+    time_s: float
+    control_dt_s: float
+
+    def camera_spec(self) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]: ...
+    def render(self, index: int) -> np.ndarray: ...
+    def route_target(self, index: int) -> tuple[p.NavCommand, tuple[float, float]]: ...
+    def speed(self, index: int) -> float: ...
+    def ego_pose(self, index: int) -> tuple[np.ndarray, float]: ...
+    def apply(self, index: int, controls: p.Controls) -> None: ...
+    def expert_controls(self, index: int) -> p.Controls: ...
+    def privileged(self, topics: tuple[str, ...]) -> PrivilegedSource: ...
+    def step(self) -> dict[int, list[p.EventKind]]: ...
+
+
+def vehicle_specs(world: EpisodeWorld) -> list[p.VehicleSpec]:
+    """Each ego with its front camera, speed and route sensors."""
     fmt, intr, mount = world.camera_spec()
     sensors = [p.CameraSensor(p.SensorId("front"), fmt, intr, mount), p.SpeedSensor(), p.RouteSensor()]
     return [p.VehicleSpec(p.VehicleId(e.name), sensors) for e in world.egos]
 
 
-def run_episode(sim: Simulator | None, world: World, episode: int, opts: RunOptions) -> EpisodeResult:
+def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: RunOptions) -> EpisodeResult:
     """Drives one episode to its end; ``sim`` None drives without publishing (expert only)."""
-    sc: Scenario = world.scenario
+    sc = world.scenario
     world_id = p.WorldId(opts.world_id)
     ids = [p.VehicleId(e.name) for e in world.egos]
-    bev = groundtruth.BirdsEye(world) if "bev" in opts.privileged else None
+    privileged = world.privileged(opts.privileged) if opts.privileged else None
     fmt, intr, mount = world.camera_spec()
     events: list[list[p.EventKind]] = [[] for _ in world.egos]
     driven = [0.0 for _ in world.egos]
     last_xy = [world.ego_pose(i)[0] for i in range(len(world.egos))]
-    previous_velocity: list[np.ndarray | None] = [None] * len(world.egos)
     fallbacks = 0
     if sim is not None:
         for i, vid in enumerate(ids):
@@ -88,14 +131,14 @@ def run_episode(sim: Simulator | None, world: World, episode: int, opts: RunOpti
             sim.publish_episode(h, p.EpisodeStart(sc.name, world.egos[i].route.length_m, sc.seed))
     start = time.perf_counter()
     step = 0
-    period = CONTROL_DT_S
+    period = world.control_dt_s
     while not all(e.monitor.ended is not None for e in world.egos):
         if opts.max_steps is not None and step >= opts.max_steps:
             break
         tick = time.perf_counter()
         headers = [p.Header(world_id, vid, episode, step, world.time_s, time.time_ns()) for vid in ids]
-        if bev is not None:
-            bev.record()
+        if privileged is not None:
+            privileged.record()
         if sim is not None:
             # Render every camera first, then publish back to back: the agent's
             # batch window then sees all vehicles of the step together.
@@ -110,13 +153,15 @@ def run_episode(sim: Simulator | None, world: World, episode: int, opts: RunOpti
                     speed=p.Speed(h, world.speed(i)),
                     route=p.Route(h, command, target, None),
                 )
-            for i in live:
-                _publish_privileged(sim, world, i, headers[i], opts, bev, previous_velocity)
+            if privileged is not None:
+                for i in live:
+                    for message in privileged.messages(i, headers[i]):
+                        sim.publish_privileged(message)
         if opts.driver == "expert":
             if sim is not None:
                 sim.collect()  # nobody claims in expert runs; keeps the counters honest
             for i in range(len(world.egos)):
-                world.apply(i, expert_mod.decide_for(world, i).controls)
+                world.apply(i, world.expert_controls(i))
         else:
             assert sim is not None
             applied = sim.collect()
@@ -168,25 +213,6 @@ def run_episode(sim: Simulator | None, world: World, episode: int, opts: RunOpti
         sum(e.clamped for e in world.egos),
         fallbacks,
     )
-
-
-def _publish_privileged(sim, world, i, header, opts, bev, previous_velocity) -> None:
-    if "objects" in opts.privileged:
-        sim.publish_privileged(groundtruth.objects(world, i, header))
-    if bev is not None:
-        sim.publish_privileged(bev.render(i, header))
-    if "ego" in opts.privileged:
-        state = groundtruth.ego_state(world, i, header, previous_velocity[i])
-        previous_velocity[i] = np.array(state.velocity_in_ego_mps)
-        sim.publish_privileged(state)
-    if "expert" in opts.privileged:
-        decision = expert_mod.decide_for(world, i)
-        waypoints = expert_mod.waypoint_labels(world, i)
-        sim.publish_privileged(
-            p.ExpertLabel(
-                header, expert_mod.EXPERT_NAME, decision.controls, waypoints, 0.5, decision.target_speed_mps
-            )
-        )
 
 
 def summary(results: list[EpisodeResult]) -> dict[str, Any]:
