@@ -12,7 +12,9 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import sys
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
 
@@ -28,8 +30,10 @@ __all__ = [
     "EpisodeWorld",
     "PrivilegedSource",
     "RunOptions",
+    "add_run_args",
     "parse_privileged",
     "run_episode",
+    "serve_scenarios",
     "summary",
     "vehicle_specs",
     "write_summary",
@@ -105,6 +109,7 @@ class EpisodeWorld(Protocol):
     def expert_controls(self, index: int) -> p.Controls: ...
     def privileged(self, topics: tuple[str, ...]) -> PrivilegedSource: ...
     def step(self) -> dict[int, list[p.EventKind]]: ...
+    def close(self) -> None: ...
 
 
 def vehicle_specs(world: EpisodeWorld) -> list[p.VehicleSpec]:
@@ -236,6 +241,106 @@ def write_summary(path: str | None, data: dict[str, Any]) -> None:
         with open(path, "w") as f:
             f.write(text)
     print(text)
+
+
+def add_run_args(run: argparse.ArgumentParser, *, world: str) -> None:
+    """The flags every adapter's ``run`` command shares: driver, protocol,
+    camera, stepping, privileged topics, outputs and Zenoh."""
+    from .net import add_zenoh_args
+
+    run.add_argument(
+        "--driver",
+        choices=["agent", "expert"],
+        default="agent",
+        help="agent: actions from Zenoh; expert: the privileged autopilot drives",
+    )
+    run.add_argument("--world", default=world, help="world id on the protocol")
+    run.add_argument("--vehicles", type=int, default=1, help="ego vehicles in the world")
+    run.add_argument("--width", type=int, default=256, help="camera width")
+    run.add_argument("--height", type=int, default=256, help="camera height")
+    run.add_argument("--step-mode", choices=["lockstep", "realtime"], default="lockstep")
+    run.add_argument("--deadline-ms", type=int, default=1000, help="lockstep deadline")
+    run.add_argument("--fallback", choices=["brake", "hold", "zero"], default="brake")
+    run.add_argument("--pace", action="store_true", help="real time: no faster than 20 Hz")
+    run.add_argument(
+        "--privileged",
+        type=parse_privileged,
+        default=(),
+        help="comma-separated: objects, bev, expert, ego",
+    )
+    run.add_argument("--wait-agents-s", type=float, default=60.0, help="how long to wait for agents' claims")
+    run.add_argument("--max-steps", type=int, help="end each episode after N steps")
+    run.add_argument("--first-episode", type=int, default=0, help="episode number of the first scenario")
+    run.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
+    add_zenoh_args(run)
+
+
+def serve_scenarios(
+    args: argparse.Namespace,
+    scenarios: list[Any],
+    make_world: Callable[[Any], EpisodeWorld],
+    *,
+    simulator: str,
+    describe: Callable[[Any], str],
+    errors: tuple[type[Exception], ...] = (),
+) -> int:
+    """The ``run`` command of an adapter: one world on the protocol, the
+    scenarios driven one episode each, the leaderboard table on stderr and
+    the summary as JSON. Returns the exit status (2: a scenario that cannot
+    be built, reported with the reason)."""
+    from .net import ZenohArgs
+
+    worlds = iter(make_world(sc) for sc in scenarios)
+    try:
+        first = next(worlds)
+    except errors as err:
+        print(f"error: {err.args[0] if err.args else err}", file=sys.stderr)
+        return 2
+    opts = RunOptions(
+        world_id=args.world,
+        vehicles=args.vehicles,
+        driver=args.driver,
+        width=args.width,
+        height=args.height,
+        privileged=args.privileged,
+        max_steps=args.max_steps,
+        pace=args.pace,
+    )
+    mode: p.StepMode = (
+        p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])
+        if args.step_mode == "lockstep"
+        else p.RealTime()
+    )
+    results = []
+    session = ZenohArgs.from_namespace(args).open()
+    try:
+        with Simulator(
+            session,
+            world=args.world,
+            vehicles=vehicle_specs(first),
+            mode=mode,
+            control_rate_hz=1.0 / first.control_dt_s,
+            simulator=simulator,
+        ) as sim:
+            if args.driver == "agent" and not sim.wait_for_claims(args.wait_agents_s):
+                log.warning(
+                    "not every vehicle was claimed within %.0f s; unclaimed ones get the fallback",
+                    args.wait_agents_s,
+                )
+            world = first
+            for episode, sc in enumerate(scenarios):
+                if episode > 0:
+                    world = next(worlds)
+                log.info("episode %d of %d: %s", episode + 1, len(scenarios), describe(sc))
+                try:
+                    results.append(run_episode(sim, world, episode + args.first_episode, opts))
+                finally:
+                    world.close()
+    finally:
+        session.close()
+    print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
+    write_summary(args.summary_json, summary(results))
+    return 0
 
 
 def parse_privileged(value: str) -> tuple[str, ...]:

@@ -23,7 +23,6 @@ from pathlib import Path
 
 from .. import episodes as run_mod
 from .. import protocol as p
-from .. import scoring
 from ..net import ZenohArgs, add_zenoh_args
 from ..runtime import Simulator
 from . import layout as layout_mod
@@ -64,64 +63,24 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     try:
         scenarios = _scenarios(args)
-        worlds = iter(
-            World(sc, vehicles=args.vehicles, width=args.width, height=args.height) for sc in scenarios
-        )
-        first = next(worlds)
     except (KeyError, ValueError, layout_mod.LayoutError, route_mod.RouteError) as err:
         print(f"error: {err.args[0] if err.args else err}", file=sys.stderr)
         return 2
-    opts = run_mod.RunOptions(
-        world_id=args.world,
-        vehicles=args.vehicles,
-        driver=args.driver,
-        width=args.width,
-        height=args.height,
-        privileged=args.privileged,
-        max_steps=args.max_steps,
-        pace=args.pace,
+
+    def make(sc: suites.Scenario) -> World:
+        return World(sc, vehicles=args.vehicles, width=args.width, height=args.height)
+
+    def describe(sc: suites.Scenario) -> str:
+        return f"{sc.name} ({sc.layout}, seed {sc.seed}, {sc.weather})"
+
+    return run_mod.serve_scenarios(
+        args,
+        scenarios,
+        make,
+        simulator=f"detrive_sim.mujoco {args.width}x{args.height}",
+        describe=describe,
+        errors=(KeyError, ValueError, layout_mod.LayoutError, route_mod.RouteError),
     )
-    mode: p.StepMode = (
-        p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])
-        if args.step_mode == "lockstep"
-        else p.RealTime()
-    )
-    results = []
-    session = ZenohArgs.from_namespace(args).open()
-    try:
-        with Simulator(
-            session,
-            world=args.world,
-            vehicles=run_mod.vehicle_specs(first),
-            mode=mode,
-            control_rate_hz=20.0,
-            simulator=f"detrive_sim.mujoco {args.width}x{args.height}",
-        ) as sim:
-            if args.driver == "agent" and not sim.wait_for_claims(args.wait_agents_s):
-                log.warning(
-                    "not every vehicle was claimed within %.0f s; unclaimed ones get the fallback",
-                    args.wait_agents_s,
-                )
-            world = first
-            for episode, sc in enumerate(scenarios):
-                if episode > 0:
-                    world = next(worlds)
-                log.info(
-                    "episode %d of %d: %s (%s, seed %d, %s)",
-                    episode + 1,
-                    len(scenarios),
-                    sc.name,
-                    sc.layout,
-                    sc.seed,
-                    sc.weather,
-                )
-                results.append(run_mod.run_episode(sim, world, episode + args.first_episode, opts))
-                world.close()
-    finally:
-        session.close()
-    print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
-    run_mod.write_summary(args.summary_json, run_mod.summary(results))
-    return 0
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -235,31 +194,7 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--weather", choices=list(scene_mod.WEATHERS), default="noon", help="with --layout")
     run.add_argument("--seed", type=int, help="override every scenario's seed")
     run.add_argument("--limit", type=int, help="only the first N scenarios")
-    run.add_argument(
-        "--driver",
-        choices=["agent", "expert"],
-        default="agent",
-        help="agent: actions from Zenoh; expert: the privileged autopilot drives",
-    )
-    run.add_argument("--world", default="mujoco", help="world id on the protocol")
-    run.add_argument("--vehicles", type=int, default=1, help="ego vehicles in the world")
-    run.add_argument("--width", type=int, default=256, help="camera width")
-    run.add_argument("--height", type=int, default=256, help="camera height")
-    run.add_argument("--step-mode", choices=["lockstep", "realtime"], default="lockstep")
-    run.add_argument("--deadline-ms", type=int, default=1000, help="lockstep deadline")
-    run.add_argument("--fallback", choices=["brake", "hold", "zero"], default="brake")
-    run.add_argument("--pace", action="store_true", help="real time: no faster than 20 Hz")
-    run.add_argument(
-        "--privileged",
-        type=run_mod.parse_privileged,
-        default=(),
-        help="comma-separated: objects, bev, expert, ego",
-    )
-    run.add_argument("--wait-agents-s", type=float, default=60.0, help="how long to wait for agents' claims")
-    run.add_argument("--max-steps", type=int, help="end each episode after N steps")
-    run.add_argument("--first-episode", type=int, default=0, help="episode number of the first scenario")
-    run.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
-    add_zenoh_args(run)
+    run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)
     lst = sub.add_parser("list", help="scenarios, layouts, weathers")
     lst.set_defaults(func=cmd_list)

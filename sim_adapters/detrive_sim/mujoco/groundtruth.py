@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from .. import protocol as p
+from ..bev import BEV_CHANNELS, HISTORY_STEPS, BevGrid
 from .maps import rasterise
 from .world import Actor, World
 
@@ -118,33 +119,15 @@ def _image_box(world: World, ego: int, geoms: list[int]) -> p.Box2 | None:
     return p.Box2((float(lo[0]), float(lo[1])), (float(hi[0]), float(hi[1])))
 
 
-BEV_CHANNELS = [
-    "road",
-    "route",
-    "lane_markings",
-    *(f"vehicles_t{k}" for k in range(4)),
-    *(f"pedestrians_t{k}" for k in range(4)),
-    "traffic_lights",
-]
-HISTORY_STEPS = (0, 5, 10, 15)
-"""Steps back (at 20 Hz) of the four history planes: now, 0.25, 0.5, 0.75 s."""
-
-
-class BirdsEye:
+class BirdsEye(BevGrid):
     """Renders an ego's bird's-eye view; keeps the actor history it needs."""
 
     def __init__(
         self, world: World, *, size_px: int = 192, px_per_m: float = 5.0, ego_from_bottom_px: int = 40
     ):
+        super().__init__(size_px, px_per_m, ego_from_bottom_px)
         self.world = world
-        self.size = size_px
-        self.ppm = px_per_m
-        self.ego_px = (size_px / 2, size_px - ego_from_bottom_px)
         self.static = rasterise(world.layout, px_per_m)
-        rows, cols = np.mgrid[0:size_px, 0:size_px]
-        # Ego frame coordinates of each pixel centre: x forward (up), y left.
-        self.forward = (self.ego_px[1] - rows - 0.5) / px_per_m
-        self.left = (self.ego_px[0] - cols - 0.5) / px_per_m
         self.history: deque[list[Actor]] = deque(maxlen=max(HISTORY_STEPS) + 1)
 
     def record(self) -> None:
@@ -155,8 +138,7 @@ class BirdsEye:
         w = self.world
         xy, yaw = w.ego_pose(ego)
         c, s = math.cos(yaw), math.sin(yaw)
-        wx = xy[0] + c * self.forward - s * self.left
-        wy = xy[1] + s * self.forward + c * self.left
+        wx, wy = self.world_coords(xy, yaw)
         planes = np.zeros((len(BEV_CHANNELS), self.size, self.size), np.uint8)
         rows, cols = self.static.pixel(np.stack([wx, wy], axis=-1))
         h, wd = self.static.road.shape
@@ -167,16 +149,16 @@ class BirdsEye:
         route = w.egos[ego].route
         i = w.egos[ego].monitor.index
         ahead = route.points[i : i + int(80 / 0.5)]
-        planes[1] = self._polyline(ahead, xy, c, s, radius_m=1.2)
+        planes[1] = self.polyline(ahead, xy, c, s, radius_m=1.2)
         for k, back in enumerate(HISTORY_STEPS):
             actors = self.history[min(back, len(self.history) - 1)] if self.history else w.actors()
             for actor in actors:
                 if actor.id == ego and actor.object_class == p.ObjectClass.VEHICLE and actor.id < 1000:
                     continue
                 if actor.object_class == p.ObjectClass.VEHICLE:
-                    planes[3 + k] |= self._box(actor, wx, wy)
+                    planes[3 + k] |= self.box(actor.xy, actor.yaw, actor.size_m, wx, wy)
                 elif actor.object_class == p.ObjectClass.PEDESTRIAN:
-                    planes[7 + k] |= self._box(actor, wx, wy, grow_m=0.3)
+                    planes[7 + k] |= self.box(actor.xy, actor.yaw, actor.size_m, wx, wy, grow_m=0.3)
         intensity = {
             p.TrafficLightState.RED: 255,
             p.TrafficLightState.YELLOW: 170,
@@ -185,38 +167,11 @@ class BirdsEye:
         for light in w.layout.lights:
             value = intensity.get(w.lights.state(light.id, w.time_s), 0)
             line = np.linspace(light.stop_line[0], light.stop_line[1], 20)
-            plane = self._polyline(line, xy, c, s, radius_m=0.6)
+            plane = self.polyline(line, xy, c, s, radius_m=0.6)
             planes[11] = np.maximum(planes[11], (plane > 0) * np.uint8(value))
         return p.BirdsEyeView(
             header, self.size, self.size, self.ppm, self.ego_px, list(BEV_CHANNELS), planes.tobytes()
         )
-
-    def _box(self, actor: Actor, wx: np.ndarray, wy: np.ndarray, grow_m: float = 0.0) -> np.ndarray:
-        ca, sa = math.cos(actor.yaw), math.sin(actor.yaw)
-        dx, dy = wx - actor.xy[0], wy - actor.xy[1]
-        along, across = ca * dx + sa * dy, -sa * dx + ca * dy
-        half_l, half_w = actor.size_m[0] / 2 + grow_m, actor.size_m[1] / 2 + grow_m
-        return ((np.abs(along) <= half_l) & (np.abs(across) <= half_w)).astype(np.uint8) * 255
-
-    def _polyline(
-        self, points: np.ndarray, xy: np.ndarray, c: float, s: float, radius_m: float
-    ) -> np.ndarray:
-        plane = np.zeros((self.size, self.size), np.uint8)
-        if len(points) == 0:
-            return plane
-        d = points - xy
-        fwd, left = c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]
-        col = self.ego_px[0] - left * self.ppm
-        row = self.ego_px[1] - fwd * self.ppm
-        r = radius_m * self.ppm
-        k = math.ceil(r)
-        oy, ox = np.mgrid[-k : k + 1, -k : k + 1]
-        keep = oy**2 + ox**2 <= r * r
-        rr = (np.round(row)[:, None] + oy[keep][None, :]).astype(int).ravel()
-        cc = (np.round(col)[:, None] + ox[keep][None, :]).astype(int).ravel()
-        ok = (rr >= 0) & (rr < self.size) & (cc >= 0) & (cc < self.size)
-        plane[rr[ok], cc[ok]] = 255
-        return plane
 
 
 def ego_state(world: World, ego: int, header: p.Header, previous_velocity: np.ndarray | None) -> p.EgoState:

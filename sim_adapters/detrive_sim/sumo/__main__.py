@@ -1,0 +1,237 @@
+"""python -m detrive_sim.sumo: SUMO city traffic on the Detrive protocol.
+
+Commands:
+  run     drive a scenario or a whole suite, with agents over Zenoh or the expert
+  list    the scenarios of each suite and the generated networks
+  bench   steps per second (SUMO + egos + camera + publish) for 1 and 8 egos, render alone
+  render  write one front-camera frame of a scenario to PNG
+
+Your own network: --net city.net.xml (any SUMO network; routes are picked
+from its edges by --seed unless --route FROM,TO names them), with background
+traffic from randomTrips at --traffic vehicles per second.
+
+Examples:
+  python -m detrive_sim.sumo run --suite validation --driver expert
+  python -m detrive_sim.sumo run --scenario sumo-val-grid3-0 --vehicles 8 --listen tcp/127.0.0.1:7447
+      ./target/release/detrive serve --vehicles 'ego[0-3]' ...   (see README: two agents, four egos each)
+  python -m detrive_sim.sumo run --net my.net.xml --route E1,E7 --driver expert --backend traci
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import time
+from pathlib import Path
+
+from .. import episodes
+from .. import protocol as p
+from ..net import ZenohArgs, add_zenoh_args
+from ..runtime import Simulator
+from . import network as network_mod
+from . import suites
+
+log = logging.getLogger("detrive_sim.sumo")
+
+ERRORS = (KeyError, ValueError, network_mod.NetworkError)
+
+
+def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
+    if args.net:
+        net = network_mod.load(args.net)  # refuses a missing or malformed file before anything starts
+        if args.route:
+            start, _, end = args.route.partition(",")
+            net.shortest_path(start, end)
+            routes = ((start, end),)
+        else:
+            routes = tuple(suites.pick_routes(net, 1, seed=args.seed or 0))
+        return [
+            suites.Scenario(
+                f"custom-{net.name}", args.net, routes, args.seed or 0, args.traffic, args.palette
+            )
+        ]
+    chosen = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
+    if args.seed is not None:
+        chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
+    if args.limit:
+        chosen = chosen[: args.limit]
+    return chosen
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from .world import SumoWorld
+
+    try:
+        scenarios = _scenarios(args)
+    except ERRORS as err:
+        print(f"error: {err.args[0] if err.args else err}", file=sys.stderr)
+        return 2
+
+    def make(sc: suites.Scenario) -> SumoWorld:
+        return SumoWorld(
+            sc, vehicles=args.vehicles, width=args.width, height=args.height, backend=args.backend
+        )
+
+    def describe(sc: suites.Scenario) -> str:
+        return f"{sc.name} ({sc.network}, seed {sc.seed}, {sc.traffic_per_s:g} cars/s, {sc.palette})"
+
+    return episodes.serve_scenarios(
+        args,
+        scenarios,
+        make,
+        simulator=f"detrive_sim.sumo {args.backend} {args.width}x{args.height}",
+        describe=describe,
+        errors=ERRORS,
+    )
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    del args
+    for split in suites.SUITES:
+        print(f"{split}:")
+        for sc in suites.suite(split):
+            routes = " ".join(f"{a}->{b}" for a, b in sc.routes)
+            print(
+                f"  {sc.name:<24} {sc.network:<9} seed {sc.seed:<4} {sc.traffic_per_s:g} cars/s"
+                f" {sc.palette:<9} {routes}"
+            )
+    print(f"networks: {', '.join(network_mod.GENERATED)} (or --net FILE.net.xml)")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .world import SumoWorld
+
+    rows = []
+    sc = suites.scenario(args.scenario)
+    for n in args.vehicles:
+        world = SumoWorld(sc, vehicles=n, width=args.width, height=args.height, backend=args.backend)
+        t0 = time.perf_counter()
+        for _ in range(args.steps):
+            for i in range(n):
+                world.render(i)
+        render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
+        session = ZenohArgs.from_namespace(args).open()
+        try:
+            with Simulator(
+                session,
+                world=f"bench{n}",
+                vehicles=episodes.vehicle_specs(world),
+                mode=p.RealTime(),
+                control_rate_hz=20.0,
+                simulator="detrive_sim.sumo bench",
+            ) as sim:
+                opts = episodes.RunOptions(
+                    world_id=f"bench{n}", vehicles=n, driver="expert", max_steps=args.steps
+                )
+                result = episodes.run_episode(sim, world, 0, opts)
+        finally:
+            session.close()
+            world.close()
+        rows.append(
+            {
+                "vehicles": n,
+                "steps_per_s": result.steps / result.elapsed_s,
+                "render_ms": render_ms,
+                "steps": result.steps,
+            }
+        )
+    print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
+    for r in rows:
+        print(
+            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f}"
+            f" {r['render_ms']:>10.2f}"
+        )
+    episodes.write_summary(
+        args.summary_json,
+        {
+            "scenario": sc.name,
+            "backend": args.backend,
+            "width": args.width,
+            "height": args.height,
+            "rows": rows,
+        },
+    )
+    return 0
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    from ..mujoco.maps import write_png
+    from .world import SumoWorld
+
+    world = SumoWorld(suites.scenario(args.scenario), width=args.width, height=args.height)
+    try:
+        for _ in range(args.steps):
+            world.apply(0, world.expert_controls(0))
+            world.step()
+        write_png(Path(args.out), world.render(0))
+    finally:
+        world.close()
+    print(f"wrote {args.out}")
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="python -m detrive_sim.sumo",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    sub = ap.add_subparsers(dest="command", required=True)
+    backend = {
+        "choices": ["libsumo", "traci"],
+        "default": "libsumo",
+        "help": "libsumo (in-process, faster) or traci",
+    }
+    run = sub.add_parser(
+        "run", help="drive scenarios", formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    which = run.add_mutually_exclusive_group()
+    which.add_argument("--scenario", action="append", help="scenario name (repeatable; see `list`)")
+    which.add_argument(
+        "--suite", choices=suites.SUITES, default="validation", help="every scenario of a split"
+    )
+    which.add_argument("--net", help="your own network: a .net.xml file or a generated network's name")
+    run.add_argument("--route", help="with --net: FROM,TO edges (default: picked by --seed)")
+    run.add_argument(
+        "--traffic", type=float, default=0.5, help="with --net: background cars inserted per second"
+    )
+    run.add_argument("--palette", choices=["noon", "overcast", "dusk"], default="noon", help="with --net")
+    run.add_argument("--seed", type=int, help="override every scenario's seed")
+    run.add_argument("--limit", type=int, help="only the first N scenarios")
+    run.add_argument("--backend", **backend)
+    episodes.add_run_args(run, world="sumo")
+    run.set_defaults(func=cmd_run)
+    lst = sub.add_parser("list", help="scenarios and networks")
+    lst.set_defaults(func=cmd_list)
+    bench = sub.add_parser(
+        "bench", help="steps per second", formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    bench.add_argument("--scenario", default="sumo-val-grid3-0")
+    bench.add_argument("--vehicles", type=lambda s: [int(v) for v in s.split(",")], default=[1, 8])
+    bench.add_argument("--steps", type=int, default=200)
+    bench.add_argument("--width", type=int, default=256)
+    bench.add_argument("--height", type=int, default=256)
+    bench.add_argument("--backend", **backend)
+    bench.add_argument("--summary-json", metavar="FILE")
+    add_zenoh_args(bench)
+    bench.set_defaults(func=cmd_bench)
+    render = sub.add_parser("render", help="one frame to PNG")
+    render.add_argument("--scenario", default="sumo-val-grid3-0")
+    render.add_argument("--steps", type=int, default=0, help="steps to drive (expert) first")
+    render.add_argument("--width", type=int, default=256)
+    render.add_argument("--height", type=int, default=256)
+    render.add_argument("--out", default="frame.png")
+    render.set_defaults(func=cmd_render)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    args = parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
