@@ -71,6 +71,10 @@ class EpisodeResult:
     invalid_actions: int = 0
     clamped_actions: int = 0
     fallbacks: int = 0
+    applied_by_agent: dict[str, int] = field(default_factory=dict)
+    """Actions applied, by the agent that sent them."""
+    step_mismatches: int = 0
+    """Applied actions whose header named another step than the one they were applied to (must be 0)."""
 
     def to_json(self) -> dict[str, Any]:
         out = asdict(self)
@@ -130,6 +134,8 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
     driven = [0.0 for _ in world.egos]
     last_xy = [world.ego_pose(i)[0] for i in range(len(world.egos))]
     fallbacks = 0
+    by_agent: dict[str, int] = {}
+    mismatches = 0
     if sim is not None:
         for i, vid in enumerate(ids):
             h = p.Header(world_id, vid, episode, 0, 0.0, time.time_ns())
@@ -173,6 +179,11 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
             for i, vid in enumerate(ids):
                 a = applied[vid]
                 fallbacks += a.action is None
+                if a.action is not None:
+                    agent = str(a.action.agent)
+                    by_agent[agent] = by_agent.get(agent, 0) + 1
+                    if (a.action.header.step, a.action.header.episode) != (step, episode):
+                        mismatches += 1
                 world.apply(i, a.controls)
         step_events = world.step()
         step += 1
@@ -217,12 +228,18 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         sum(e.invalid for e in world.egos),
         sum(e.clamped for e in world.egos),
         fallbacks,
+        by_agent,
+        mismatches,
     )
 
 
 def summary(results: list[EpisodeResult]) -> dict[str, Any]:
     scores = [s for r in results for s in r.scores]
     steps = sum(r.steps for r in results)
+    applied_by_agent: dict[str, int] = {}
+    for r in results:
+        for agent, n in r.applied_by_agent.items():
+            applied_by_agent[agent] = applied_by_agent.get(agent, 0) + n
     elapsed = sum(r.elapsed_s for r in results)
     return {
         **scoring.results(scores),
@@ -232,6 +249,8 @@ def summary(results: list[EpisodeResult]) -> dict[str, Any]:
         "invalid_actions": sum(r.invalid_actions for r in results),
         "clamped_actions": sum(r.clamped_actions for r in results),
         "fallbacks": sum(r.fallbacks for r in results),
+        "applied_by_agent": applied_by_agent,
+        "step_mismatches": sum(r.step_mismatches for r in results),
     }
 
 
@@ -336,10 +355,14 @@ def serve_scenarios(
                     results.append(run_episode(sim, world, episode + args.first_episode, opts))
                 finally:
                     world.close()
+        rejected = {
+            str(vid): c.stale + c.wrong_episode + c.not_claimed + c.decode_errors
+            for vid, c in sim.counters().items()
+        }
     finally:
         session.close()
     print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
-    write_summary(args.summary_json, summary(results))
+    write_summary(args.summary_json, {**summary(results), "rejected_actions": rejected})
     return 0
 
 

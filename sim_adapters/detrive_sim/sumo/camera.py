@@ -232,8 +232,7 @@ class Box:
 
 
 # Corners: 0-3 go round the footprint (-x-y, +x-y, +x+y, -x+y), 4-7 are
-# the same at the top. Each face winds so that its normal (first edge x
-# second edge) points into the box.
+# the same at the top.
 _FACES = (
     (0, 1, 2, 3),  # bottom
     (4, 7, 6, 5),  # top
@@ -243,6 +242,11 @@ _FACES = (
     (0, 3, 7, 4),  # back (-x)
 )
 _BACK = 5
+_NORMALS = np.array([[0, 0, -1], [0, 0, 1], [0, -1, 0], [0, 1, 0], [1, 0, 0], [-1, 0, 0]], dtype=np.float64)
+"""Outward normal of each face, box frame."""
+_UNIT_X = np.array([-1, 1, 1, -1, -1, 1, 1, -1], dtype=np.float64)
+_UNIT_Y = np.array([-1, -1, 1, 1, -1, -1, 1, 1], dtype=np.float64)
+_UNIT_Z = np.array([0, 0, 0, 0, 1, 1, 1, 1], dtype=np.float64)
 _SUN = np.array([0.4, 0.3, 0.85]) / np.linalg.norm([0.4, 0.3, 0.85])
 
 
@@ -294,45 +298,58 @@ class Camera:
         return img
 
     def _boxes(self, img: np.ndarray, xy: np.ndarray, yaw: float, boxes: list[Box]) -> None:
+        if not boxes:
+            return
         c, s = math.cos(yaw), math.sin(yaw)
         to_ego = np.array([[c, s], [-s, c]])
-        drawn = []
-        for box in boxes:
-            rel = to_ego @ (np.asarray(box.xy) - xy)
-            if rel[0] < -8.0 or float(np.hypot(*rel)) > MAX_RANGE_M * 0.6:
-                continue
-            drawn.append((float(np.hypot(*rel)), box))
-        drawn.sort(key=lambda item: -item[0])  # far first: nearer boxes paint over
-        for _dist, box in drawn:
-            self._box(img, box, xy, yaw, to_ego)
+        centres = (np.array([b.xy for b in boxes]) - xy) @ to_ego.T
+        radius = np.array([math.hypot(b.size_m[0], b.size_m[1]) / 2 + b.size_m[2] for b in boxes])
+        dist = np.hypot(centres[:, 0], centres[:, 1])
+        # Cull: behind the camera, outside the horizontal field of view, or under 1.5 px.
+        half_fov = math.atan(self.centre[0] / self.focal)
+        bearing = np.abs(np.arctan2(centres[:, 1], centres[:, 0] - self.mount[0]))
+        margin = np.arcsin(np.clip(radius / np.maximum(dist, 1e-3), 0.0, 1.0))
+        keep = (
+            (centres[:, 0] + radius > self.mount[0])
+            & ((bearing < half_fov + margin) | (dist < radius + 2.0))
+            & (radius * self.focal / np.maximum(dist, 1e-3) > 1.5)
+            & (dist < MAX_RANGE_M * 0.6)
+        )
+        for k in np.argsort(-dist):  # far first: nearer boxes paint over
+            if keep[k]:
+                self._box(img, boxes[k], centres[k], yaw)
 
-    def _box(self, img: np.ndarray, box: Box, xy: np.ndarray, yaw: float, to_ego: np.ndarray) -> None:
+    def _box(self, img: np.ndarray, box: Box, centre_ego: np.ndarray, yaw: float) -> None:
         length, width, height = box.size_m
-        cb, sb = math.cos(box.yaw), math.sin(box.yaw)
-        lx = np.array([-1, 1, 1, -1, -1, 1, 1, -1]) * length / 2
-        ly = np.array([-1, -1, 1, 1, -1, -1, 1, 1]) * width / 2
-        z = np.array([0, 0, 0, 0, 1, 1, 1, 1]) * height + box.z_m
-        world = np.stack([box.xy[0] + cb * lx - sb * ly, box.xy[1] + sb * lx + cb * ly], axis=1)
-        ego_xy = (world - xy) @ to_ego.T
-        corners = np.concatenate([ego_xy, z[:, None]], axis=1)
+        rel_yaw = box.yaw - yaw
+        cb, sb = math.cos(rel_yaw), math.sin(rel_yaw)
+        lx = _UNIT_X * (length / 2)
+        ly = _UNIT_Y * (width / 2)
+        corners = np.empty((8, 3))
+        corners[:, 0] = centre_ego[0] + cb * lx - sb * ly
+        corners[:, 1] = centre_ego[1] + sb * lx + cb * ly
+        corners[:, 2] = _UNIT_Z * height + box.z_m
         cam = (corners - self.mount) @ self.rotation  # optical frame
-        centre = cam.mean(axis=0)
+        # Outward normals in the box frame, turned into the optical frame.
+        turn = self.rotation.T @ np.array([[cb, -sb, 0.0], [sb, cb, 0.0], [0.0, 0.0, 1.0]])
         for k, face in enumerate(_FACES):
             q = cam[list(face)]
-            normal = np.cross(q[1] - q[0], q[2] - q[0])
-            to_face = q.mean(axis=0)
-            if float(normal @ to_face) <= 0:  # inward normal towards the camera: a far side
+            normal = turn @ _NORMALS[k]
+            # Visible when the camera is on the outer side of the face's plane.
+            if float(normal @ (-q[0])) <= 0.0:
                 continue
-            # Shade by the face's normal in the ego frame against a fixed sun.
-            n_ego = self.rotation @ (q.mean(axis=0) - centre)
-            n_ego /= max(float(np.linalg.norm(n_ego)), 1e-9)
-            shade = 0.55 + 0.45 * max(0.0, float(n_ego @ _SUN))
-            rgb = box.back_rgb if k == _BACK and box.back_rgb is not None else box.rgb
+            if k == _BACK and box.back_rgb is not None:
+                rgb, shade = box.back_rgb, 1.0  # a lamp: it shines, unshaded
+            else:
+                rgb = box.rgb
+                n_ego = self.rotation @ normal
+                shade = 0.55 + 0.45 * max(0.0, float(n_ego @ _SUN))
             colour = np.array(rgb, dtype=np.float32) * shade * self.palette.light
             self._fill(img, q, colour.clip(0, 255).astype(np.uint8))
 
     def _fill(self, img: np.ndarray, poly: np.ndarray, colour: np.ndarray) -> None:
-        poly = _clip_near(poly, 0.05)
+        if poly[:, 2].min() < 0.05:
+            poly = _clip_near(poly, 0.05)
         if len(poly) < 3:
             return
         u = self.focal * poly[:, 0] / poly[:, 2] + self.centre[0]
@@ -343,11 +360,11 @@ class Camera:
             return
         uu, vv = np.meshgrid(np.arange(u0, u1 + 1) + 0.5, np.arange(v0, v1 + 1) + 0.5)
         inside = np.ones(uu.shape, dtype=bool)
-        area = float(np.sum(u * np.roll(v, -1) - np.roll(u, -1) * v))
+        un, vn = np.append(u[1:], u[0]), np.append(v[1:], v[0])
+        area = float(np.sum(u * vn - un * v))
         sign = 1.0 if area > 0 else -1.0
         for i in range(len(u)):
-            j = (i + 1) % len(u)
-            inside &= sign * ((u[j] - u[i]) * (vv - v[i]) - (v[j] - v[i]) * (uu - u[i])) >= 0
+            inside &= sign * ((un[i] - u[i]) * (vv - v[i]) - (vn[i] - v[i]) * (uu - u[i])) >= 0
         img[v0 : v1 + 1, u0 : u1 + 1][inside] = colour
 
 

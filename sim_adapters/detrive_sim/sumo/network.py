@@ -92,17 +92,17 @@ class Lane:
 class Network:
     name: str
     path: Path
-    lanes: dict[str, Lane]
-    edges: dict[str, list[str]]
+    lanes: dict[str, Lane] = field(repr=False)
+    edges: dict[str, list[str]] = field(repr=False)
     """Normal (not internal) edges and their lanes, index order."""
-    edge_nodes: dict[str, tuple[str, str]]
-    junctions: dict[str, np.ndarray]
+    edge_nodes: dict[str, tuple[str, str]] = field(repr=False)
+    junctions: dict[str, np.ndarray] = field(repr=False)
     """Outline of each junction, [n, 2]."""
-    lights: list[tuple[str, int]]
+    lights: list[tuple[str, int]] = field(repr=False)
     """Every (traffic light, link index); a light id on the protocol is its position here."""
     bounds: tuple[float, float, float, float]
     """min x, min y, max x, max y."""
-    _sumolib_net: object = None
+    _sumolib_net: object = field(default=None, repr=False)
 
     def light_id(self, tls: str, link: int) -> int:
         return self._light_index[(tls, link)]
