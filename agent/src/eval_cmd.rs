@@ -19,8 +19,18 @@ use crate::model_cmd::DeviceArg;
 pub enum Sim {
     /// `python -m detrive_sim.mujoco` (the embedded default).
     Mujoco,
-    /// The SUMO adapter (not built yet: the SUMO issue).
+    /// `python -m detrive_sim.sumo`: city traffic, the synthetic camera.
     Sumo,
+}
+
+impl Sim {
+    /// The adapter's Python module and its name in results.
+    fn module(self) -> (&'static str, &'static str) {
+        match self {
+            Self::Mujoco => ("detrive_sim.mujoco", "mujoco"),
+            Self::Sumo => ("detrive_sim.sumo", "sumo"),
+        }
+    }
 }
 
 /// Flags of `detrive eval`.
@@ -133,9 +143,6 @@ pub fn wait_child(child: &mut std::process::Child, what: &str, log: &Path) -> an
 
 /// Runs `detrive eval`; returns the results.
 pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
-    if args.sim == Sim::Sumo {
-        bail!("--sim sumo: the SUMO adapter is not built yet (see the README's status table)");
-    }
     let (root, python) = project_python(args.python.clone())?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
@@ -162,7 +169,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     sim.current_dir(root.join("sim_adapters"))
         .args([
             "-m",
-            "detrive_sim.mujoco",
+            args.sim.module().0,
             "run",
             "--world",
             "eval",
@@ -204,7 +211,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
     let results = serde_json::json!({
         "policy": args.policy,
-        "sim": "mujoco",
+        "sim": args.sim.module().1,
         "suite": if args.scenario.is_empty() { Value::from(args.suite.clone()) } else { Value::from(args.scenario.clone()) },
         "global": summary["global"],
         "routes": summary["routes"],

@@ -233,6 +233,16 @@ pub fn mujoco_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
     Proc::spawn("mujoco simulator", &mut cmd)
 }
 
+/// `python -m detrive_sim.sumo run` listening on `port`, with extra arguments.
+pub fn sumo_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
+    let mut cmd = std::process::Command::new(python()?);
+    cmd.current_dir(repo_root().join("sim_adapters"))
+        .args(["-m", "detrive_sim.sumo", "run", "--listen"])
+        .arg(format!("tcp/127.0.0.1:{port}"))
+        .args(args);
+    Proc::spawn("sumo simulator", &mut cmd)
+}
+
 /// `detrive serve` connecting to `port`, with extra arguments.
 pub fn agent(port: u16, args: &[&str]) -> Result<Proc, String> {
     let mut cmd = std::process::Command::new(binary("detrive")?);

@@ -100,3 +100,25 @@ fn a_missing_checkpoint_is_a_clear_error() -> Result<()> {
     );
     Ok(())
 }
+
+#[test]
+fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
+    let (output, out) = eval(&[
+        "--sim",
+        "sumo",
+        "--policy",
+        "expert",
+        "--scenario",
+        "sumo-test-grid4-0",
+    ])?;
+    ensure!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    assert_eq!(results["sim"], "sumo", "{results:#}");
+    assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
+    assert_eq!(results["routes"][0]["route"], "sumo-test-grid4-0");
+    Ok(())
+}
