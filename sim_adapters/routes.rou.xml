@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 14:37:23.390143 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-13 14:39:30.212729 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
     <net-file value="/root/.cache/detrive/sumo/grid4-57aa82bc1b0e.net.xml"/>
-    <output-trip-file value="/tmp/detrive-sumo-r9x10fip/trips.xml"/>
+    <output-trip-file value="/tmp/detrive-sumo-6634jtc9/trips.xml"/>
     <trip-attributes value="departLane=&quot;best&quot; departSpeed=&quot;max&quot;"/>
     <fringe-factor value="5"/>
     <seed value="500"/>
@@ -12,12 +12,12 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-13T14:37:23.295324+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-13T14:39:30.052875+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
         <net-file value="/root/.cache/detrive/sumo/grid4-57aa82bc1b0e.net.xml"/>
-        <route-files value="/tmp/detrive-sumo-r9x10fip/trips.xml"/>
+        <route-files value="/tmp/detrive-sumo-6634jtc9/trips.xml"/>
     </input>
 
     <output>
