@@ -80,12 +80,13 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	$(VENV)/bin/ruff check sim_adapters agent/tools
 	$(VENV)/bin/ruff format --check sim_adapters agent/tools
 
-bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo (figures, not gates).
+bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
+	cd sim_adapters && ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).
