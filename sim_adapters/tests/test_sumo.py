@@ -305,3 +305,49 @@ def test_the_expert_drives_the_validation_suite_with_a_driving_score_of_at_least
     total = scoring.summarise(scores)
     assert total["driving_score"] >= 95.0, scoring.table(scores)
     assert total["route_completion"] >= 99.0, scoring.table(scores)
+
+
+def test_privileged_messages_encode_and_describe_the_scene(tmp_path) -> None:
+    from detrive_sim.sumo.privileged import Privileged
+
+    world = SumoWorld(suites.suite("validation")[0])
+    try:
+        source = Privileged(world, ("objects", "bev", "ego", "expert"))
+        for _ in range(3):
+            source.record()
+            world.apply(0, world.expert_controls(0))
+            world.step()
+        header = p.Header("w", "ego0", 0, 3, world.time_s, 0)
+        messages = {type(m).__name__: m for m in source.messages(0, header)}
+        for m in messages.values():  # valid on the wire (floats travel as f32)
+            wire = p.encode(m)
+            assert p.encode(p.decode(wire, type(m))) == wire
+        objs = messages["GroundTruthObjects"].objects
+        assert {o.object_class for o in objs} >= {p.ObjectClass.VEHICLE, p.ObjectClass.TRAFFIC_LIGHT}
+        bev = messages["BirdsEyeView"]
+        planes = np.frombuffer(bev.data, np.uint8).reshape(len(bev.channels), bev.height, bev.width)
+        road = planes[bev.channels.index("road")]
+        ego_row, ego_col = int(bev.ego_px[1]), int(bev.ego_px[0])
+        assert road[ego_row, ego_col] == 255  # the ego stands on the road
+        assert planes[bev.channels.index("route")][ego_row - 10, ego_col] == 255  # its route ahead
+        label = messages["ExpertLabel"]
+        assert len(label.waypoints_in_ego_m) == 4
+        assert all(w[0] >= 0.0 for w in label.waypoints_in_ego_m)  # ahead (x forward)
+    finally:
+        world.close()
+
+
+def test_background_traffic_from_a_route_file(tmp_path) -> None:
+    rou = tmp_path / "city.rou.xml"
+    rou.write_text(
+        '<routes><route id="r" edges="C2C1 C1C0"/>'
+        '<flow id="f" route="r" begin="0" end="600" period="4" departLane="best"/></routes>'
+    )
+    world = SumoWorld(
+        suites.Scenario("t-rou", "grid3", (("A0A1", "A1A2"),), traffic_per_s=0.0, route_file=str(rou))
+    )
+    try:
+        assert world.others
+        assert all(o.id.startswith("f.") for o in world.others)
+    finally:
+        world.close()

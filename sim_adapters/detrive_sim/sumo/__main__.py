@@ -8,7 +8,8 @@ Commands:
 
 Your own network: --net city.net.xml (any SUMO network; routes are picked
 from its edges by --seed unless --route FROM,TO names them), with background
-traffic from randomTrips at --traffic vehicles per second.
+traffic from randomTrips at --traffic vehicles per second, or from your own
+--route-file city.rou.xml.
 
 Examples:
   python -m detrive_sim.sumo run --suite validation --driver expert
@@ -48,7 +49,13 @@ def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
             routes = tuple(suites.pick_routes(net, 1, seed=args.seed or 0))
         return [
             suites.Scenario(
-                f"custom-{net.name}", args.net, routes, args.seed or 0, args.traffic, args.palette
+                f"custom-{net.name}",
+                args.net,
+                routes,
+                args.seed or 0,
+                args.traffic,
+                args.palette,
+                args.route_file,
             )
         ]
     chosen = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)

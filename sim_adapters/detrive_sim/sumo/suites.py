@@ -33,6 +33,8 @@ class Scenario:
     traffic_per_s: float = 0.5
     """Background vehicles inserted per second (randomTrips' period is its inverse)."""
     palette: str = "noon"
+    route_file: str | None = None
+    """Background traffic from this SUMO route file instead of randomTrips."""
 
 
 def pick_routes(

@@ -207,7 +207,11 @@ class SumoWorld:
 
     def _sumo_args(self, sc: Scenario) -> list[str]:
         trips = Path(self._tmp.name) / "trips.xml"
-        if sc.traffic_per_s > 0:
+        if sc.route_file is not None:
+            if not Path(sc.route_file).is_file():
+                raise network_mod.NetworkError(f"{sc.route_file}: no such route file")
+            trips = Path(sc.route_file).resolve()
+        elif sc.traffic_per_s > 0:
             import sumo
 
             tools = Path(sumo.SUMO_HOME) / "tools" / "randomTrips.py"
@@ -233,7 +237,7 @@ class SumoWorld:
             "--time-to-teleport", "-1",
             "--default.action-step-length", str(CONTROL_DT_S),
         ]  # fmt: skip
-        if sc.traffic_per_s > 0:
+        if sc.route_file is not None or sc.traffic_per_s > 0:
             args += ["-r", str(trips)]
         return args
 
@@ -243,7 +247,7 @@ class SumoWorld:
         ts.vehicletype.setLength("ego", CAR.length_m)
         ts.vehicletype.setWidth("ego", CAR.width_m)
         ts.vehicletype.setColor("ego", (255, 255, 255, 255))
-        if self.scenario.traffic_per_s > 0:
+        if self.scenario.route_file is not None or self.scenario.traffic_per_s > 0:
             for _ in range(int(WARM_UP_S / CONTROL_DT_S)):
                 ts.simulationStep()
         self._sumo_t0 = ts.simulation.getTime()
