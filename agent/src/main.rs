@@ -115,6 +115,58 @@ enum Command {
         #[arg(long, default_value_t = 96)]
         reply_bytes: usize,
     },
+    /// Record a world's keys into an MCAP file.
+    ///
+    /// Subscribes to every key of --world (sensors, actions, episodes,
+    /// events, privileged data) and writes one MCAP channel per key with
+    /// the protocol payloads unchanged (message encoding
+    /// `application/x-detrive`). The file is flushed every --flush-every-s,
+    /// so a killed recorder leaves it readable up to then. Stops on Ctrl-C,
+    /// after --duration-s, or with --exit-with-world when the simulator
+    /// leaves; prints what it wrote as JSON.
+    ///
+    /// Example: `detrive record --world eval --connect tcp/127.0.0.1:7447 --out eval.mcap`
+    Record {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+        /// The world to record (default: every world).
+        #[arg(long)]
+        world: Option<detrive_protocol::WorldId>,
+        /// The MCAP file to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Close the chunk and flush the file this often, seconds.
+        #[arg(long, default_value_t = 1.0)]
+        flush_every_s: f64,
+        /// Stop when the simulator of --world leaves.
+        #[arg(long, requires = "world")]
+        exit_with_world: bool,
+        /// Stop after this many seconds.
+        #[arg(long, value_name = "SECONDS")]
+        duration_s: Option<f64>,
+    },
+    /// Republish an MCAP recording on Zenoh, or describe it (--info).
+    ///
+    /// Each message goes out on its recorded key with the recorded timing
+    /// scaled by --speed (0: as fast as possible). A file whose recorder
+    /// was killed replays up to its last flushed chunk.
+    ///
+    /// Example: `detrive replay eval.mcap --speed 2 --listen tcp/127.0.0.1:7447`
+    Replay {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+        /// The recording.
+        file: PathBuf,
+        /// Playback speed (1 = real time).
+        #[arg(long, default_value_t = 1.0)]
+        speed: f64,
+        /// Wait up to this long for a subscriber before starting, seconds.
+        #[arg(long, default_value_t = 5.0)]
+        wait_subscribers_s: f64,
+        /// Only read the file and print what it holds.
+        #[arg(long)]
+        info: bool,
+    },
     /// Decode protocol payload files and print them as JSON.
     ///
     /// Useful when writing an adapter: dump the bytes your simulator
@@ -278,6 +330,58 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                     serve_with(zenoh, serve, policy, duration_s)?;
                 }
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Record {
+            zenoh,
+            world,
+            out,
+            flush_every_s,
+            exit_with_world,
+            duration_s,
+        } => {
+            let config = detrive_bridge::record::RecordConfig {
+                world,
+                path: out,
+                flush_every: std::time::Duration::from_secs_f64(flush_every_s.max(0.01)),
+                exit_with_world,
+            };
+            let shutdown = async move {
+                match duration_s {
+                    Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
+                    None => stop_signal().await,
+                }
+            };
+            let report = io_runtime()?.block_on(zenoh.with_session(async |session| {
+                detrive_bridge::record::record(session, config, shutdown)
+                    .await
+                    .map_err(|e| detrive_bridge::BridgeError::Recording(e.to_string()))
+            }))?;
+            println!("{}", serde_json::to_string_pretty(&report)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Replay {
+            zenoh,
+            file,
+            speed,
+            wait_subscribers_s,
+            info,
+        } => {
+            let report = if info {
+                detrive_bridge::record::read(&file)?.1
+            } else {
+                let config = detrive_bridge::record::ReplayConfig {
+                    path: file,
+                    speed,
+                    wait_subscribers: std::time::Duration::from_secs_f64(wait_subscribers_s),
+                };
+                io_runtime()?.block_on(zenoh.with_session(async |session| {
+                    detrive_bridge::record::replay(session, config)
+                        .await
+                        .map_err(|e| detrive_bridge::BridgeError::Recording(e.to_string()))
+                }))?
+            };
+            println!("{}", serde_json::to_string_pretty(&report)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Eval(args) => {

@@ -69,6 +69,9 @@ pub enum BridgeError {
         /// How long the agent waited.
         waited_ms: u64,
     },
+    /// A recording could not be written, read or replayed.
+    #[error("recording: {0}")]
+    Recording(String),
     /// A message could not be encoded.
     #[error("encoding: {0}")]
     Codec(#[from] CodecError),

@@ -13,7 +13,8 @@
 //! * [`serve`]: the loop that ties them together;
 //! * [`metrics`]: counters and latency percentiles, as JSON;
 //! * [`cli`]: the serving flags of an agent binary;
-//! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with.
+//! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with;
+//! * [`record`]: MCAP recordings of a world's keys, and their replay.
 //!
 //! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
 
@@ -25,6 +26,7 @@ pub mod error;
 pub mod metrics;
 pub mod policy;
 pub mod raw_echo;
+pub mod record;
 pub mod serve;
 pub mod session;
 

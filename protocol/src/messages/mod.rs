@@ -161,6 +161,23 @@ impl AnyMessage<'_> {
             Self::Event(_) => MessageKind::Event,
         }
     }
+
+    /// Its header (every message but [`WorldInfo`] has one).
+    pub fn header(&self) -> Option<&Header> {
+        match self {
+            Self::WorldInfo(_) => None,
+            Self::Episode(m) => Some(&m.header),
+            Self::CameraFrame(m) => Some(&m.header),
+            Self::Speed(m) => Some(&m.header),
+            Self::Route(m) => Some(&m.header),
+            Self::Action(m) => Some(&m.header),
+            Self::EgoState(m) => Some(&m.header),
+            Self::GroundTruthObjects(m) => Some(&m.header),
+            Self::BirdsEyeView(m) => Some(&m.header),
+            Self::ExpertLabel(m) => Some(&m.header),
+            Self::Event(m) => Some(&m.header),
+        }
+    }
 }
 
 /// A type that travels on the wire as one payload.
