@@ -136,6 +136,7 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
     fallbacks = 0
     by_agent: dict[str, int] = {}
     mismatches = 0
+    ended_sent: set[int] = set()
     if sim is not None:
         for i, vid in enumerate(ids):
             h = p.Header(world_id, vid, episode, 0, 0.0, time.time_ns())
@@ -150,10 +151,10 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         headers = [p.Header(world_id, vid, episode, step, world.time_s, time.time_ns()) for vid in ids]
         if privileged is not None:
             privileged.record()
+        live = [i for i in range(len(world.egos)) if world.egos[i].monitor.ended is None]
         if sim is not None:
             # Render every camera first, then publish back to back: the agent's
             # batch window then sees all vehicles of the step together.
-            live = [i for i in range(len(world.egos)) if world.egos[i].monitor.ended is None]
             frames = {i: world.render(i) for i in live}  # a new array per call
             for i in live:
                 h = headers[i]
@@ -176,8 +177,8 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         else:
             assert sim is not None
             applied = sim.collect()
-            for i, vid in enumerate(ids):
-                a = applied[vid]
+            for i in live:  # an ego whose route ended gets no more observations nor actions
+                a = applied[ids[i]]
                 fallbacks += a.action is None
                 if a.action is not None:
                     agent = str(a.action.agent)
@@ -196,6 +197,10 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
             if sim is not None:
                 for kind in kinds:
                     sim.publish_event(headers[i], kind)
+                if i in live and world.egos[i].monitor.ended is not None:
+                    # Its route is over: say so now, the others drive on.
+                    _publish_end(sim, world, world_id, ids[i], i, episode, step)
+                    ended_sent.add(i)
         if step % 200 == 0:
             progress = ", ".join(f"{e.name} {e.monitor.completion * 100:.0f}%" for e in world.egos)
             log.info("%s step %d (%.0f s simulated): %s", sc.name, step, world.time_s, progress)
@@ -211,9 +216,8 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                 name, events[i], route_length_m=ego.route.length_m, driven_m=driven[i], end=end
             )
         )
-        if sim is not None:
-            h = p.Header(world_id, ids[i], episode, step, world.time_s, time.time_ns())
-            sim.publish_episode(h, p.EpisodeEnd(end, float(min(1.0, max(0.0, ego.monitor.completion)))))
+        if sim is not None and i not in ended_sent:
+            _publish_end(sim, world, world_id, ids[i], i, episode, step)
     notable = {
         e.name: [repr(k) for k in events[i] if not isinstance(k, p.RouteProgress | p.OutsideRouteLanes)][:50]
         for i, e in enumerate(world.egos)
@@ -231,6 +235,13 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         by_agent,
         mismatches,
     )
+
+
+def _publish_end(sim: Simulator, world: EpisodeWorld, world_id, vid, i: int, episode: int, step: int) -> None:
+    ego = world.egos[i]
+    end = ego.monitor.ended if ego.monitor.ended is not None else p.EndReason.ABORTED
+    h = p.Header(world_id, vid, episode, step, world.time_s, time.time_ns())
+    sim.publish_episode(h, p.EpisodeEnd(end, float(min(1.0, max(0.0, ego.monitor.completion)))))
 
 
 def summary(results: list[EpisodeResult]) -> dict[str, Any]:

@@ -1,0 +1,107 @@
+"""The Gymnasium and PettingZoo environments over real Zenoh and a real
+simulator process: the libraries' own checkers, and an episode through
+the environment against the same actions sent by the Rust bridge."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from pettingzoo.test import parallel_api_test
+
+import detrive_sim.envs
+from detrive_sim.envs import DetriveEnv, DetriveParallelEnv
+
+ROOT = Path(__file__).resolve().parents[2]
+DETRIVE = ROOT / "target" / "release" / "detrive"
+
+
+def test_the_registered_ids_make_environments() -> None:
+    assert set(detrive_sim.envs.ENV_IDS) <= set(gym.registry)
+    env = gym.make("detrive/MuJoCo-Town-v0", width=128, height=128)
+    try:
+        assert env.observation_space["image"].shape == (128, 128, 3)
+        assert env.action_space.shape == (3,)
+    finally:
+        env.close()
+
+
+def test_gymnasium_env_checker_passes() -> None:
+    env = DetriveEnv(simulator="mujoco", scenario="val-straight-0", width=64, height=64, max_steps=15)
+    try:
+        check_env(env, skip_render_check=True)
+    finally:
+        env.close()
+
+
+def test_pettingzoo_parallel_api_test_passes() -> None:
+    env = DetriveParallelEnv(
+        simulator="mujoco", scenario="val-town-0", vehicles=2, width=64, height=64, max_steps=12
+    )
+    try:
+        parallel_api_test(env, num_cycles=20)
+    finally:
+        env.close()
+
+
+def _summary(path: Path) -> dict:
+    data = json.loads(path.read_text())
+    route = data["routes"][0]
+    return {
+        "steps": data["steps"],
+        "route": {k: route[k] for k in ("driving_score", "route_completion", "infractions", "status")},
+        "events": data["episodes"][0]["events"],
+    }
+
+
+def test_an_episode_through_gymnasium_scores_as_the_same_actions_through_the_rust_bridge(tmp_path) -> None:
+    assert DETRIVE.exists(), f"{DETRIVE} is missing: `make build` first"
+    steps, seed, scenario = 120, 11, "val-town-0"
+    # Through the environment: the constant controls of `detrive serve --policy constant`.
+    gym_summary = tmp_path / "gym.json"
+    env = DetriveEnv(
+        simulator="mujoco",
+        scenario=scenario,
+        max_steps=steps,
+        extra_args=["--summary-json", str(gym_summary)],
+    )
+    try:
+        env.reset(seed=seed)
+        rewards, events = [], []
+        for _ in range(steps + 5):
+            _obs, reward, terminated, truncated, info = env.step(np.array([0.0, 0.5, 0.0], np.float32))
+            rewards.append(reward)
+            events += info["events"]
+            if terminated or truncated:
+                break
+        assert truncated
+        assert not terminated
+    finally:
+        env.close()
+    # The same scenario and seed, driven by the Rust bridge.
+    rust_summary = tmp_path / "rust.json"
+    sim = subprocess.Popen(
+        [
+            sys.executable, "-m", "detrive_sim.mujoco", "run", "--scenario", scenario, "--seed", str(seed),
+            "--max-steps", str(steps), "--world", "gym", "--listen", "tcp/127.0.0.1:7681",
+            "--summary-json", str(rust_summary), "--deadline-ms", "60000",
+        ],
+        cwd=ROOT / "sim_adapters", stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+    )  # fmt: skip
+    agent = subprocess.run(
+        [str(DETRIVE), "serve", "--policy", "constant", "--world", "gym", "--exit-with-world",
+         "--connect", "tcp/127.0.0.1:7681", "--report-every-s", "0", "--wait-s", "60"],
+        capture_output=True, text=True, timeout=300, check=False,
+    )  # fmt: skip
+    assert agent.returncode == 0, agent.stderr
+    assert sim.wait(60) == 0, sim.stderr.read() if sim.stderr else ""
+    assert _summary(gym_summary) == _summary(rust_summary)
+    # The environment's rewards add up to the route progress the simulator scored.
+    driven = json.loads(gym_summary.read_text())["routes"][0]
+    assert sum(rewards) == pytest.approx(driven["route_completion"] / 100 * driven["route_length_m"], abs=0.6)
