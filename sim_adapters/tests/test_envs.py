@@ -105,3 +105,44 @@ def test_an_episode_through_gymnasium_scores_as_the_same_actions_through_the_rus
     # The environment's rewards add up to the route progress the simulator scored.
     driven = json.loads(gym_summary.read_text())["routes"][0]
     assert sum(rewards) == pytest.approx(driven["route_completion"] / 100 * driven["route_length_m"], abs=0.6)
+
+
+def test_the_examples_run_and_a_recording_reads_into_numpy(tmp_path) -> None:
+    assert DETRIVE.exists(), f"{DETRIVE} is missing: `make build` first"
+    examples = ROOT / "sim_adapters" / "examples"
+    done = subprocess.run(
+        [sys.executable, str(examples / "random_agent.py"), "--env", "detrive/MuJoCo-v0", "--steps", "20"],
+        cwd=ROOT / "sim_adapters", capture_output=True, text=True, timeout=300, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert "return" in done.stdout
+    # Record 30 steps of a MuJoCo drive served by the Rust bridge, then read it back.
+    mcap_file = tmp_path / "run.mcap"
+    recorder = subprocess.Popen(
+        [str(DETRIVE), "record", "--listen", "tcp/127.0.0.1:7682", "--world", "rec", "--out", str(mcap_file),
+         "--exit-with-world"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    assert "recording" in (recorder.stderr.readline() if recorder.stderr else "")
+    sim = subprocess.Popen(
+        [sys.executable, "-m", "detrive_sim.mujoco", "run", "--scenario", "val-straight-0",
+         "--max-steps", "30", "--world", "rec", "--listen", "tcp/127.0.0.1:7683", "--connect", "tcp/127.0.0.1:7682"],
+        cwd=ROOT / "sim_adapters", stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )  # fmt: skip
+    agent = subprocess.run(
+        [str(DETRIVE), "serve", "--policy", "constant", "--world", "rec", "--exit-with-world", "--connect",
+         "tcp/127.0.0.1:7683", "--connect", "tcp/127.0.0.1:7682", "--report-every-s", "0", "--wait-s", "60"],
+        capture_output=True, text=True, timeout=300, check=False,
+    )  # fmt: skip
+    assert agent.returncode == 0, agent.stderr
+    assert sim.wait(60) == 0
+    assert recorder.wait(30) == 0
+    sys.path.insert(0, str(examples))
+    try:
+        from read_recording import load
+    finally:
+        sys.path.pop(0)
+    data = load(str(mcap_file), "ego0")
+    assert data["steps"].tolist() == list(range(30))
+    assert data["images"].shape == (30, 256, 256, 3)
+    assert np.allclose(data["controls"], [[0.0, 0.5, 0.0]] * 30)
