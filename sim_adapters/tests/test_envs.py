@@ -126,7 +126,8 @@ def test_the_examples_run_and_a_recording_reads_into_numpy(tmp_path) -> None:
     assert "recording" in (recorder.stderr.readline() if recorder.stderr else "")
     sim = subprocess.Popen(
         [sys.executable, "-m", "detrive_sim.mujoco", "run", "--scenario", "val-straight-0",
-         "--max-steps", "30", "--world", "rec", "--listen", "tcp/127.0.0.1:7683", "--connect", "tcp/127.0.0.1:7682"],
+         "--max-steps", "30", "--world", "rec", "--listen", "tcp/127.0.0.1:7683",
+         "--connect", "tcp/127.0.0.1:7682"],
         cwd=ROOT / "sim_adapters", stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
     )  # fmt: skip
     agent = subprocess.run(
