@@ -5,6 +5,7 @@ the environment against the same actions sent by the Rust bridge."""
 from __future__ import annotations
 
 import json
+import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -19,6 +20,14 @@ import detrive_sim.envs
 from detrive_sim.envs import DetriveEnv, DetriveParallelEnv
 
 ROOT = Path(__file__).resolve().parents[2]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 DETRIVE = ROOT / "target" / "release" / "detrive"
 
 
@@ -86,17 +95,18 @@ def test_an_episode_through_gymnasium_scores_as_the_same_actions_through_the_rus
         env.close()
     # The same scenario and seed, driven by the Rust bridge.
     rust_summary = tmp_path / "rust.json"
+    sim_at = f"tcp/127.0.0.1:{free_port()}"
     sim = subprocess.Popen(
         [
             sys.executable, "-m", "detrive_sim.mujoco", "run", "--scenario", scenario, "--seed", str(seed),
-            "--max-steps", str(steps), "--world", "gym", "--listen", "tcp/127.0.0.1:7681",
+            "--max-steps", str(steps), "--world", "gym", "--listen", sim_at,
             "--summary-json", str(rust_summary), "--deadline-ms", "60000",
         ],
         cwd=ROOT / "sim_adapters", stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
     )  # fmt: skip
     agent = subprocess.run(
         [str(DETRIVE), "serve", "--policy", "constant", "--world", "gym", "--exit-with-world",
-         "--connect", "tcp/127.0.0.1:7681", "--report-every-s", "0", "--wait-s", "60"],
+         "--connect", sim_at, "--report-every-s", "0", "--wait-s", "60"],
         capture_output=True, text=True, timeout=300, check=False,
     )  # fmt: skip
     assert agent.returncode == 0, agent.stderr
@@ -118,21 +128,22 @@ def test_the_examples_run_and_a_recording_reads_into_numpy(tmp_path) -> None:
     assert "return" in done.stdout
     # Record 30 steps of a MuJoCo drive served by the Rust bridge, then read it back.
     mcap_file = tmp_path / "run.mcap"
+    rec_at, sim_at = f"tcp/127.0.0.1:{free_port()}", f"tcp/127.0.0.1:{free_port()}"
     recorder = subprocess.Popen(
-        [str(DETRIVE), "record", "--listen", "tcp/127.0.0.1:7682", "--world", "rec", "--out", str(mcap_file),
+        [str(DETRIVE), "record", "--listen", rec_at, "--world", "rec", "--out", str(mcap_file),
          "--exit-with-world"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
     assert "recording" in (recorder.stderr.readline() if recorder.stderr else "")
     sim = subprocess.Popen(
         [sys.executable, "-m", "detrive_sim.mujoco", "run", "--scenario", "val-straight-0",
-         "--max-steps", "30", "--world", "rec", "--listen", "tcp/127.0.0.1:7683",
-         "--connect", "tcp/127.0.0.1:7682"],
+         "--max-steps", "30", "--world", "rec", "--listen", sim_at,
+         "--connect", rec_at],
         cwd=ROOT / "sim_adapters", stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
     )  # fmt: skip
     agent = subprocess.run(
         [str(DETRIVE), "serve", "--policy", "constant", "--world", "rec", "--exit-with-world", "--connect",
-         "tcp/127.0.0.1:7683", "--connect", "tcp/127.0.0.1:7682", "--report-every-s", "0", "--wait-s", "60"],
+         sim_at, "--connect", rec_at, "--report-every-s", "0", "--wait-s", "60"],
         capture_output=True, text=True, timeout=300, check=False,
     )  # fmt: skip
     assert agent.returncode == 0, agent.stderr
