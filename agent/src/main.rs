@@ -96,6 +96,22 @@ enum Command {
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
     },
+    /// Run a Zenoh router with the project's defaults.
+    ///
+    /// Across machines, simulators and agents connect to a router
+    /// (`--mode client --connect tcp/ROUTER:7447`) instead of to each other;
+    /// a stock `zenohd` works the same. Listens on tcp/0.0.0.0:7447 unless
+    /// --listen says otherwise; TLS, authentication and access control come
+    /// from a Zenoh config file (--zenoh-config). Stops on Ctrl-C.
+    ///
+    /// Example: `detrive router --listen tcp/0.0.0.0:7447`
+    Router {
+        #[command(flatten)]
+        zenoh: ZenohArgs,
+        /// Stop after this many seconds.
+        #[arg(long, value_name = "SECONDS")]
+        duration_s: Option<f64>,
+    },
     /// Benchmark baseline: a bare Zenoh echo, no protocol.
     ///
     /// Answers every sample on --request with --reply-bytes on --reply, in
@@ -398,6 +414,33 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Model { command } => {
             model_cmd::run(command)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Router {
+            mut zenoh,
+            duration_s,
+        } => {
+            if zenoh
+                .mode
+                .is_some_and(|m| m != detrive_bridge::session::Mode::Router)
+            {
+                anyhow::bail!("detrive router runs in router mode; drop --mode");
+            }
+            zenoh.mode = Some(detrive_bridge::session::Mode::Router);
+            if zenoh.listen.is_empty() && zenoh.zenoh_config.is_none() {
+                zenoh.listen.push("tcp/0.0.0.0:7447".into());
+            }
+            let listen = zenoh.listen.clone();
+            io_runtime()?.block_on(zenoh.with_session(async |session| {
+                let zid = session.zid().to_string();
+                tracing::info!(zid = %zid, listen = ?listen, "router up");
+                match duration_s {
+                    Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
+                    None => stop_signal().await,
+                }
+                println!("{}", serde_json::json!({ "zid": zid, "listen": listen }));
+                Ok(())
+            }))?;
             Ok(ExitCode::SUCCESS)
         }
         Command::RawEcho {
