@@ -85,6 +85,7 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
+	$(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
 
