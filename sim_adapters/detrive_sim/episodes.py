@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -30,7 +31,10 @@ __all__ = [
     "EpisodeWorld",
     "PrivilegedSource",
     "RunOptions",
+    "add_bench_args",
     "add_run_args",
+    "bench",
+    "checked_controls",
     "parse_privileged",
     "run_episode",
     "serve_scenarios",
@@ -375,6 +379,87 @@ def serve_scenarios(
     print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
     write_summary(args.summary_json, {**summary(results), "rejected_actions": rejected})
     return 0
+
+
+def add_bench_args(bench: argparse.ArgumentParser, *, scenario: str, vehicles: list[int]) -> None:
+    """The flags of every adapter's ``bench`` command."""
+    from .net import add_zenoh_args
+
+    bench.add_argument("--scenario", default=scenario)
+    bench.add_argument("--vehicles", type=lambda s: [int(v) for v in s.split(",")], default=vehicles)
+    bench.add_argument("--steps", type=int, default=200)
+    bench.add_argument("--width", type=int, default=256)
+    bench.add_argument("--height", type=int, default=256)
+    bench.add_argument("--summary-json", metavar="FILE")
+    add_zenoh_args(bench)
+
+
+def bench(
+    args: argparse.Namespace, make_world: Callable[[int], EpisodeWorld], *, simulator: str, extra: dict
+) -> int:
+    """Steps per second with 1, N egos (the expert driving, everything
+    published), and the camera alone; a table on stdout and the summary."""
+    from .net import ZenohArgs
+
+    rows = []
+    for n in args.vehicles:
+        world = make_world(n)
+        try:
+            for i in range(n):
+                world.render(i)  # warm up
+            t0 = time.perf_counter()
+            for _ in range(args.steps):
+                for i in range(n):
+                    world.render(i)
+            render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
+            session = ZenohArgs.from_namespace(args).open()
+            try:
+                with Simulator(
+                    session,
+                    world=f"bench{n}",
+                    vehicles=vehicle_specs(world),
+                    mode=p.RealTime(),
+                    control_rate_hz=1.0 / world.control_dt_s,
+                    simulator=f"{simulator} bench",
+                ) as sim:
+                    opts = RunOptions(world_id=f"bench{n}", vehicles=n, driver="expert", max_steps=args.steps)
+                    result = run_episode(sim, world, 0, opts)
+            finally:
+                session.close()
+        finally:
+            world.close()
+        rows.append(
+            {
+                "vehicles": n,
+                "steps_per_s": result.steps / result.elapsed_s,
+                "render_ms": render_ms,
+                "steps": result.steps,
+            }
+        )
+    print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
+    for r in rows:
+        print(
+            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f}"
+            f" {r['render_ms']:>10.2f}"
+        )
+    write_summary(
+        args.summary_json,
+        {"scenario": args.scenario, "width": args.width, "height": args.height, **extra, "rows": rows},
+    )
+    return 0
+
+
+def checked_controls(ego: Any, controls: p.Controls) -> p.Controls:
+    """Controls an ego can apply: any NaN or infinity -> full brake (counted
+    in ``ego.invalid``), out-of-range values clamped (``ego.clamped``)."""
+    values = (controls.steer, controls.throttle, controls.brake)
+    if not all(math.isfinite(v) for v in values):
+        ego.invalid += 1
+        return p.Controls.BRAKE
+    clamped = (min(1.0, max(-1.0, values[0])), min(1.0, max(0.0, values[1])), min(1.0, max(0.0, values[2])))
+    if clamped != values:
+        ego.clamped += 1
+    return p.Controls(*clamped)
 
 
 def parse_privileged(value: str) -> tuple[str, ...]:

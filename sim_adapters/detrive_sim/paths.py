@@ -8,6 +8,7 @@ hand the dense path to :meth:`Route.build`.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +61,27 @@ class Route:
                 return int(t), p.NavCommand(int(self.commands[t]))
         last = len(self.points) - 1
         return last, p.NavCommand(int(self.commands[last]))
+
+    def pursuit_steer(
+        self,
+        xy: np.ndarray,
+        yaw: float,
+        speed_mps: float,
+        index: int,
+        *,
+        wheelbase_m: float,
+        max_steer_rad: float,
+    ) -> float:
+        """Pure pursuit: the steer (-1 left .. 1 right) that puts a car with
+        this wheelbase on an arc through the route point a speed-dependent
+        distance ahead of point ``index``."""
+        lookahead = float(np.clip(3.0 + 0.55 * speed_mps, 4.5, 12.0))
+        j = min(int(np.searchsorted(self.s, self.s[index] + lookahead)), len(self.points) - 1)
+        d = self.points[j] - xy
+        c, s = math.cos(yaw), math.sin(yaw)
+        fx, fy = c * d[0] + s * d[1], -s * d[0] + c * d[1]
+        curvature = 2.0 * fy / max(fx * fx + fy * fy, 1e-3)
+        return float(np.clip(-math.atan(curvature * wheelbase_m) / max_steer_rad, -1.0, 1.0))
 
     @classmethod
     def build(cls, points: np.ndarray, lanes: np.ndarray, commands: np.ndarray, step_m: float) -> Route:

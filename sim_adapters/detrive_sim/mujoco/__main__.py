@@ -18,13 +18,9 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-import time
 from pathlib import Path
 
 from .. import episodes as run_mod
-from .. import protocol as p
-from ..net import ZenohArgs, add_zenoh_args
-from ..runtime import Simulator
 from . import layout as layout_mod
 from . import route as route_mod
 from . import scene as scene_mod
@@ -98,57 +94,13 @@ def cmd_list(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from .world import World
 
-    rows = []
     sc = suites.scenario(args.scenario)
-    for n in args.vehicles:
-        world = World(sc, vehicles=n, width=args.width, height=args.height)
-        for i in range(n):
-            world.render(i)  # warm the renderer
-        t0 = time.perf_counter()
-        for _ in range(args.steps):
-            for i in range(n):
-                world.render(i)
-        render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
-        session = ZenohArgs.from_namespace(args).open()
-        try:
-            with Simulator(
-                session,
-                world=f"bench{n}",
-                vehicles=run_mod.vehicle_specs(world),
-                mode=p.RealTime(),
-                control_rate_hz=20.0,
-                simulator="detrive_sim.mujoco bench",
-            ) as sim:
-                opts = run_mod.RunOptions(
-                    world_id=f"bench{n}",
-                    vehicles=n,
-                    driver="expert",
-                    width=args.width,
-                    height=args.height,
-                    max_steps=args.steps,
-                )
-                result = run_mod.run_episode(sim, world, 0, opts)
-        finally:
-            session.close()
-        rows.append(
-            {
-                "vehicles": n,
-                "steps_per_s": result.steps / result.elapsed_s,
-                "render_ms": render_ms,
-                "steps": result.steps,
-            }
-        )
-        world.close()
-    print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
-    for r in rows:
-        print(
-            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f}"
-            f" {r['render_ms']:>10.2f}"
-        )
-    run_mod.write_summary(
-        args.summary_json, {"scenario": sc.name, "width": args.width, "height": args.height, "rows": rows}
+    return run_mod.bench(
+        args,
+        lambda n: World(sc, vehicles=n, width=args.width, height=args.height),
+        simulator="detrive_sim.mujoco",
+        extra={},
     )
-    return 0
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -201,13 +153,7 @@ def parser() -> argparse.ArgumentParser:
     bench = sub.add_parser(
         "bench", help="steps per second", formatter_class=argparse.ArgumentDefaultsHelpFormatter
     )
-    bench.add_argument("--scenario", default="val-town-0")
-    bench.add_argument("--vehicles", type=lambda s: [int(v) for v in s.split(",")], default=[1, 4])
-    bench.add_argument("--steps", type=int, default=200)
-    bench.add_argument("--width", type=int, default=256)
-    bench.add_argument("--height", type=int, default=256)
-    bench.add_argument("--summary-json", metavar="FILE")
-    add_zenoh_args(bench)
+    run_mod.add_bench_args(bench, scenario="val-town-0", vehicles=[1, 4])
     bench.set_defaults(func=cmd_bench)
     render = sub.add_parser("render", help="one frame to PNG")
     render.add_argument("--scenario", default="val-town-0")

@@ -51,16 +51,9 @@ def decide(
     layout,
 ) -> Decision:
     """The expert's controls for one ego state."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    # Lateral: pure pursuit on a point ahead on the route.
-    lookahead = float(np.clip(3.0 + 0.55 * speed_mps, 4.5, 12.0))
-    j = min(int(np.searchsorted(route.s, route.s[index] + lookahead)), len(route.points) - 1)
-    d = route.points[j] - xy
-    fx, fy = c * d[0] + s * d[1], -s * d[0] + c * d[1]
-    dist2 = max(fx * fx + fy * fy, 1e-3)
-    curvature = 2.0 * fy / dist2
-    angle = math.atan(curvature * CAR.wheelbase_m)
-    steer = float(np.clip(-angle / CAR.max_steer_rad, -1.0, 1.0))
+    steer = route.pursuit_steer(
+        xy, yaw, speed_mps, index, wheelbase_m=CAR.wheelbase_m, max_steer_rad=CAR.max_steer_rad
+    )
     # Longitudinal: speed limit of the lanes ahead, lower where the route bends.
     ahead = slice(index, min(index + int(HORIZON_M / STEP_M), len(route.points)))
     lanes_ahead = route.lanes[ahead]

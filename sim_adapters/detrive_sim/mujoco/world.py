@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 
 from .. import protocol as p
+from ..episodes import checked_controls
 from ..monitor import Limits, Monitor
 from . import layout as layout_mod
 from . import scene as scene_mod
@@ -227,19 +228,9 @@ class World:
     # --- stepping ---------------------------------------------------------------
 
     def apply(self, index: int, controls: p.Controls) -> None:
-        """Sets an ego's controls for the next step: NaN -> full brake, others clamped."""
+        """Sets an ego's controls for the next step: NaN -> brake, others clamped (both counted)."""
         ego = self.egos[index]
-        values = (controls.steer, controls.throttle, controls.brake)
-        if not all(math.isfinite(v) for v in values):
-            ego.invalid += 1
-            controls = p.Controls.BRAKE
-        else:
-            steer = min(1.0, max(-1.0, controls.steer))
-            throttle = min(1.0, max(0.0, controls.throttle))
-            brake = min(1.0, max(0.0, controls.brake))
-            if (steer, throttle, brake) != values:
-                ego.clamped += 1
-            controls = p.Controls(steer, throttle, brake)
+        controls = checked_controls(ego, controls)
         ego.applied = controls
         set_actuators(self.data, ego, controls)
 

@@ -23,13 +23,9 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-import time
 from pathlib import Path
 
 from .. import episodes
-from .. import protocol as p
-from ..net import ZenohArgs, add_zenoh_args
-from ..runtime import Simulator
 from . import network as network_mod
 from . import suites
 
@@ -110,57 +106,13 @@ def cmd_list(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from .world import SumoWorld
 
-    rows = []
     sc = suites.scenario(args.scenario)
-    for n in args.vehicles:
-        world = SumoWorld(sc, vehicles=n, width=args.width, height=args.height, backend=args.backend)
-        t0 = time.perf_counter()
-        for _ in range(args.steps):
-            for i in range(n):
-                world.render(i)
-        render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
-        session = ZenohArgs.from_namespace(args).open()
-        try:
-            with Simulator(
-                session,
-                world=f"bench{n}",
-                vehicles=episodes.vehicle_specs(world),
-                mode=p.RealTime(),
-                control_rate_hz=20.0,
-                simulator="detrive_sim.sumo bench",
-            ) as sim:
-                opts = episodes.RunOptions(
-                    world_id=f"bench{n}", vehicles=n, driver="expert", max_steps=args.steps
-                )
-                result = episodes.run_episode(sim, world, 0, opts)
-        finally:
-            session.close()
-            world.close()
-        rows.append(
-            {
-                "vehicles": n,
-                "steps_per_s": result.steps / result.elapsed_s,
-                "render_ms": render_ms,
-                "steps": result.steps,
-            }
-        )
-    print(f"{'egos':>5} {'steps/s':>9} {'vehicle-steps/s':>16} {'render ms':>10}")
-    for r in rows:
-        print(
-            f"{r['vehicles']:>5} {r['steps_per_s']:>9.1f} {r['steps_per_s'] * r['vehicles']:>16.1f}"
-            f" {r['render_ms']:>10.2f}"
-        )
-    episodes.write_summary(
-        args.summary_json,
-        {
-            "scenario": sc.name,
-            "backend": args.backend,
-            "width": args.width,
-            "height": args.height,
-            "rows": rows,
-        },
+    return episodes.bench(
+        args,
+        lambda n: SumoWorld(sc, vehicles=n, width=args.width, height=args.height, backend=args.backend),
+        simulator="detrive_sim.sumo",
+        extra={"backend": args.backend},
     )
-    return 0
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -215,14 +167,8 @@ def parser() -> argparse.ArgumentParser:
     bench = sub.add_parser(
         "bench", help="steps per second", formatter_class=argparse.ArgumentDefaultsHelpFormatter
     )
-    bench.add_argument("--scenario", default="sumo-val-grid3-0")
-    bench.add_argument("--vehicles", type=lambda s: [int(v) for v in s.split(",")], default=[1, 8])
-    bench.add_argument("--steps", type=int, default=200)
-    bench.add_argument("--width", type=int, default=256)
-    bench.add_argument("--height", type=int, default=256)
+    episodes.add_bench_args(bench, scenario="sumo-val-grid3-0", vehicles=[1, 8])
     bench.add_argument("--backend", **backend)
-    bench.add_argument("--summary-json", metavar="FILE")
-    add_zenoh_args(bench)
     bench.set_defaults(func=cmd_bench)
     render = sub.add_parser("render", help="one frame to PNG")
     render.add_argument("--scenario", default="sumo-val-grid3-0")

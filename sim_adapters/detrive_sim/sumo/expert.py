@@ -58,12 +58,9 @@ def decide(
 ) -> Decision:
     """The expert's controls for one ego state."""
     c, s = math.cos(yaw), math.sin(yaw)
-    lookahead = float(np.clip(3.0 + 0.55 * speed_mps, 4.5, 12.0))
-    j = min(int(np.searchsorted(route.s, route.s[index] + lookahead)), len(route.points) - 1)
-    d = route.points[j] - xy
-    fx, fy = c * d[0] + s * d[1], -s * d[0] + c * d[1]
-    curvature = 2.0 * fy / max(fx * fx + fy * fy, 1e-3)
-    steer = float(np.clip(-math.atan(curvature * CAR.wheelbase_m) / CAR.max_steer_rad, -1.0, 1.0))
+    steer = route.pursuit_steer(
+        xy, yaw, speed_mps, index, wheelbase_m=CAR.wheelbase_m, max_steer_rad=CAR.max_steer_rad
+    )
 
     end = min(index + int(HORIZON_M / STEP_M), len(route.points))
     path = route.points[index:end]

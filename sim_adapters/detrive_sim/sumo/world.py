@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import protocol as p
+from ..episodes import checked_controls
 from ..monitor import Limits, Monitor
 from . import camera as camera_mod
 from . import network as network_mod
@@ -276,21 +277,9 @@ class SumoWorld:
     # --- stepping -----------------------------------------------------------------
 
     def apply(self, index: int, controls: p.Controls) -> None:
-        """Sets an ego's controls for the next step: NaN -> full brake, others clamped."""
+        """Sets an ego's controls for the next step: NaN -> brake, others clamped (both counted)."""
         ego = self.egos[index]
-        values = (controls.steer, controls.throttle, controls.brake)
-        if not all(math.isfinite(v) for v in values):
-            ego.invalid += 1
-            controls = p.Controls.BRAKE
-        else:
-            clamped = (
-                min(1.0, max(-1.0, values[0])),
-                min(1.0, max(0.0, values[1])),
-                min(1.0, max(0.0, values[2])),
-            )
-            if clamped != values:
-                ego.clamped += 1
-            controls = p.Controls(*clamped)
+        controls = checked_controls(ego, controls)
         ego.applied = controls
 
     def step(self) -> dict[int, list[p.EventKind]]:
