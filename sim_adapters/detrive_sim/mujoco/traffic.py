@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import protocol as p
+from ..driving import Idm
 from .layout import LANE_WIDTH_M, STEP_M, Layout
 
 __all__ = ["Crossing", "Lights", "Pedestrian", "TrafficCar", "idm_acceleration"]
@@ -41,14 +42,13 @@ class Lights:
         return p.TrafficLightState.RED
 
 
+TRAFFIC_IDM = Idm(a_max=1.5, b=2.5, s0=2.5, headway_s=1.3)
+"""The MuJoCo traffic's (and expert's) car following."""
+
+
 def idm_acceleration(v: float, v0: float, gap_m: float | None, v_lead: float) -> float:
-    """The intelligent driver model's acceleration, m/s^2."""
-    a_max, b, s0, t_headway = 1.5, 2.5, 2.5, 1.3
-    free = 1.0 - (v / max(v0, 0.1)) ** 4
-    if gap_m is None:
-        return a_max * free
-    s_star = s0 + max(0.0, v * t_headway + v * (v - v_lead) / (2 * math.sqrt(a_max * b)))
-    return a_max * (free - (s_star / max(gap_m, 0.1)) ** 2)
+    """:data:`TRAFFIC_IDM`'s acceleration, m/s^2."""
+    return TRAFFIC_IDM.acceleration(v, v0, gap_m, v_lead)
 
 
 @dataclass

@@ -14,11 +14,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import protocol as p
+from ..driving import Idm
 from ..paths import Route
 from .route import STEP_M
 from .world import CAR, CONTROL_DT_S, Other, SumoWorld, integrate
 
-__all__ = ["EXPERT_NAME", "Decision", "decide", "decide_for", "waypoint_labels"]
+__all__ = ["EXPERT_IDM", "EXPERT_NAME", "Decision", "decide", "decide_for", "waypoint_labels"]
 
 EXPERT_NAME = "sumo-rule-based-v1"
 HORIZON_M = 40.0
@@ -33,14 +34,7 @@ class Decision:
     target_speed_mps: float
 
 
-def idm_acceleration(v: float, v0: float, gap: float | None, v_lead: float) -> float:
-    """The intelligent driver model (a = 2, b = 3 m/s^2, T = 1.2 s, s0 = 2.5 m)."""
-    a_max, b, headway, s0 = 2.0, 3.0, 1.2, 2.5
-    free = 1.0 - (v / max(v0, 0.1)) ** 4
-    if gap is None:
-        return a_max * free
-    s_star = s0 + max(0.0, v * headway + v * (v - v_lead) / (2 * math.sqrt(a_max * b)))
-    return a_max * (free - (s_star / max(gap, 0.1)) ** 2)
+EXPERT_IDM = Idm(a_max=2.0, b=3.0, s0=2.5, headway_s=1.2)
 
 
 def decide(
@@ -113,7 +107,7 @@ def decide(
         if to_start < 15.0 and not _gap_free(xy, yaw, speed_mps, lane, others):
             leader(max(to_start - CAR.length_m / 2, 0.05), 0.0)
         break
-    a = idm_acceleration(speed_mps, limit, gap, v_lead)
+    a = EXPERT_IDM.acceleration(speed_mps, limit, gap, v_lead)
     target = float(np.clip(speed_mps + a, 0.0, limit))
     if gap is not None and gap < 0.5 and speed_mps < 0.5:
         return Decision(p.Controls(steer, 0.0, 1.0), 0.0)
