@@ -117,6 +117,18 @@ def test_an_episode_through_gymnasium_scores_as_the_same_actions_through_the_rus
     assert sum(rewards) == pytest.approx(driven["route_completion"] / 100 * driven["route_length_m"], abs=0.6)
 
 
+def test_a_short_ppo_run_learns_through_the_environment(tmp_path) -> None:
+    out = tmp_path / "ppo.zip"
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "sim_adapters" / "examples" / "train_ppo.py"), "--timesteps", "128",
+         "--episode-steps", "64", "--out", str(out)],
+        cwd=ROOT / "sim_adapters", capture_output=True, text=True, timeout=600, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert "2 episodes" in done.stdout, done.stdout
+    assert out.stat().st_size > 10_000
+
+
 def test_the_examples_run_and_a_recording_reads_into_numpy(tmp_path) -> None:
     assert DETRIVE.exists(), f"{DETRIVE} is missing: `make build` first"
     examples = ROOT / "sim_adapters" / "examples"

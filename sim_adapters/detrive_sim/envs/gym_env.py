@@ -21,8 +21,10 @@ class DetriveEnv(gym.Env):
     ``command`` (the six navigation commands, 0 = follow lane) and
     ``target_point`` (metres, ego frame: x forward, y left). Actions:
     ``[steer, throttle, brake]``. The reward is the route progress of the
-    step in metres; ``info["events"]`` holds the step's leaderboard events
-    and ``info["route_completion"]`` the share of the route driven.
+    step in metres; ``info["events"]`` holds the step's leaderboard events,
+    ``info["step"]`` and ``info["episode_number"]`` the protocol's step and
+    episode (not ``info["episode"]``, which wrappers use for statistics),
+    and at the end ``info["route_completion"]`` the share of the route driven.
     ``terminated`` follows the leaderboard's ends (route completed, route
     deviation, blocked), ``truncated`` a timeout or ``max_steps``.
 
@@ -57,7 +59,7 @@ class DetriveEnv(gym.Env):
         self._obs = agent.first_step(self._vehicle, after, timeout_s=self.options.timeout_s)
         self._episode = self._obs.header.episode
         self._progress = 0.0
-        return observation(self._obs), {"step": 0, "episode": self._episode, "events": []}
+        return observation(self._obs), {"step": 0, "episode_number": self._episode, "events": []}
 
     def step(self, action):
         if self._obs is None:
@@ -72,7 +74,7 @@ class DetriveEnv(gym.Env):
         reward = 0.0
         if done is not None:
             reward, self._progress = done - self._progress, done
-        info = {"step": current.header.step, "episode": current.header.episode, "events": events}
+        info = {"step": current.header.step, "episode_number": current.header.episode, "events": events}
         if isinstance(nxt, p.EpisodeEnd):
             self.connection.episode_over = True
             info["route_completion"] = nxt.route_completion

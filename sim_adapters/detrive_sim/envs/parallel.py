@@ -48,7 +48,7 @@ class DetriveParallelEnv(ParallelEnv):
         self._progress = dict.fromkeys(self.agents, 0.0)
         return (
             {a: observation(o) for a, o in self._obs.items()},
-            {a: {"step": 0, "episode": self._episode, "events": []} for a in self.agents},
+            {a: {"step": 0, "episode_number": self._episode, "events": []} for a in self.agents},
         )
 
     def step(self, actions: dict):
@@ -65,7 +65,11 @@ class DetriveParallelEnv(ParallelEnv):
             rewards[a] = 0.0
             if done is not None:
                 rewards[a], self._progress[a] = done - self._progress[a], done
-            infos[a] = {"step": current.header.step, "episode": current.header.episode, "events": events}
+            infos[a] = {
+                "step": current.header.step,
+                "episode_number": current.header.episode,
+                "events": events,
+            }
             if isinstance(nxt, p.EpisodeEnd):
                 infos[a]["route_completion"] = nxt.route_completion
                 infos[a]["end"] = nxt.reason.name.lower()
