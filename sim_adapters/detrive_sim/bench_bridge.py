@@ -156,10 +156,18 @@ def run_bridge(detrive: str, width: int, height: int, steps: int, warmup: int) -
 
 
 def run_fleet(
-    detrive: str, vehicles: int, width: int, height: int, steps: int, window_ms: int | None
+    detrive: str,
+    vehicles: int,
+    width: int,
+    height: int,
+    steps: int,
+    window_ms: int | None,
+    checkpoint: str | None = None,
 ) -> dict:
     """Unpaced lockstep with `vehicles` vehicles: the fake simulator in this
-    process against `detrive serve --policy echo-step`; every action checked."""
+    process against `detrive serve --policy echo-step` (every action checked
+    against its step), or against `detrive serve --checkpoint` (every step
+    of every vehicle answered in time, none falling back)."""
     port = _free_port()
     world = f"fleet{vehicles}"
     with tempfile.TemporaryDirectory() as tmp:
@@ -169,8 +177,7 @@ def run_fleet(
             "serve",
             "--world",
             world,
-            "--policy",
-            "echo-step",
+            *(["--checkpoint", checkpoint] if checkpoint else ["--policy", "echo-step"]),
             "--exit-with-world",
             "--report-every-s",
             "0",
@@ -196,8 +203,9 @@ def run_fleet(
                         str(width),
                         "--height",
                         str(height),
-                        "--expect",
-                        "echo-step",
+                        *([] if checkpoint else ["--expect", "echo-step"]),
+                        "--deadline-ms",
+                        "10000",
                         "--listen",
                         f"tcp/127.0.0.1:{port}",
                     ]
@@ -206,7 +214,7 @@ def run_fleet(
         finally:
             agent.wait(60)
         report = json.loads(metrics.read_text())
-    if sim["mismatches"] or sim["applied"] != vehicles * steps:
+    if sim["mismatches"] or sim["applied"] != vehicles * steps or sim["fallbacks"]:
         raise RuntimeError(
             f"fleet of {vehicles}: {sim['applied']} of {vehicles * steps} actions, "
             f"{sim['mismatches']} mismatches"
@@ -218,15 +226,20 @@ def run_fleet(
         "vehicle_steps_per_s": sim["steps_per_s"] * vehicles,
         "round_trip_ms": sim["round_trip_ms"],
         "batch_sizes": report["batch_sizes"],
+        "policy": "checkpoint" if checkpoint else "echo-step",
+        "policy_ms": report.get("policy_ms"),
     }
 
 
 def fleet_main(args: argparse.Namespace) -> int:
     rows = [
-        run_fleet(args.detrive, n, args.width, args.height, args.fleet_steps, args.batch_window_ms)
+        run_fleet(
+            args.detrive, n, args.width, args.height, args.fleet_steps, args.batch_window_ms, args.checkpoint
+        )
         for n in args.fleet
     ]
-    print(f"lockstep, unpaced, {args.width}x{args.height} RGB8, echo-step, {args.fleet_steps} steps")
+    policy = f"model {args.checkpoint}" if args.checkpoint else "echo-step"
+    print(f"lockstep, unpaced, {args.width}x{args.height} RGB8, {policy}, {args.fleet_steps} steps")
     print(
         f"{'vehicles':>8} {'steps/s':>8} {'veh-steps/s':>12} {'rt p50 ms':>10} {'rt p99 ms':>10}  batch sizes"
     )
@@ -236,6 +249,9 @@ def fleet_main(args: argparse.Namespace) -> int:
             f"{r['vehicles']:>8} {r['steps_per_s']:>8.0f} {r['vehicle_steps_per_s']:>12.0f} "
             f"{rt['p50_ms']:>10.2f} {rt['p99_ms']:>10.2f}  {r['batch_sizes']}"
         )
+    if args.checkpoint:
+        at_20 = [r["vehicles"] for r in rows if r["steps_per_s"] >= 20.0]
+        print(f"vehicles served at 20 Hz or faster: {max(at_20) if at_20 else 'none of those tried'}")
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
@@ -264,6 +280,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--fleet-steps", type=int, default=200, help="steps per fleet run (default: %(default)s)")
     ap.add_argument(
         "--batch-window-ms", type=int, help="pass --batch-window-ms to detrive serve (fleet runs)"
+    )
+    ap.add_argument(
+        "--checkpoint", help="fleet runs: serve with this model instead of echo-step (whole-system figure)"
     )
     args = ap.parse_args(argv)
     if args.fleet:
