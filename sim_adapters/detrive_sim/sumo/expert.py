@@ -139,7 +139,7 @@ def _pedals(speed: float, a: float, steer: float) -> p.Controls:
 def _state(world: SumoWorld, index: int) -> dict:
     ego = world.egos[index]
     lane = world.net.lanes[ego.plan.lane_ids[int(ego.route.lanes[ego.monitor.index])]]
-    near = [o for o in world._vehicles_near(index, HORIZON_M + 15)]
+    near = world.vehicles_near(index, HORIZON_M + 15)
     return {
         "route": ego.route,
         "stops": ego.plan.stops,

@@ -59,7 +59,7 @@ def objects(world: SumoWorld, index: int, header: p.Header) -> p.GroundTruthObje
     c, s = math.cos(yaw), math.sin(yaw)
     to_ego = np.array([[c, s], [-s, c]])
     out = []
-    for o in world._vehicles_near(index, RANGE_M):
+    for o in world.vehicles_near(index, RANGE_M):
         rel = to_ego @ (o.xy - xy)
         size = (o.length_m, o.width_m, o.height_m)
         yaw_rel = (o.yaw - yaw + math.pi) % (2 * math.pi) - math.pi
@@ -75,7 +75,7 @@ def objects(world: SumoWorld, index: int, header: p.Header) -> p.GroundTruthObje
                 None,
             )
         )
-    for k, head in enumerate(world._signal_heads):
+    for k, head in enumerate(world.signal_heads):
         rel = to_ego @ (np.asarray(head.far_xy) - xy)
         if float(np.hypot(*rel)) > RANGE_M:
             continue

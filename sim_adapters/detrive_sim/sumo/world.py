@@ -12,6 +12,7 @@ vehicle of its own on the protocol, so one agent or several can claim them.
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import subprocess
@@ -372,13 +373,13 @@ class SumoWorld:
         mine = (ego.xy, ego.yaw, CAR.length_m, CAR.width_m)
         heading = np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
         contacts = []
-        for o in self._vehicles_near(index, 8.0):
+        for o in self.vehicles_near(index, 8.0):
             if o.id in sumo_hits or _boxes_overlap(mine, (o.xy, o.yaw, o.length_m, o.width_m)):
                 closing = float(np.linalg.norm(ego.speed_mps * heading - o.velocity))
                 contacts.append((p.CollisionTarget.VEHICLE, o.uid, CAR.mass_kg * closing))
         return contacts
 
-    def _vehicles_near(self, index: int, radius_m: float) -> list[Other]:
+    def vehicles_near(self, index: int, radius_m: float) -> list[Other]:
         ego = self.egos[index]
         near = [o for o in self.others if np.linalg.norm(o.xy - ego.xy) < radius_m]
         for j, other in enumerate(self.egos):
@@ -444,7 +445,7 @@ class SumoWorld:
                         tuple(e.xy), e.yaw, (CAR.length_m, CAR.width_m, CAR.height_m), (235, 235, 235)
                     )
                 )
-        for head in self._signal_heads:
+        for head in self.signal_heads:
             out.extend(head.boxes(self.light_state(head.light)))
         return out
 
@@ -469,13 +470,10 @@ class SumoWorld:
             log.debug("closing SUMO: %s", e)
         self._tmp.cleanup()
 
-    @property
-    def _signal_heads(self) -> list[camera_mod.SignalHead]:
-        heads = getattr(self, "_heads", None)
-        if heads is None:
-            heads = camera_mod.signal_heads(self.net)
-            self._heads = heads
-        return heads
+    @functools.cached_property
+    def signal_heads(self) -> list[camera_mod.SignalHead]:
+        """Every signal head of the network (static: built once)."""
+        return camera_mod.signal_heads(self.net)
 
 
 def _start(backend: str, args: list[str], label: str):
