@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 15:25:31.715214 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-13 15:30:18.132437 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
     <net-file value="/root/.cache/detrive/sumo/grid3-aec75a153c8f.net.xml"/>
-    <output-trip-file value="/tmp/detrive-sumo-gfwyxmvy/trips.xml"/>
+    <output-trip-file value="/tmp/detrive-sumo-wzykt2h2/trips.xml"/>
     <trip-attributes value="departLane=&quot;best&quot; departSpeed=&quot;max&quot;"/>
     <fringe-factor value="5"/>
     <seed value="300"/>
@@ -12,12 +12,12 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-13T15:25:31.613916+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-13T15:30:18.028967+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
         <net-file value="/root/.cache/detrive/sumo/grid3-aec75a153c8f.net.xml"/>
-        <route-files value="/tmp/detrive-sumo-gfwyxmvy/trips.xml"/>
+        <route-files value="/tmp/detrive-sumo-wzykt2h2/trips.xml"/>
     </input>
 
     <output>
