@@ -224,7 +224,8 @@ class SumoWorld:
                     "--end", "3600", "--fringe-factor", "5", "--min-distance", "120",
                     "--trip-attributes", 'departLane="best" departSpeed="max"',
                 ],
-                capture_output=True, text=True, check=False,
+                # randomTrips 1.28 also writes routes.rou.xml into its working directory.
+                capture_output=True, text=True, check=False, cwd=self._tmp.name,
             )  # fmt: skip
             if done.returncode != 0:
                 raise network_mod.NetworkError(f"randomTrips failed: {done.stderr.strip()[-500:]}")
