@@ -32,9 +32,11 @@ __all__ = [
     "PrivilegedSource",
     "RunOptions",
     "add_bench_args",
+    "add_render_args",
     "add_run_args",
     "bench",
     "checked_controls",
+    "cli_main",
     "parse_privileged",
     "run_episode",
     "serve_scenarios",
@@ -447,6 +449,22 @@ def bench(
         {"scenario": args.scenario, "width": args.width, "height": args.height, **extra, "rows": rows},
     )
     return 0
+
+
+def add_render_args(render: argparse.ArgumentParser, *, scenario: str, steps_help: str) -> None:
+    """The flags of every adapter's ``render`` command."""
+    render.add_argument("--scenario", default=scenario)
+    render.add_argument("--steps", type=int, default=0, help=steps_help)
+    render.add_argument("--width", type=int, default=256)
+    render.add_argument("--height", type=int, default=256)
+    render.add_argument("--out", default="frame.png")
+
+
+def cli_main(parser: argparse.ArgumentParser, argv: list[str] | None = None) -> int:
+    """Runs an adapter's command line: logging set up, the chosen command's function called."""
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    args = parser.parse_args(argv)
+    return args.func(args)
 
 
 def checked_controls(ego: Any, controls: p.Controls) -> p.Controls:

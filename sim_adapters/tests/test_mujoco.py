@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+from helpers import drive, only
 
 from detrive_sim import protocol as p
 from detrive_sim import scoring
@@ -104,20 +105,6 @@ def test_the_test_split_uses_layouts_and_seeds_no_other_split_uses() -> None:
 
 
 # --- forced infractions ------------------------------------------------------------
-
-
-def drive(world: World, controls, steps: int) -> list[p.EventKind]:
-    events: list[p.EventKind] = []
-    for _ in range(steps):
-        if world.egos[0].monitor.ended is not None:
-            break
-        world.apply(0, controls(world))
-        events += world.step()[0]
-    return events
-
-
-def only(events: list[p.EventKind], kind: type) -> list:
-    return [e for e in events if isinstance(e, kind)]
 
 
 def sudden_pedestrian() -> World:

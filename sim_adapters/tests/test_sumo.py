@@ -10,6 +10,7 @@ import sys
 
 import numpy as np
 import pytest
+from helpers import drive, only
 
 from detrive_sim import protocol as p
 from detrive_sim import scoring
@@ -138,20 +139,6 @@ def test_the_camera_sees_road_sky_a_car_ahead_and_the_signal_colour() -> None:
 
 
 # --- forced infractions ----------------------------------------------------------------
-
-
-def drive(world: SumoWorld, controls, steps: int) -> list[p.EventKind]:
-    events: list[p.EventKind] = []
-    for _ in range(steps):
-        if world.egos[0].monitor.ended is not None:
-            break
-        world.apply(0, controls(world))
-        events += world.step()[0]
-    return events
-
-
-def only(events, kind) -> list:
-    return [e for e in events if isinstance(e, kind)]
 
 
 def steer_only(throttle: float):

@@ -23,15 +23,22 @@ fn eval(args: &[&str]) -> Result<(std::process::Output, std::path::PathBuf)> {
     Ok((output, out))
 }
 
-#[test]
-fn the_expert_scores_a_route_into_results_json() -> Result<()> {
-    let (output, out) = eval(&["--policy", "expert", "--scenario", "val-straight-0"])?;
+/// The results.json of a successful run (the stderr of a failed one as the error).
+fn results(output: &std::process::Output, out: &std::path::Path) -> Result<Value> {
     ensure!(
         output.status.success(),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    Ok(serde_json::from_str(&std::fs::read_to_string(
+        out.join("results.json"),
+    )?)?)
+}
+
+#[test]
+fn the_expert_scores_a_route_into_results_json() -> Result<()> {
+    let (output, out) = eval(&["--policy", "expert", "--scenario", "val-straight-0"])?;
+    let results = results(&output, &out)?;
     assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
     assert_eq!(results["global"]["route_completion"], 100.0);
     let per_km = results["global"]["infractions_per_km"]
@@ -70,12 +77,7 @@ fn a_checkpoint_drives_over_the_bridge_with_every_step_answered() -> Result<()> 
         "--max-steps",
         "40",
     ])?;
-    ensure!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    let results = results(&output, &out)?;
     assert_eq!(results["steps"], 40, "{results:#}");
     assert_eq!(results["fallbacks"], 0, "{results:#}");
     assert_eq!(results["routes"][0]["status"], "aborted");
@@ -111,12 +113,7 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
         "--scenario",
         "sumo-test-grid4-0",
     ])?;
-    ensure!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let results: Value = serde_json::from_str(&std::fs::read_to_string(out.join("results.json"))?)?;
+    let results = results(&output, &out)?;
     assert_eq!(results["sim"], "sumo", "{results:#}");
     assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
     assert_eq!(results["routes"][0]["route"], "sumo-test-grid4-0");

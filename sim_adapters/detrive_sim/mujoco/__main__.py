@@ -156,19 +156,13 @@ def parser() -> argparse.ArgumentParser:
     run_mod.add_bench_args(bench, scenario="val-town-0", vehicles=[1, 4])
     bench.set_defaults(func=cmd_bench)
     render = sub.add_parser("render", help="one frame to PNG")
-    render.add_argument("--scenario", default="val-town-0")
-    render.add_argument("--steps", type=int, default=0, help="steps to simulate first")
-    render.add_argument("--width", type=int, default=256)
-    render.add_argument("--height", type=int, default=256)
-    render.add_argument("--out", default="frame.png")
+    run_mod.add_render_args(render, scenario="val-town-0", steps_help="steps to simulate first")
     render.set_defaults(func=cmd_render)
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    args = parser().parse_args(argv)
-    return args.func(args)
+    return run_mod.cli_main(parser(), argv)
 
 
 if __name__ == "__main__":

@@ -171,19 +171,13 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--backend", **backend)
     bench.set_defaults(func=cmd_bench)
     render = sub.add_parser("render", help="one frame to PNG")
-    render.add_argument("--scenario", default="sumo-val-grid3-0")
-    render.add_argument("--steps", type=int, default=0, help="steps to drive (expert) first")
-    render.add_argument("--width", type=int, default=256)
-    render.add_argument("--height", type=int, default=256)
-    render.add_argument("--out", default="frame.png")
+    episodes.add_render_args(render, scenario="sumo-val-grid3-0", steps_help="steps to drive (expert) first")
     render.set_defaults(func=cmd_render)
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    args = parser().parse_args(argv)
-    return args.func(args)
+    return episodes.cli_main(parser(), argv)
 
 
 if __name__ == "__main__":

@@ -190,6 +190,7 @@ class SumoWorld:
         self.sumo = _start(backend, self._sumo_args(sc), label=f"detrive-{id(self)}")
         self._tls_state: dict[str, str] = {}
         self._ids: dict[str, int] = {}
+        self._sizes: dict[str, tuple[float, float]] = {}
         limits = limits or Limits(outside_lane_m=3.2 / 2 + 0.15)
         self._warm_up()
         self.egos: list[Ego] = []
@@ -338,9 +339,10 @@ class SumoWorld:
         for vid in ts.vehicle.getIDList():
             if vid.startswith("ego"):
                 continue
-            angle = ts.vehicle.getAngle(vid)
-            yaw = _yaw(angle)
-            length = ts.vehicle.getLength(vid)
+            yaw = _yaw(ts.vehicle.getAngle(vid))
+            if vid not in self._sizes:  # a vehicle's size does not change: ask once
+                self._sizes[vid] = (ts.vehicle.getLength(vid), ts.vehicle.getWidth(vid))
+            length, width = self._sizes[vid]
             front = np.array(ts.vehicle.getPosition(vid))
             heading = np.array([math.cos(yaw), math.sin(yaw)])
             speed = ts.vehicle.getSpeed(vid)
@@ -352,7 +354,7 @@ class SumoWorld:
                     yaw,
                     speed,
                     length,
-                    ts.vehicle.getWidth(vid),
+                    width,
                     1.5,
                     uid,
                     speed * heading,
