@@ -36,6 +36,7 @@ __all__ = [
     "add_run_args",
     "bench",
     "checked_controls",
+    "chosen_scenarios",
     "cli_main",
     "parse_privileged",
     "run_episode",
@@ -449,6 +450,16 @@ def bench(
         {"scenario": args.scenario, "width": args.width, "height": args.height, **extra, "rows": rows},
     )
     return 0
+
+
+def chosen_scenarios(args: argparse.Namespace, suites: Any) -> list[Any]:
+    """The scenarios ``--scenario`` (repeatable) or ``--suite`` name, with
+    ``--seed`` and ``--limit`` applied; ``suites`` is the adapter's module
+    (``scenario``, ``suite``, ``with_seed``)."""
+    chosen = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
+    if args.seed is not None:
+        chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
+    return chosen[: args.limit] if args.limit else chosen
 
 
 def add_render_args(render: argparse.ArgumentParser, *, scenario: str, steps_help: str) -> None:

@@ -46,12 +46,7 @@ def _scenarios(args: argparse.Namespace) -> list[suites.Scenario]:
                 npcs=args.npcs,
             )
         ]
-    chosen = [suites.scenario(name) for name in args.scenario] if args.scenario else suites.suite(args.suite)
-    if args.seed is not None:
-        chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
-    if args.limit:
-        chosen = chosen[: args.limit]
-    return chosen
+    return run_mod.chosen_scenarios(args, suites)
 
 
 def cmd_run(args: argparse.Namespace) -> int:

@@ -222,7 +222,8 @@ def scenario(name: str) -> Scenario:
     """A scenario by name, with a clear error listing close names."""
     if name not in SCENARIOS:
         close = [n for n in SCENARIOS if name.split("-")[0] in n][:8]
-        raise KeyError(f"no scenario {name!r}; e.g. {', '.join(close or list(SCENARIOS)[:8])} (see --list)")
+        examples = ", ".join(close or list(SCENARIOS)[:8])
+        raise KeyError(f"no scenario {name!r}; e.g. {examples} (see `python -m detrive_sim.mujoco list`)")
     return SCENARIOS[name]
 
 
