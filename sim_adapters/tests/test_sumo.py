@@ -93,7 +93,11 @@ def test_a_route_announces_its_turns_and_lane_changes(grid3) -> None:
 
 
 def test_suites_are_deterministic_and_the_test_network_is_held_out() -> None:
-    assert suites.suite("validation") == suites.suite("validation")
+    first = suites.suite("validation")
+    # Built again from scratch (the suites and networks are cached per process).
+    suites._suites.cache_clear()
+    suites._network.cache_clear()
+    assert suites.suite("validation") == first
     test, others = suites.suite("test"), suites.suite("train") + suites.suite("validation")
     assert {sc.network for sc in test}.isdisjoint({sc.network for sc in others})
     for split in suites.SUITES:
