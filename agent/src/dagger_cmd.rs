@@ -45,6 +45,9 @@ pub struct DaggerArgs {
     /// Learning rate of the fine-tuning.
     #[arg(long, default_value_t = 1e-4)]
     lr: f64,
+    /// Weight of DETR's set loss in the fine-tuning (0 = imitation only; needs shards with boxes).
+    #[arg(long, default_value_t = 0.0)]
+    detection_weight: f64,
     /// Seed of the mixing and the training.
     #[arg(long, default_value_t = 0)]
     seed: i64,
@@ -185,6 +188,8 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             args.lr.to_string(),
             "--seed".into(),
             (args.seed + k as i64).to_string(),
+            "--detection-weight".into(),
+            args.detection_weight.to_string(),
         ])?
         .train;
         crate::train_cmd::run(train_args)?;

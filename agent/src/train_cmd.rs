@@ -44,6 +44,11 @@ pub struct TrainArgs {
     /// Start from this checkpoint's weights (fine-tuning, DAgger).
     #[arg(long, conflicts_with = "resume")]
     init: Option<PathBuf>,
+    /// Add DETR's set loss on the ground-truth boxes, with this weight, to the
+    /// waypoint loss (0 = imitation only). Detrive configurations only; every
+    /// shard must hold boxes (collected by this version of the collector).
+    #[arg(long, default_value_t = 0.0)]
+    pub detection_weight: f64,
     /// Also checkpoint every N steps (OUT/last-step.safetensors); 0 = after each epoch only.
     #[arg(long, default_value_t = 0)]
     checkpoint_every_steps: usize,
@@ -108,6 +113,15 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
     let image = model.config().image;
     let paths = train::dataset::shard_paths(&args.data)?;
     let data = Dataset::load(&paths, (image.height, image.width))?;
+    if args.detection_weight > 0.0 {
+        if model.config().detrive().is_none() {
+            anyhow::bail!(
+                "--detection-weight: {} has no detection head (a Detrive configuration has)",
+                model.config().name
+            );
+        }
+        data.require_detection()?;
+    }
     let split = train::split_by_shard(&data.shards, args.val_fraction, args.seed);
     eprintln!(
         "training {} ({} parameters) on {} samples from {} shards ({} train, {} validation), {} epochs of batch {}",
@@ -126,6 +140,7 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         learning_rate: args.lr,
         seed: args.seed,
         checkpoint_every_steps: args.checkpoint_every_steps,
+        detection_weight: args.detection_weight,
     };
     let mut epoch_started = (0usize, Instant::now());
     let mut last_line = Instant::now();
@@ -139,14 +154,22 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
         progress_line(&p, &epoch_started.1, &mut last_line);
     })?;
     eprintln!();
+    let shown = |v: Option<f64>| v.map(|v| format!("{v:.4}")).unwrap_or_else(|| "-".into());
     for e in &log.epochs {
+        let detection = match (e.detection_loss, e.val_boxes) {
+            (Some(train), boxes) => format!(
+                "  DETR train {train:.3} validation {}  boxes recall {} precision {}",
+                shown(e.val_detection_loss),
+                shown(boxes.and_then(|b| b.recall())),
+                shown(boxes.and_then(|b| b.precision())),
+            ),
+            _ => String::new(),
+        };
         eprintln!(
-            "epoch {:>3}: train {:.4}  validation {}  {:.0} samples/s  {:.0} s",
+            "epoch {:>3}: train {:.4}  validation {}{detection}  {:.0} samples/s  {:.0} s",
             e.epoch,
             e.train_loss,
-            e.val_loss
-                .map(|v| format!("{v:.4}"))
-                .unwrap_or_else(|| "-".into()),
+            shown(e.val_loss),
             e.samples_per_s,
             e.seconds
         );

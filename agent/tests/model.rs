@@ -128,6 +128,7 @@ fn targets(batch: i64) -> Targets {
         waypoints: Tensor::randn([batch, 4, 2], options),
         controls: Tensor::rand([batch, 3], options),
         speed_mps: Tensor::rand([batch], options),
+        detection: None,
     }
 }
 

@@ -56,6 +56,7 @@ fn options(epochs: usize) -> TrainOptions {
         learning_rate: 1e-3,
         seed: 3,
         checkpoint_every_steps: 0,
+        detection_weight: 0.0,
     }
 }
 
@@ -200,4 +201,113 @@ fn the_split_is_by_scenario_and_never_empties_training() {
     }
     let (train_all, val_none) = train::split_by_shard(&shards, 1.0, 1);
     assert!(val_none.is_empty() && train_all.len() == 200);
+}
+
+/// Adds detection targets to a shard: one box per sample (class 0 at a
+/// place that follows the image's brightness), padded to three rows with -1.
+fn add_boxes(path: &Path) {
+    let mut tensors: Vec<(String, Tensor)> = Tensor::read_safetensors(path).unwrap();
+    let images = &tensors.iter().find(|(k, _)| k == "images").unwrap().1;
+    let n = images.size()[0];
+    let brightness = images
+        .to_kind(Kind::Float)
+        .mean_dim(&[1i64, 2, 3][..], false, Kind::Float)
+        / 255.0;
+    let options = (Kind::Float, Device::Cpu);
+    let cx = brightness * 0.6 + 0.2;
+    let first = Tensor::stack(
+        &[
+            cx,
+            Tensor::full([n], 0.5, options),
+            Tensor::full([n], 0.2, options),
+            Tensor::full([n], 0.3, options),
+        ],
+        1,
+    );
+    let boxes = Tensor::cat(&[first.unsqueeze(1), Tensor::zeros([n, 2, 4], options)], 1);
+    let classes = Tensor::cat(
+        &[
+            Tensor::zeros([n, 1], (Kind::Int64, Device::Cpu)),
+            Tensor::full([n, 2], -1, (Kind::Int64, Device::Cpu)),
+        ],
+        1,
+    );
+    tensors.push(("boxes".into(), boxes));
+    tensors.push(("box_classes".into(), classes));
+    Tensor::write_safetensors(&tensors, path).unwrap();
+}
+
+#[test]
+fn the_detection_loss_trains_the_boxes_and_is_logged() {
+    let _turn = turn();
+    let dir = scratch("detection");
+    let data = dir.join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    for (k, name) in ["a", "b", "c"].iter().enumerate() {
+        let path = data.join(format!("{name}.safetensors"));
+        write_shard(&path, 24, 128, k as i64);
+        add_boxes(&path);
+    }
+    tch::manual_seed(3);
+    let mut model = Model::new(ModelConfig::compact(), Device::Cpu).unwrap();
+    let dataset = Dataset::load(
+        &train::dataset::shard_paths(std::slice::from_ref(&data)).unwrap(),
+        (128, 128),
+    )
+    .unwrap();
+    dataset.require_detection().unwrap();
+    let split = train::split_by_shard(&dataset.shards, 0.34, 3);
+    let options = TrainOptions {
+        detection_weight: 1.0,
+        ..options(4)
+    };
+    let log = train::train(
+        &mut model,
+        &dataset,
+        &split,
+        &options,
+        &dir.join("out"),
+        train::TrainLog::default(),
+        |_| {},
+    )
+    .unwrap();
+    let detection: Vec<f64> = log
+        .epochs
+        .iter()
+        .map(|e| e.detection_loss.unwrap())
+        .collect();
+    assert!(detection[3] < detection[0], "{detection:?}");
+    let boxes = log.epochs[3].val_boxes.expect("validation box counts");
+    assert_eq!(
+        boxes.targets,
+        split.1.len(),
+        "one box per validation sample"
+    );
+    assert!(log.epochs[3].val_detection_loss.is_some());
+    let text = std::fs::read_to_string(dir.join("out/train_log.json")).unwrap();
+    assert!(text.contains("val_boxes"));
+}
+
+#[test]
+fn the_detection_loss_needs_boxes_in_every_shard() {
+    let _turn = turn();
+    let dir = scratch("no-boxes");
+    let (with, without) = (
+        dir.join("with.safetensors"),
+        dir.join("without.safetensors"),
+    );
+    write_shard(&with, 4, 128, 0);
+    add_boxes(&with);
+    write_shard(&without, 4, 128, 1);
+    let dataset = Dataset::load(&[with.clone(), without.clone()], (128, 128)).unwrap();
+    assert!(dataset.detection.is_none());
+    let err = dataset.require_detection().unwrap_err().to_string();
+    assert!(
+        err.contains("without.safetensors") && err.contains("no detection targets"),
+        "{err}"
+    );
+    Dataset::load(&[with], (128, 128))
+        .unwrap()
+        .require_detection()
+        .unwrap();
 }

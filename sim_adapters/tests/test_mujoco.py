@@ -294,6 +294,63 @@ def test_image_boxes_agree_with_the_segmentation_render_within_2_px() -> None:
     assert found[0].box_in_ego.center_m[1] > 0
 
 
+def test_detection_targets_are_relative_boxes_largest_first_padded_and_capped() -> None:
+    from detrive_sim.mujoco.collect import MAX_BOXES, detection_targets
+
+    header = p.Header("w", "ego0", 0, 0, 0.0, 0)
+    box3 = p.Box3((5.0, 0.0, 0.0), (4.0, 2.0, 1.5), 0.0)
+
+    def obj(i: int, cls: p.ObjectClass, box: p.Box2 | None) -> p.GroundTruthObject:
+        return p.GroundTruthObject(i, cls, box3, (0.0, 0.0), box, None)
+
+    small = p.Box2((10.0, 20.0), (30.0, 60.0))  # 20 x 40 px
+    large = p.Box2((0.0, 128.0), (128.0, 256.0))  # 128 x 128 px
+    objects = p.GroundTruthObjects(
+        header,
+        p.SensorId("front"),
+        [
+            obj(1, p.ObjectClass.PEDESTRIAN, small),
+            obj(2, p.ObjectClass.VEHICLE, None),
+            obj(3, p.ObjectClass.VEHICLE, large),
+        ],
+    )
+    rows = detection_targets(objects, 256, 256)
+    assert rows.shape == (MAX_BOXES, 5)
+    assert np.allclose(rows[0], [p.ObjectClass.VEHICLE, 0.25, 0.75, 0.5, 0.5])
+    assert np.allclose(rows[1], [p.ObjectClass.PEDESTRIAN, 20 / 256, 40 / 256, 20 / 256, 40 / 256])
+    assert (rows[2:, 0] == -1).all(), "an occluded object (no image box) is not a target; the rest is padding"
+    crowd = p.GroundTruthObjects(
+        header, p.SensorId("front"), [obj(i, p.ObjectClass.VEHICLE, small) for i in range(MAX_BOXES + 5)]
+    )
+    assert (detection_targets(crowd, 256, 256)[:, 0] == 0).all()
+
+
+def test_collected_shards_hold_the_visible_boxes_of_each_sample(tmp_path) -> None:
+    from safetensors.numpy import load_file
+
+    from detrive_sim.mujoco import collect
+
+    sc = Scenario("t-collect", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=3)
+    samples = collect.collect_scenario(
+        sc, every=5, factor=2, noise_rate=0.0, rng=np.random.default_rng(0), max_steps=80
+    )
+    assert samples
+    collect.write_shard(tmp_path / "s.safetensors", samples, {"scenario": sc.name})
+    t = load_file(str(tmp_path / "s.safetensors"))
+    n = len(samples)
+    assert t["images"].shape == (n, 3, 128, 128)
+    assert t["boxes"].shape == (n, collect.MAX_BOXES, 4)
+    assert t["boxes"].dtype == np.float32
+    assert t["box_classes"].shape == (n, collect.MAX_BOXES)
+    assert t["box_classes"].dtype == np.int64
+    valid = t["box_classes"] >= 0
+    assert valid.any(), "traffic ahead on a straight road is in view"
+    # Padding only after the boxes, every box inside the image with a positive size.
+    assert (valid[:, :-1] >= valid[:, 1:]).all()
+    b = t["boxes"][valid]
+    assert ((b[:, 2:] > 0) & (b[:, :2] - b[:, 2:] / 2 >= -1e-6) & (b[:, :2] + b[:, 2:] / 2 <= 1 + 1e-6)).all()
+
+
 def test_an_actor_behind_a_building_has_no_image_box_and_in_front_of_it_has_one() -> None:
     import mujoco
 

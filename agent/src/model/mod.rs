@@ -7,7 +7,8 @@
 //! * [`detrive`]: fusion, measurements and the [`planner`] (GRU waypoints);
 //! * [`cilrs`]: the classification baseline;
 //! * [`checkpoint`]: safetensors files with the config embedded;
-//! * [`loss`]: the imitation losses.
+//! * [`loss`]: the imitation losses and DETR's set loss, with the
+//!   Hungarian [`matcher`].
 //!
 //! [`Model`] ties them together: one forward pass for a batch of
 //! [`Inputs`], in training or inference mode.
@@ -18,6 +19,7 @@ pub mod config;
 pub mod detr;
 pub mod detrive;
 pub mod loss;
+pub mod matcher;
 pub mod planner;
 pub mod resnet;
 pub mod transformer;

@@ -1,14 +1,16 @@
 //! Training samples in memory, from the collector's safetensors shards
 //! (one per scenario): `images` [n, 3, h, w] u8, `speed_mps` [n],
 //! `command` [n] i64, `target_point` [n, 2] and `waypoints` [n, 4, 2] in the
-//! reference frame, `controls` [n, 3].
+//! reference frame, `controls` [n, 3]; and, from collectors that record
+//! them, the detection targets `boxes` [n, m, 4] (cx, cy, w, h relative to
+//! the image) with `box_classes` [n, m] i64 (-1 for no box).
 
 use std::path::{Path, PathBuf};
 
 use tch::{Kind, Tensor};
 
 use crate::model::Inputs;
-use crate::model::loss::Targets;
+use crate::model::loss::{DetectionTargets, Targets};
 
 /// Why a dataset cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -57,6 +59,10 @@ pub struct Dataset {
     pub waypoints: Tensor,
     /// [n, 3].
     pub controls: Tensor,
+    /// Detection targets (`boxes`, `box_classes`) when every shard has them.
+    pub detection: Option<(Tensor, Tensor)>,
+    /// A shard without detection targets, if any (for the error of [`Dataset::require_detection`]).
+    pub shard_without_boxes: Option<PathBuf>,
     /// The shard each sample came from, for reports.
     pub shards: Vec<String>,
 }
@@ -93,7 +99,10 @@ pub fn shard_paths(sources: &[PathBuf]) -> Result<Vec<PathBuf>, DatasetError> {
     Ok(paths)
 }
 
-fn read_shard(path: &Path, image_hw: (i64, i64)) -> Result<[Tensor; 6], DatasetError> {
+/// One shard's tensors: the six fields, and the detection targets if it has them.
+type Shard = ([Tensor; 6], Option<(Tensor, Tensor)>);
+
+fn read_shard(path: &Path, image_hw: (i64, i64)) -> Result<Shard, DatasetError> {
     let tensors: std::collections::HashMap<String, Tensor> = Tensor::read_safetensors(path)
         .map_err(|e| DatasetError::Corrupt {
             path: path.to_owned(),
@@ -137,17 +146,67 @@ fn read_shard(path: &Path, image_hw: (i64, i64)) -> Result<[Tensor; 6], DatasetE
             )));
         }
     }
-    out.try_into()
-        .map_err(|_| layout("internal: wrong number of fields".into()))
+    let detection = match (tensors.get("boxes"), tensors.get("box_classes")) {
+        (None, None) => None,
+        (Some(boxes), Some(classes)) => {
+            let m = classes.size().get(1).copied().unwrap_or(0);
+            if boxes.kind() != Kind::Float || classes.kind() != Kind::Int64 {
+                return Err(layout(format!(
+                    "boxes / box_classes are {:?} / {:?}, expected Float / Int64",
+                    boxes.kind(),
+                    classes.kind()
+                )));
+            }
+            if boxes.size() != [n, m, 4] || classes.size() != [n, m] {
+                return Err(layout(format!(
+                    "boxes {:?} and box_classes {:?} do not match [{n}, m, 4] and [{n}, m]",
+                    boxes.size(),
+                    classes.size()
+                )));
+            }
+            Some((boxes.shallow_clone(), classes.shallow_clone()))
+        }
+        _ => {
+            return Err(layout(
+                "has one of boxes / box_classes without the other".into(),
+            ));
+        }
+    };
+    let fields = out
+        .try_into()
+        .map_err(|_| layout("internal: wrong number of fields".into()))?;
+    Ok((fields, detection))
 }
 
 impl Dataset {
     /// Loads every shard of `paths` (images must be `image_hw`).
     pub fn load(paths: &[PathBuf], image_hw: (i64, i64)) -> Result<Self, DatasetError> {
         let mut parts: [Vec<Tensor>; 6] = Default::default();
+        let (mut boxes, mut classes) = (Vec::new(), Vec::new());
+        let mut shard_without_boxes = None;
         let mut shards = Vec::new();
         for path in paths {
-            let shard = read_shard(path, image_hw)?;
+            let (shard, detection) = read_shard(path, image_hw)?;
+            match detection {
+                Some((b, c)) => {
+                    if let Some(first) = classes.first().map(|t: &Tensor| t.size()[1])
+                        && c.size()[1] != first
+                    {
+                        return Err(DatasetError::Layout {
+                            path: path.clone(),
+                            problem: format!(
+                                "holds {} boxes per sample, earlier shards {first}",
+                                c.size()[1]
+                            ),
+                        });
+                    }
+                    boxes.push(b);
+                    classes.push(c);
+                }
+                None => {
+                    shard_without_boxes.get_or_insert_with(|| path.clone());
+                }
+            }
             let n = shard[0].size()[0];
             let name = path
                 .file_stem()
@@ -172,6 +231,9 @@ impl Dataset {
         }
         let [images, speed, command, target, waypoints, controls] =
             parts.map(|p| Tensor::cat(&p, 0));
+        let detection = shard_without_boxes
+            .is_none()
+            .then(|| (Tensor::cat(&boxes, 0), Tensor::cat(&classes, 0)));
         Ok(Self {
             images,
             speed_mps: speed,
@@ -179,8 +241,23 @@ impl Dataset {
             target_point: target,
             waypoints,
             controls,
+            detection,
+            shard_without_boxes,
             shards,
         })
+    }
+
+    /// Checks that every sample has detection targets (for the detection loss).
+    pub fn require_detection(&self) -> Result<(), DatasetError> {
+        match &self.shard_without_boxes {
+            None => Ok(()),
+            Some(path) => Err(DatasetError::Layout {
+                path: path.clone(),
+                problem: "has no detection targets (boxes, box_classes): it was collected before \
+                          they were recorded; collect it again, or train without --detection-weight"
+                    .into(),
+            }),
+        }
     }
 
     /// Number of samples.
@@ -207,6 +284,13 @@ impl Dataset {
                 waypoints: take(&self.waypoints),
                 controls: take(&self.controls),
                 speed_mps: take(&self.speed_mps),
+                detection: self
+                    .detection
+                    .as_ref()
+                    .map(|(boxes, classes)| DetectionTargets {
+                        boxes: take(boxes),
+                        classes: take(classes),
+                    }),
             },
         )
     }

@@ -1,6 +1,9 @@
 //! Imitation training: epochs of shuffled mini-batches with Adam, a
 //! validation split by scenario, a checkpoint after every epoch (and every
 //! N steps), resume from the last one, a JSON log and an SVG loss curve.
+//! With a detection weight, DETR's set loss on the ground-truth boxes is
+//! added to the imitation loss, and validation reports box recall and
+//! precision.
 //!
 //! Deterministic for a seed on the CPU: the shuffle is libtorch's
 //! `randperm` from the seeded generator, and dropout draws from it too.
@@ -16,7 +19,7 @@ use tch::nn::OptimizerConfig;
 use tch::{Device, Kind, Tensor};
 
 use crate::model::checkpoint::{self, CheckpointError};
-use crate::model::loss::imitation_loss;
+use crate::model::loss::{BoxCounts, training_loss};
 use crate::model::{Model, Outputs};
 pub use dataset::{Dataset, DatasetError};
 
@@ -33,17 +36,32 @@ pub struct TrainOptions {
     pub seed: i64,
     /// Also checkpoint every this many steps (0: only after each epoch).
     pub checkpoint_every_steps: usize,
+    /// Weight of DETR's set loss in the total (0: imitation only).
+    #[serde(default)]
+    pub detection_weight: f64,
 }
+
+/// Detections at this class probability count in the validation's box recall and precision.
+pub const DETECTION_THRESHOLD: f64 = 0.5;
 
 /// One epoch's figures.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EpochLog {
     /// 1-based.
     pub epoch: usize,
-    /// Mean training loss.
+    /// Mean training imitation loss (waypoint L1, or CILRS's control loss).
     pub train_loss: f64,
-    /// Mean validation loss (None without a validation split).
+    /// Mean validation imitation loss (None without a validation split).
     pub val_loss: Option<f64>,
+    /// Mean training DETR loss (with a detection weight).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detection_loss: Option<f64>,
+    /// Mean validation DETR loss (with a detection weight).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub val_detection_loss: Option<f64>,
+    /// Validation boxes found / detections correct at IoU 0.5 (with a detection weight).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub val_boxes: Option<BoxCounts>,
     /// Training throughput.
     pub samples_per_s: f64,
     /// Wall time of the epoch.
@@ -137,18 +155,52 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> TrainError + '_ {
     }
 }
 
-/// Mean loss over `indices` in evaluation mode.
-pub fn evaluate(model: &Model, data: &Dataset, indices: &[i64], batch_size: i64) -> f64 {
+/// Validation figures of one pass.
+#[derive(Debug, Clone, Copy)]
+pub struct Validation {
+    /// Mean imitation loss.
+    pub imitation: f64,
+    /// Mean DETR loss (with a detection weight and boxes).
+    pub detection: Option<f64>,
+    /// Box recall and precision counts (likewise).
+    pub boxes: Option<BoxCounts>,
+}
+
+/// Losses over `indices` in evaluation mode.
+pub fn evaluate(
+    model: &Model,
+    data: &Dataset,
+    indices: &[i64],
+    batch_size: i64,
+    detection_weight: f64,
+) -> Validation {
     let _guard = tch::no_grad_guard();
-    let (mut total, mut n) = (0.0, 0usize);
+    let (mut total, mut detection, mut n) = (0.0, 0.0, 0usize);
+    let mut boxes: Option<BoxCounts> = None;
     for chunk in indices.chunks(batch_size.max(1) as usize) {
         let index = Tensor::from_slice(chunk);
         let (inputs, targets) = data.batch(&index, model.device());
-        let loss = imitation_loss(&model.forward(&inputs, false), &targets).double_value(&[]);
-        total += loss * chunk.len() as f64;
+        let outputs = model.forward(&inputs, false);
+        let loss = training_loss(&outputs, &targets, detection_weight);
+        total += loss.imitation * chunk.len() as f64;
+        if let (Some(d), Outputs::Detrive { detections, .. }, Some(truth)) =
+            (&loss.detection, &outputs, &targets.detection)
+        {
+            detection += d.total.double_value(&[]) * chunk.len() as f64;
+            boxes.get_or_insert_with(BoxCounts::default).add(
+                detections,
+                truth,
+                DETECTION_THRESHOLD,
+            );
+        }
         n += chunk.len();
     }
-    if n == 0 { f64::NAN } else { total / n as f64 }
+    let mean = |v: f64| if n == 0 { f64::NAN } else { v / n as f64 };
+    Validation {
+        imitation: mean(total),
+        detection: boxes.is_some().then(|| mean(detection)),
+        boxes,
+    }
 }
 
 /// Trains `model` in place, writing `out/last.safetensors`, `out/best.safetensors`,
@@ -186,19 +238,23 @@ pub fn train(
         );
         let order = train_index.index_select(0, &Tensor::randperm(n, (Kind::Int64, Device::Cpu)));
         let started = Instant::now();
-        let (mut sum, mut seen) = (0.0, 0i64);
+        let (mut sum, mut detection_sum, mut seen) = (0.0, 0.0, 0i64);
         for step in 0..steps {
             let lo = step as i64 * options.batch_size;
             let len = options.batch_size.min(n - lo);
             let index = order.narrow(0, lo, len);
             let (inputs, targets) = data.batch(&index, model.device());
             let outputs = model.forward(&inputs, true);
-            let loss = imitation_loss(&outputs, &targets);
-            let value = loss.double_value(&[]);
-            if !value.is_finite() {
+            let loss = training_loss(&outputs, &targets, options.detection_weight);
+            let value = loss.imitation;
+            if !loss.total.double_value(&[]).is_finite() {
                 return Err(TrainError::Diverged { epoch, step });
             }
-            optimiser.backward_step(&loss);
+            optimiser.backward_step(&loss.total);
+            if let Some(d) = &loss.detection {
+                detection_sum += d.total.double_value(&[]) * len as f64;
+            }
+            drop(loss);
             drop(outputs);
             sum += value * len as f64;
             seen += len;
@@ -223,12 +279,24 @@ pub fn train(
             }
         }
         let seconds = started.elapsed().as_secs_f64();
-        let val_loss =
-            (!val_idx.is_empty()).then(|| evaluate(model, data, val_idx, options.batch_size));
+        let validation = (!val_idx.is_empty()).then(|| {
+            evaluate(
+                model,
+                data,
+                val_idx,
+                options.batch_size,
+                options.detection_weight,
+            )
+        });
+        let val_loss = validation.map(|v| v.imitation);
+        let with_detection = options.detection_weight > 0.0 && data.detection.is_some();
         log.epochs.push(EpochLog {
             epoch,
             train_loss: sum / seen.max(1) as f64,
             val_loss,
+            detection_loss: with_detection.then(|| detection_sum / seen.max(1) as f64),
+            val_detection_loss: validation.and_then(|v| v.detection),
+            val_boxes: validation.and_then(|v| v.boxes),
             samples_per_s: seen as f64 / seconds.max(1e-9),
             seconds,
         });

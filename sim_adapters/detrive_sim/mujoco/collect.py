@@ -6,7 +6,11 @@ Each sample holds what the model reads and what it must predict:
 what the policy's bilinear resize makes of it), ``speed_mps``, ``command``
 (``NavCommand`` index), ``target_point`` and ``waypoints`` [4, 2] in the
 reference frame (x right, y backwards), and the expert's ``controls``
-(steer, throttle, brake; the CILRS target).
+(steer, throttle, brake; the CILRS target), and the detection targets:
+``boxes`` [MAX_BOXES, 4] (cx, cy, w, h relative to the image) with
+``box_classes`` [MAX_BOXES] (``ObjectClass``, -1 where there is no box): the
+visible actors' image boxes from the occlusion-aware ground truth, the
+largest first.
 
 Noise injection (as in the reference work): now and then the applied
 steering is perturbed for about a second, so the data holds recovery
@@ -30,7 +34,7 @@ import numpy as np
 from .. import protocol as p
 from ..net import ZenohArgs, add_zenoh_args
 from . import expert as expert_mod
-from . import suites
+from . import groundtruth, suites
 from .world import World
 
 __all__ = ["Sample", "collect_scenario", "main"]
@@ -39,6 +43,9 @@ log = logging.getLogger("detrive_sim.mujoco.collect")
 
 LABEL_STEPS = (10, 20, 30, 40)
 """Future control steps of the 4 waypoints: 0.5 s apart at 20 Hz."""
+
+MAX_BOXES = 16
+"""Detection targets kept per sample (the compact model has 16 queries)."""
 
 
 @dataclass
@@ -51,6 +58,8 @@ class Sample:
     step: int
     pose: tuple[float, float, float]
     """x, y, yaw at the sample (for labels from the logged future)."""
+    boxes: np.ndarray
+    """[MAX_BOXES, 5]: class (-1 for none), cx, cy, w, h relative to the image."""
     waypoints: np.ndarray | None = None
     """[4, 2] reference frame, set at once for perturbed states."""
 
@@ -68,6 +77,36 @@ def downsample(image: np.ndarray, factor: int) -> np.ndarray:
     return np.ascontiguousarray(np.round(pooled).astype(np.uint8).transpose(2, 0, 1))
 
 
+def detection_targets(objects: p.GroundTruthObjects, width: int, height: int) -> np.ndarray:
+    """The visible objects' image boxes as [MAX_BOXES, 5] rows (class, cx, cy, w, h
+    relative to the image), the largest first, padded with class -1."""
+    rows = []
+    for obj in objects.objects:
+        if obj.box_in_image is None:
+            continue
+        (x0, y0), (x1, y1) = obj.box_in_image.min_px, obj.box_in_image.max_px
+        rows.append(
+            (
+                int(obj.object_class),
+                (x0 + x1) / 2 / width,
+                (y0 + y1) / 2 / height,
+                (x1 - x0) / width,
+                (y1 - y0) / height,
+            )
+        )
+    rows.sort(key=lambda r: -r[3] * r[4])
+    out = np.zeros((MAX_BOXES, 5), np.float32)
+    out[:, 0] = -1
+    if rows:
+        kept = np.array(rows[:MAX_BOXES], np.float32)
+        out[: len(kept)] = kept
+    return out
+
+
+def _boxes(world: World, header: p.Header) -> np.ndarray:
+    return detection_targets(groundtruth.objects(world, 0, header), world.width, world.height)
+
+
 def collect_scenario(
     sc: suites.Scenario,
     *,
@@ -79,6 +118,7 @@ def collect_scenario(
 ) -> list[Sample]:
     """Drives one scenario with the (noisy) expert and returns its labelled samples."""
     world = World(sc)
+    header = p.Header(p.WorldId("collect"), p.VehicleId("ego0"), 0, 0, 0.0, 0)
     samples: list[Sample] = []
     poses: list[tuple[float, float, float]] = []
     noisy_until = -1
@@ -105,6 +145,7 @@ def collect_scenario(
                 (decision.controls.steer, decision.controls.throttle, decision.controls.brake),
                 step,
                 poses[-1],
+                _boxes(world, header),
             )
             if perturbed:
                 labels = expert_mod.waypoint_labels(world, 0)
@@ -182,6 +223,7 @@ def collect_student(
                     (decision.controls.steer, decision.controls.throttle, decision.controls.brake),
                     step,
                     (float(xy[0]), float(xy[1]), yaw),
+                    _boxes(world, header),
                     np.array([reference_from_ego(f, lft) for f, lft in labels], np.float32),
                 )
             )
@@ -210,6 +252,8 @@ def write_shard(path: Path, samples: list[Sample], meta: dict) -> None:
         "target_point": np.array([s.target_point for s in samples], np.float32),
         "waypoints": np.stack([s.waypoints for s in samples]).astype(np.float32),
         "controls": np.array([s.controls for s in samples], np.float32),
+        "boxes": np.stack([s.boxes[:, 1:] for s in samples]).astype(np.float32),
+        "box_classes": np.stack([s.boxes[:, 0] for s in samples]).astype(np.int64),
     }
     tmp = path.with_suffix(".partial")
     save_file(tensors, str(tmp), metadata={"detrive.dataset": json.dumps(meta)})
