@@ -148,7 +148,12 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             .context("starting the collector")?;
         let model = checkpoint::load(&student, tch::Device::Cpu, None)?;
         let image = model.config().image;
-        crate::eval_cmd::serve_child_world(&endpoint, "dagger", model, &dir.join("agent.json"))?;
+        crate::eval_cmd::serve_child_world(
+            &endpoint,
+            "dagger",
+            detrive_agent::policy::ModelPolicy::new(model),
+            &dir.join("agent.json"),
+        )?;
         crate::eval_cmd::wait_child(&mut collector, "the collector", &dir.join("collect.log"))?;
         // 2. Half new, half old.
         let new_shards = train::dataset::shard_paths(std::slice::from_ref(&new))?;

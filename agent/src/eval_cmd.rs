@@ -6,8 +6,9 @@ use std::process::{Command, Stdio};
 use std::time::Duration;
 
 use anyhow::{Context, bail};
-use detrive_agent::model::{Model, checkpoint};
+use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
+use detrive_agent::video::{VideoOptions, VideoWriter};
 use detrive_bridge::ZenohArgs;
 use detrive_bridge::cli::ServeArgs;
 use serde_json::Value;
@@ -15,6 +16,39 @@ use serde_json::Value;
 use crate::model_cmd::DeviceArg;
 
 /// Which simulator.
+/// Flags of the front-camera videos (`serve --checkpoint`, `eval`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct VideoArgs {
+    /// Write front-camera GIFs with the model's predicted waypoints (red),
+    /// the target point (blue), its detected boxes and its controls drawn
+    /// in, one per vehicle and episode, into this directory (eval: default
+    /// OUT/video).
+    #[arg(long, value_name = "DIR")]
+    pub video: Option<PathBuf>,
+    /// Put every N-th step into the videos (4: 5 frames a second at 20 Hz).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u64).range(1..))]
+    pub video_every: u64,
+    /// At most this many frames per video.
+    #[arg(long, default_value_t = 600)]
+    pub video_max_frames: usize,
+}
+
+impl VideoArgs {
+    /// The policy, recording into `dir` when there is one.
+    pub fn attach(&self, policy: ModelPolicy, dir: Option<&Path>) -> anyhow::Result<ModelPolicy> {
+        let Some(dir) = dir.or(self.video.as_deref()) else {
+            return Ok(policy);
+        };
+        let writer = VideoWriter::start(VideoOptions {
+            dir: dir.to_owned(),
+            every: self.video_every,
+            max_frames: self.video_max_frames,
+        })
+        .with_context(|| format!("--video {}", dir.display()))?;
+        Ok(policy.with_video(writer))
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Sim {
     /// `python -m detrive_sim.mujoco` (the embedded default).
@@ -63,6 +97,11 @@ pub struct EvalArgs {
     /// libtorch intra-op threads.
     #[arg(long, default_value_t = 2)]
     threads: i32,
+    #[command(flatten)]
+    video: VideoArgs,
+    /// Write no videos.
+    #[arg(long, conflicts_with = "video")]
+    no_video: bool,
 }
 
 /// The repository root of this binary (target/<profile>/detrive), if it is one.
@@ -99,7 +138,7 @@ pub fn free_endpoint() -> anyhow::Result<String> {
 pub fn serve_child_world(
     endpoint: &str,
     world: &str,
-    model: Model,
+    policy: ModelPolicy,
     report: &Path,
 ) -> anyhow::Result<()> {
     let zenoh = ZenohArgs {
@@ -123,7 +162,7 @@ pub fn serve_child_world(
         "60",
     ])?
     .serve;
-    let json = crate::serve_report(zenoh, &serve, ModelPolicy::new(model), None)?;
+    let json = crate::serve_report(zenoh, &serve, policy, None)?;
     std::fs::write(report, json).with_context(|| format!("writing {}", report.display()))
 }
 
@@ -204,11 +243,18 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         endpoint,
         args.out.join("simulator.log").display()
     );
+    let video_dir = (!args.no_video).then(|| args.out.join("video"));
     if let Some(model) = model {
-        serve_child_world(&endpoint, "eval", model, &args.out.join("agent.json"))?;
+        let policy = args
+            .video
+            .attach(ModelPolicy::new(model), video_dir.as_deref())?;
+        serve_child_world(&endpoint, "eval", policy, &args.out.join("agent.json"))?;
     }
     wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
+    if let Some(dir) = video_dir.filter(|d| d.is_dir()) {
+        name_videos(&dir, &summary)?;
+    }
     let results = serde_json::json!({
         "policy": args.policy,
         "sim": args.sim.module().1,
@@ -223,6 +269,27 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     print_table(&results);
     eprintln!("wrote {}", path.display());
     Ok(results)
+}
+
+/// Renames `<vehicle>-episode<k>.gif` after the route episode k drove:
+/// `<scenario>-<vehicle>.gif`.
+fn name_videos(dir: &Path, summary: &Value) -> anyhow::Result<()> {
+    for episode in summary["episodes"].as_array().into_iter().flatten() {
+        let (Some(k), Some(scenario)) = (episode["episode"].as_u64(), episode["scenario"].as_str())
+        else {
+            continue;
+        };
+        let suffix = format!("-episode{k}.gif");
+        for entry in std::fs::read_dir(dir)?.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if let Some(vehicle) = name.strip_suffix(&suffix) {
+                let to = dir.join(format!("{scenario}-{vehicle}.gif"));
+                std::fs::rename(entry.path(), &to)
+                    .with_context(|| format!("naming {}", to.display()))?;
+            }
+        }
+    }
+    Ok(())
 }
 
 fn print_table(results: &Value) {

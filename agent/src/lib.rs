@@ -19,3 +19,4 @@ pub mod inspect;
 pub mod model;
 pub mod policy;
 pub mod train;
+pub mod video;

@@ -95,6 +95,8 @@ enum Command {
         /// Stop after this many seconds (default: run until Ctrl-C).
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
+        #[command(flatten)]
+        video: eval_cmd::VideoArgs,
     },
     /// Run a Zenoh router with the project's defaults.
     ///
@@ -328,7 +330,11 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             threads,
             slow_ms,
             duration_s,
+            video,
         } => {
+            if video.video.is_some() && model.is_none() {
+                anyhow::bail!("--video draws a model's predictions: it needs --checkpoint");
+            }
             match model {
                 Some(path) => {
                     tch::set_num_threads(threads);
@@ -339,7 +345,8 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                         path.display(),
                         model.parameter_count()
                     );
-                    serve_with(zenoh, serve, ModelPolicy::new(model), duration_s)?;
+                    let policy = video.attach(ModelPolicy::new(model), None)?;
+                    serve_with(zenoh, serve, policy, duration_s)?;
                 }
                 None => {
                     let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));

@@ -17,7 +17,12 @@ use detrive_protocol::{CameraFrame, Controls, Encoding, VehicleId};
 use tch::{Device, Kind, Tensor};
 
 use crate::control::{ControlConfig, Controller, ego_from_reference, reference_from_ego};
+use crate::model::loss::detected;
 use crate::model::{Inputs, Model, Outputs};
+use crate::video::{Overlay, VideoWriter};
+
+/// Detections at this class probability are drawn in videos.
+pub const VIDEO_DETECTION_THRESHOLD: f64 = 0.5;
 
 /// Why one observation cannot be fed to the model.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, thiserror::Error)]
@@ -60,6 +65,7 @@ pub struct ModelPolicy {
     control: Option<ControlConfig>,
     vehicles: HashMap<VehicleId, VehicleState>,
     counts: PolicyCounts,
+    video: Option<VideoWriter>,
 }
 
 impl ModelPolicy {
@@ -73,7 +79,14 @@ impl ModelPolicy {
             control,
             vehicles: HashMap::new(),
             counts: PolicyCounts::default(),
+            video: None,
         }
+    }
+
+    /// Also records each vehicle's camera with the model's predictions drawn in.
+    pub fn with_video(mut self, video: VideoWriter) -> Self {
+        self.video = Some(video);
+        self
     }
 
     /// What the policy has done so far.
@@ -214,7 +227,13 @@ impl Policy for ModelPolicy {
                 Outputs::Detrive { waypoints, .. } => rows(waypoints)?,
                 Outputs::Cilrs(out) => rows(&out.controls)?,
             };
-            for ((&i, row), p) in driven.iter().zip(per_row).zip(&prepared) {
+            let boxes = match (&self.video, &outputs) {
+                (Some(_), Outputs::Detrive { detections, .. }) => {
+                    detected(detections, VIDEO_DETECTION_THRESHOLD)
+                }
+                _ => Vec::new(),
+            };
+            for (k, ((&i, row), p)) in driven.iter().zip(per_row).zip(&prepared).enumerate() {
                 let header = &batch[i].header;
                 let speed = f64::from(p.1);
                 let state = self.state(&header.vehicle, header.episode);
@@ -246,6 +265,20 @@ impl Policy for ModelPolicy {
                         brake: row[2].clamp(0.0, 1.0),
                     }),
                 };
+                if let Some(video) = &mut self.video
+                    && video.wants(&header.vehicle, header.episode, header.step)
+                {
+                    let obs = &batch[i];
+                    video.push(
+                        &obs.cameras[0],
+                        &Overlay {
+                            waypoints_in_ego_m: &decision.waypoints_in_ego_m,
+                            target_in_ego_m: obs.route.target_in_ego_m,
+                            boxes: boxes.get(k).map(Vec::as_slice).unwrap_or_default(),
+                            controls: decision.controls,
+                        },
+                    );
+                }
                 decisions[i] = Some(decision);
                 self.counts.driven += 1;
             }
