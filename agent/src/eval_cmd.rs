@@ -217,6 +217,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         ])
         .arg("--summary-json")
         .arg(&summary)
+        .arg("--plots")
+        .arg(args.out.join("plots"))
         .args(["--driver", if expert { "expert" } else { "agent" }]);
     if args.scenario.is_empty() {
         sim.args(["--suite", &args.suite]);
@@ -268,6 +270,16 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     std::fs::write(&path, serde_json::to_string_pretty(&results)?)?;
     print_table(&results);
     eprintln!("wrote {}", path.display());
+    eprintln!(
+        "trajectories over the map: {}/plots/<route>.png",
+        args.out.display()
+    );
+    if !expert && !args.no_video {
+        eprintln!(
+            "front camera with the model's waypoints and boxes: {}/video/<route>-<vehicle>.gif",
+            args.out.display()
+        );
+    }
     Ok(results)
 }
 

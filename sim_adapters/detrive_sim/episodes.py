@@ -17,12 +17,13 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
 
+from . import plots, scoring
 from . import protocol as p
-from . import scoring
 from .runtime import Simulator
 
 __all__ = [
@@ -65,6 +66,8 @@ class RunOptions:
     max_steps: int | None = None
     pace: bool = False
     """Real-time mode only: no faster than 20 Hz in wall time."""
+    plots: str | None = None
+    """Directory of trajectory plots (one PNG per route), or none."""
 
 
 @dataclass
@@ -120,6 +123,7 @@ class EpisodeWorld(Protocol):
     def expert_controls(self, index: int) -> p.Controls: ...
     def privileged(self, topics: tuple[str, ...]) -> PrivilegedSource: ...
     def step(self) -> dict[int, list[p.EventKind]]: ...
+    def road_map(self) -> plots.RoadMap: ...
     def close(self) -> None: ...
 
 
@@ -144,6 +148,7 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
     by_agent: dict[str, int] = {}
     mismatches = 0
     ended_sent: set[int] = set()
+    traces = [plots.Trace() for _ in world.egos] if opts.plots else None
     if sim is not None:
         for i, vid in enumerate(ids):
             h = p.Header(world_id, vid, episode, 0, 0.0, time.time_ns())
@@ -201,6 +206,8 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                 driven[i] += float(np.linalg.norm(xy - last_xy[i]))
             last_xy[i] = xy
             events[i].extend(kinds)
+            if traces is not None and (i in live or kinds):
+                traces[i].add(xy, world.speed(i), kinds)
             if sim is not None:
                 for kind in kinds:
                     sim.publish_event(headers[i], kind)
@@ -225,6 +232,9 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         )
         if sim is not None and i not in ended_sent:
             _publish_end(sim, world, world_id, ids[i], i, episode, step)
+        if traces is not None and opts.plots:
+            plot = Path(opts.plots) / f"{name.replace('/', '-')}.png"
+            plots.trajectory_png(plot, world.road_map(), ego.route.points, traces[i], scores[-1])
     notable = {
         e.name: [repr(k) for k in events[i] if not isinstance(k, p.RouteProgress | p.OutsideRouteLanes)][:50]
         for i, e in enumerate(world.egos)
@@ -309,6 +319,11 @@ def add_run_args(run: argparse.ArgumentParser, *, world: str) -> None:
     run.add_argument("--max-steps", type=int, help="end each episode after N steps")
     run.add_argument("--first-episode", type=int, default=0, help="episode number of the first scenario")
     run.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
+    run.add_argument(
+        "--plots",
+        metavar="DIR",
+        help="write each route's driven trajectory over the map, with its infractions, to DIR/<route>.png",
+    )
     add_zenoh_args(run)
 
 
@@ -342,6 +357,7 @@ def serve_scenarios(
         privileged=args.privileged,
         max_steps=args.max_steps,
         pace=args.pace,
+        plots=args.plots,
     )
     mode: p.StepMode = (
         p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])

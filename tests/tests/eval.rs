@@ -62,6 +62,15 @@ fn the_expert_scores_a_route_into_results_json() -> Result<()> {
     assert_eq!(routes.len(), 1);
     assert_eq!(routes[0]["status"], "route_completed");
     assert!(String::from_utf8_lossy(&output.stderr).contains("driving score (mean)"));
+    let plot = std::fs::read(out.join("plots/val-straight-0.png"))?;
+    assert!(
+        plot.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "the trajectory plot is a PNG"
+    );
+    assert!(
+        !out.join("video").exists(),
+        "the expert has no predictions to film"
+    );
     Ok(())
 }
 
@@ -83,6 +92,14 @@ fn a_checkpoint_drives_over_the_bridge_with_every_step_answered() -> Result<()> 
     assert_eq!(results["routes"][0]["status"], "aborted");
     let agent: Value = serde_json::from_str(&std::fs::read_to_string(out.join("agent.json"))?)?;
     assert_eq!(agent["steps_served"], 40);
+    // The front-camera video, named after its route, finished (GIF trailer).
+    let gif = std::fs::read(out.join("video/val-intersection-left-0-ego0.gif"))?;
+    assert!(
+        gif.starts_with(b"GIF89a") && gif.ends_with(&[0x3b]),
+        "{} bytes",
+        gif.len()
+    );
+    assert!(out.join("plots/val-intersection-left-0.png").is_file());
     Ok(())
 }
 

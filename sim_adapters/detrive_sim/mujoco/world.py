@@ -20,6 +20,7 @@ import numpy as np
 from .. import protocol as p
 from ..episodes import checked_controls
 from ..monitor import Limits, Monitor
+from ..plots import RoadMap
 from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
@@ -503,6 +504,18 @@ class World:
                 )
             )
         return out
+
+    def road_map(self) -> RoadMap:
+        """The layout's map from above (2 px/m): grass, sidewalk, road, markings."""
+        from .maps import rasterise
+
+        m = rasterise(self.layout, 2.0)
+        rgb = np.empty((*m.road.shape, 3), np.uint8)
+        rgb[:] = (78, 120, 60)
+        rgb[m.sidewalk] = (170, 168, 160)
+        rgb[m.road] = (70, 70, 74)
+        rgb[m.markings] = (225, 225, 225)
+        return RoadMap(rgb, m.origin, m.px_per_m)
 
     def close(self) -> None:
         if self.renderer is not None:

@@ -26,6 +26,7 @@ import numpy as np
 from .. import protocol as p
 from ..episodes import checked_controls
 from ..monitor import Limits, Monitor
+from ..plots import RoadMap
 from . import camera as camera_mod
 from . import network as network_mod
 from . import route as route_mod
@@ -465,6 +466,14 @@ class SumoWorld:
         from .privileged import Privileged
 
         return Privileged(self, topics)
+
+    def road_map(self) -> RoadMap:
+        """The network's ground raster from above (2 px/m), in the noon palette."""
+        step = max(1, round(self.ground.px_per_m / 2.0))
+        colours = np.array(camera_mod.PALETTES["noon"].ground, np.uint8)
+        return RoadMap(
+            colours[self.ground.classes[::step, ::step]], self.ground.origin, self.ground.px_per_m / step
+        )
 
     def close(self) -> None:
         try:

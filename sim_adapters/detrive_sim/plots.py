@@ -1,0 +1,122 @@
+"""Plots of driven routes: the ego's trajectory over the map, coloured by
+speed, with the planned route and every infraction marked, one PNG per
+route (``run --plots DIR``, which ``detrive eval`` turns on).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import protocol as p
+from . import scoring
+
+__all__ = ["RoadMap", "Trace", "trajectory_png"]
+
+
+@dataclass
+class RoadMap:
+    """A top view of a world's static map."""
+
+    rgb: np.ndarray
+    """[h, w, 3] uint8, row 0 at the largest y."""
+    origin: tuple[float, float]
+    """World (x, y) of the top-left corner of pixel (0, 0): (min x, max y)."""
+    px_per_m: float
+
+    def extent(self) -> tuple[float, float, float, float]:
+        """(left, right, bottom, top) in metres, for ``imshow``."""
+        h, w = self.rgb.shape[:2]
+        x0, y1 = self.origin
+        return (x0, x0 + w / self.px_per_m, y1 - h / self.px_per_m, y1)
+
+
+@dataclass
+class Trace:
+    """What one ego did during an episode."""
+
+    xy: list[tuple[float, float]] = field(default_factory=list)
+    speed_mps: list[float] = field(default_factory=list)
+    events: list[tuple[float, float, str]] = field(default_factory=list)
+    """(x, y, kind name) of each infraction."""
+
+    def add(self, xy: np.ndarray, speed_mps: float, kinds: list[p.EventKind]) -> None:
+        self.xy.append((float(xy[0]), float(xy[1])))
+        self.speed_mps.append(float(speed_mps))
+        for kind in kinds:
+            if not isinstance(kind, p.RouteProgress | p.OutsideRouteLanes):
+                self.events.append((float(xy[0]), float(xy[1]), _label(kind)))
+
+
+def _label(kind: p.EventKind) -> str:
+    if isinstance(kind, p.Collision):
+        return f"collision ({kind.target.name.lower()})"
+    return "".join(" " + c.lower() if c.isupper() else c for c in type(kind).__name__).strip()
+
+
+def trajectory_png(
+    path: Path,
+    road: RoadMap,
+    route: np.ndarray,
+    trace: Trace,
+    score: scoring.RouteScore,
+    margin_m: float = 25.0,
+) -> None:
+    """Writes the plot of one route (atomically)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    driven = np.array(trace.xy, dtype=float).reshape(-1, 2)
+    both = np.concatenate([route[:, :2], driven]) if len(driven) else route[:, :2]
+    lo, hi = both.min(axis=0) - margin_m, both.max(axis=0) + margin_m
+    span = hi - lo
+    fig, ax = plt.subplots(figsize=(7.0, 7.0 * float(span[1] / max(span[0], 1.0)) ** 0.5 + 0.8), dpi=110)
+    try:
+        ax.imshow(road.rgb, extent=road.extent(), interpolation="bilinear", zorder=0)
+        ax.plot(route[:, 0], route[:, 1], "--", color="#1f5fff", lw=1.6, label="planned route", zorder=2)
+        if len(driven) > 1:
+            points = ax.scatter(
+                driven[:, 0], driven[:, 1], c=trace.speed_mps, cmap="viridis", s=4, zorder=3, vmin=0.0
+            )
+            fig.colorbar(points, ax=ax, shrink=0.7, label="speed (m/s)")
+            ax.plot(*driven[0], "o", color="white", mec="black", ms=8, label="start", zorder=4)
+            ax.plot(*driven[-1], "s", color="white", mec="black", ms=8, label="end", zorder=4)
+        seen: set[str] = set()
+        for x, y, label in trace.events:
+            ax.plot(
+                x,
+                y,
+                "X",
+                color="#e8143c",
+                mec="black",
+                ms=11,
+                zorder=5,
+                label=None if label in seen else label,
+            )
+            if label not in seen:
+                ax.annotate(
+                    label, (x, y), xytext=(6, 6), textcoords="offset points", fontsize=8, color="#e8143c"
+                )
+            seen.add(label)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title(
+            f"{score.name}: DS {score.driving_score:.1f}, RC {100 * score.completion:.1f} %, "
+            f"IP {score.penalty:.2f} ({score.end})",
+            fontsize=10,
+        )
+        ax.legend(loc="upper right", fontsize=8, framealpha=0.85)
+        fig.tight_layout()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(".partial.png")
+        fig.savefig(partial, bbox_inches="tight")
+        partial.replace(path)
+    finally:
+        plt.close(fig)

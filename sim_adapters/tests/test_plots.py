@@ -1,0 +1,33 @@
+"""Trajectory plots: what a trace keeps, and the PNG it makes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from detrive_sim import plots, scoring
+from detrive_sim import protocol as p
+
+
+def test_a_trace_marks_infractions_but_not_progress_or_lane_keeping() -> None:
+    trace = plots.Trace()
+    trace.add(np.array([1.0, 2.0]), 3.0, [p.RouteProgress(0.1, 1.0), p.OutsideRouteLanes(0.5)])
+    trace.add(np.array([2.0, 2.0]), 4.0, [p.Collision(p.CollisionTarget.PEDESTRIAN, 7, 100.0)])
+    assert trace.xy == [(1.0, 2.0), (2.0, 2.0)]
+    assert trace.speed_mps == [3.0, 4.0]
+    assert trace.events == [(2.0, 2.0, "collision (pedestrian)")]
+
+
+def test_the_plot_is_a_png_over_the_map(tmp_path) -> None:
+    road = plots.RoadMap(np.full((40, 60, 3), 90, np.uint8), (-10.0, 10.0), 2.0)
+    assert road.extent() == (-10.0, 20.0, -10.0, 10.0)
+    trace = plots.Trace()
+    for k in range(20):
+        trace.add(np.array([k * 0.5, 0.0]), 5.0, [p.RedLight(3)] if k == 10 else [])
+    route = np.stack([np.linspace(0, 15, 30), np.zeros(30)], axis=1)
+    score = scoring.score_route(
+        "r", [p.RedLight(3)], route_length_m=15.0, driven_m=9.5, end=p.EndReason.ROUTE_COMPLETED
+    )
+    path = tmp_path / "deep" / "r.png"
+    plots.trajectory_png(path, road, route, trace, score)
+    assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    assert [f.name for f in path.parent.iterdir()] == ["r.png"], "no partial file left"
