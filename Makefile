@@ -64,6 +64,9 @@ demo: setup ## The main job: the shipped Detrive model drives MuJoCo test routes
 	@echo "For comparison, the privileged expert on the same routes:"
 	./target/release/detrive eval --policy expert $(DEMO_ROUTES) --out runs/demo-expert
 	@echo "results: runs/demo-model/results.json, runs/demo-expert/results.json; logs beside them;"
+	@echo "each route's driven trajectory over the map, infractions marked: runs/demo-model/plots/*.png"
+	@echo "the front camera with the model's predicted waypoints, target point and detected boxes drawn in:"
+	@echo "  runs/demo-model/video/*.gif"
 	@echo "the model's training log and loss curve: models/compact-mujoco/train_log.json, loss.svg"
 
 test: setup test-rust test-python ## Run the whole test suite.

@@ -8,6 +8,7 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Subcommand;
 use detrive_agent::model::checkpoint;
+use detrive_agent::model::loss::{Targets, imitation_loss};
 use detrive_agent::model::{Inputs, Model, ModelConfig, Outputs};
 use tch::{Device, Kind, Tensor};
 
@@ -94,10 +95,14 @@ pub enum ModelCommand {
         #[arg(long, value_enum, default_value = "cpu")]
         device: DeviceArg,
     },
-    /// Time inference at several batch sizes; prints one JSON line.
+    /// Time inference (or, with --train, training steps) at several batch
+    /// sizes; prints one JSON line.
     ///
     /// The same measurement as `python agent/tools/twin.py bench`, so the
     /// two can be compared (`python agent/tools/bench_models.py` runs both).
+    /// A training step is a forward pass in training mode, the imitation
+    /// loss (L1 on waypoints; CILRS: controls and speed), the backward pass
+    /// and one Adam update.
     Bench {
         /// Preset name or config JSON file.
         #[arg(long, default_value = "compact")]
@@ -117,6 +122,9 @@ pub enum ModelCommand {
         /// Where to run.
         #[arg(long, value_enum, default_value = "cpu")]
         device: DeviceArg,
+        /// Time training steps instead of inference.
+        #[arg(long)]
+        train: bool,
     },
 }
 
@@ -160,6 +168,20 @@ fn random_inputs(config: &ModelConfig, batch: i64, device: Device) -> Inputs {
         speed_mps: Tensor::rand([batch], options) * 8.0,
         command: Tensor::arange(batch, (Kind::Int64, device)).remainder(6),
         target_point: Tensor::randn([batch, 2], options) * 10.0,
+    }
+}
+
+/// Random imitation targets of a batch (for timing training steps).
+fn random_targets(config: &ModelConfig, batch: i64, device: Device) -> Targets {
+    let options = (Kind::Float, device);
+    let waypoints = config
+        .detrive()
+        .map_or(4, |(_, _, planner, _)| planner.waypoints);
+    Targets {
+        waypoints: Tensor::randn([batch, waypoints, 2], options) * 5.0,
+        controls: Tensor::rand([batch, 3], options),
+        speed_mps: Tensor::rand([batch], options) * 8.0,
+        detection: None,
     }
 }
 
@@ -237,27 +259,33 @@ pub fn run(command: ModelCommand) -> anyhow::Result<()> {
             warmup,
             threads,
             device,
+            train,
         } => {
             tch::set_num_threads(threads);
             let device = device.device()?;
             let model = Model::new(parse_config(&config)?, device)?;
-            let _guard = tch::no_grad_guard();
+            let mut optimiser =
+                tch::nn::OptimizerConfig::build(tch::nn::Adam::default(), model.var_store(), 1e-4)?;
+            let _guard = (!train).then(tch::no_grad_guard);
             let mut rows = Vec::new();
             for &b in &batch {
                 let inputs = random_inputs(model.config(), b, device);
+                let targets = random_targets(model.config(), b, device);
+                let mut once = || {
+                    let start = Instant::now();
+                    let out = model.forward(&inputs, train);
+                    if train {
+                        optimiser.backward_step(&imitation_loss(&out, &targets));
+                    }
+                    if let Outputs::Detrive { waypoints, .. } = &out {
+                        let _synchronised = waypoints.to(Device::Cpu); // waits for a CUDA stream
+                    }
+                    start.elapsed().as_secs_f64() * 1e3
+                };
                 for _ in 0..warmup {
-                    let _ = model.forward(&inputs, false);
+                    once();
                 }
-                let mut times_ms: Vec<f64> = (0..iters)
-                    .map(|_| {
-                        let start = Instant::now();
-                        let out = model.forward(&inputs, false);
-                        if let Outputs::Detrive { waypoints, .. } = &out {
-                            let _synchronised = waypoints.to(Device::Cpu); // waits for a CUDA stream
-                        }
-                        start.elapsed().as_secs_f64() * 1e3
-                    })
-                    .collect();
+                let mut times_ms: Vec<f64> = (0..iters).map(|_| once()).collect();
                 times_ms.sort_by(f64::total_cmp);
                 rows.push(serde_json::json!({
                     "batch": b,
@@ -268,6 +296,7 @@ pub fn run(command: ModelCommand) -> anyhow::Result<()> {
             }
             let report = serde_json::json!({
                 "config": model.config().name,
+                "mode": if train { "train" } else { "inference" },
                 "parameters": model.parameter_count(),
                 "peak_rss_mib": peak_rss_mib(),
                 "rows": rows,

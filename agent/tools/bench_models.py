@@ -7,6 +7,9 @@ writes JSON; the ratio is tch / PyTorch per batch size (<= 1.0 means tch is
 at least as fast). A figure, never a gate.
 
     python agent/tools/bench_models.py --configs compact,released-ii --batch 1,8
+
+With ``--train`` it times training steps instead (forward in training
+mode, the imitation loss, backward, one Adam update) and reports samples/s.
 """
 
 from __future__ import annotations
@@ -33,8 +36,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--detrive", type=Path, default=ROOT / "target/release/detrive")
     parser.add_argument("--json", type=Path, help="write the results here")
+    parser.add_argument("--train", action="store_true", help="time training steps, not inference")
     args = parser.parse_args(argv)
     common = ["--batch", args.batch, "--iters", str(args.iters), "--threads", str(args.threads)]
+    if args.train:
+        common.append("--train")
     results = []
     for config in args.configs.split(","):
         rust = bench([str(args.detrive), "model", "bench", "--config", config, *common])
@@ -53,24 +59,32 @@ def main(argv: list[str] | None = None) -> None:
                     "pytorch_ms": t["median_ms"],
                     "pytorch_range_ms": [t["min_ms"], t["max_ms"]],
                     "tch_ms_per_frame": r["median_ms"] / r["batch"],
+                    "tch_samples_per_s": 1e3 * r["batch"] / r["median_ms"],
+                    "pytorch_samples_per_s": 1e3 * t["batch"] / t["median_ms"],
                     "ratio": r["median_ms"] / t["median_ms"],
                     "tch_peak_rss_mib": rust["peak_rss_mib"],
                     "pytorch_peak_rss_mib": torch["peak_rss_mib"],
                 }
             )
     columns = ("config", 12), ("params", 11), ("GFLOP", 6), ("batch", 5), ("tch ms", 8)
-    columns += ("torch ms", 9), ("ms/frame", 9), ("ratio", 6), ("RSS MiB tch/torch", 18)
+    columns += ("torch ms", 9), ("ms/frame", 9), ("ratio", 6), ("samples/s tch/torch", 20)
+    columns += (("RSS MiB tch/torch", 18),)
+    print(("training steps" if args.train else "inference") + f", {args.threads} threads")
     print(" ".join(f"{name:>{width}}" for name, width in columns))
     for row in results:
         print(
             f"{row['config']:>12} {row['parameters']:>11,} {row['gflops_per_frame']:>6.2f}"
             f" {row['batch']:>5} {row['tch_ms']:>8.1f} {row['pytorch_ms']:>9.1f}"
             f" {row['tch_ms_per_frame']:>9.2f} {row['ratio']:>6.2f}"
+            f" {row['tch_samples_per_s']:>9.1f}/{row['pytorch_samples_per_s']:<10.1f}"
             f" {row['tch_peak_rss_mib']:>9.0f}/{row['pytorch_peak_rss_mib']:<8.0f}"
         )
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"threads": args.threads, "results": results}, indent=2))
+        mode = "train" if args.train else "inference"
+        args.json.write_text(
+            json.dumps({"threads": args.threads, "mode": mode, "results": results}, indent=2)
+        )
 
 
 if __name__ == "__main__":

@@ -469,18 +469,54 @@ def cmd_inputs(args: argparse.Namespace) -> None:
     save_file(random_inputs(load_config(args.config), args.batch, args.seed), str(args.out))
 
 
+def imitation_loss(out: dict[str, Tensor], targets: dict[str, Tensor]) -> Tensor:
+    """The Rust side's imitation loss (agent/src/model/loss.rs)."""
+    if "waypoints" in out:
+        return nn.functional.l1_loss(out["waypoints"], targets["waypoints"])
+    return nn.functional.l1_loss(out["controls"], targets["controls"]) + 0.05 * nn.functional.l1_loss(
+        out["speed_mps"], targets["speed_mps"]
+    )
+
+
+def bench_step(
+    twin: Twin,
+    optimiser: torch.optim.Optimizer,
+    inputs: dict[str, Tensor],
+    targets: dict[str, Tensor],
+    *,
+    train: bool,
+) -> None:
+    """One timed unit: an inference pass, or a training step (forward, loss, backward, Adam)."""
+    if not train:
+        run(twin, inputs)
+        return
+    out = twin(inputs["images"], inputs["speed_mps"], inputs["command"], inputs["target_point"])
+    optimiser.zero_grad(set_to_none=True)
+    imitation_loss(out, targets).backward()
+    optimiser.step()
+
+
 def cmd_bench(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
-    twin = Twin(load_config(args.config)).eval()
+    twin = Twin(load_config(args.config))
+    twin.train(args.train)
+    optimiser = torch.optim.Adam(twin.parameters(), lr=1e-4)
     rows = []
     for batch in args.batch:
         inputs = random_inputs(twin.config, batch, seed=0)
+        g = torch.Generator().manual_seed(1)
+        targets = {
+            "waypoints": torch.randn(batch, 4, 2, generator=g) * 5,
+            "controls": torch.rand(batch, 3, generator=g),
+            "speed_mps": torch.rand(batch, generator=g) * 8,
+        }
+
         for _ in range(args.warmup):
-            run(twin, inputs)
+            bench_step(twin, optimiser, inputs, targets, train=args.train)
         times = []
         for _ in range(args.iters):
             start = time.perf_counter()
-            run(twin, inputs)
+            bench_step(twin, optimiser, inputs, targets, train=args.train)
             times.append(time.perf_counter() - start)
         rows.append(
             {
@@ -493,6 +529,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     params = sum(p.numel() for p in twin.parameters())
     report = {
         "config": twin.config["name"],
+        "mode": "train" if args.train else "inference",
         "parameters": params,
         "gflops_per_frame": flops_per_frame(twin) / 1e9,
         "peak_rss_mib": peak_rss_mib(),
@@ -546,6 +583,9 @@ def main(argv: list[str] | None = None) -> None:
     bench.add_argument("--iters", type=int, default=20)
     bench.add_argument("--warmup", type=int, default=3)
     bench.add_argument("--threads", type=int, default=2)
+    bench.add_argument(
+        "--train", action="store_true", help="time training steps (forward, L1, backward, Adam)"
+    )
     bench.set_defaults(run=cmd_bench)
     args = parser.parse_args(argv)
     args.run(args)
