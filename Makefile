@@ -80,8 +80,8 @@ test-python: $(STAMPS)/venv
 lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
-	$(VENV)/bin/ruff check sim_adapters agent/tools
-	$(VENV)/bin/ruff format --check sim_adapters agent/tools
+	$(VENV)/bin/ruff check sim_adapters agent/tools bench
+	$(VENV)/bin/ruff format --check sim_adapters agent/tools bench
 
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
@@ -93,6 +93,9 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	$(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
+	$(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
+	$(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --json bench/out/train-paper.json
+	$(PY) bench/report.py
 
 FUZZ_SECONDS ?= 120
 fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).

@@ -1,0 +1,208 @@
+"""Gathers the figures of ``make bench`` into ``bench/results.json`` and
+prints one table with every goal of the performance issue, met or not,
+next to its figure.
+
+Inputs (each written by one step of ``make bench``; a missing one is
+reported as "not measured", never guessed): criterion's estimates for the
+codec (``target/criterion/camera_frame_256x256_rgb8``), and the JSON files
+of ``bench/out/``: ``bridge.json`` (bridge step vs raw Zenoh),
+``fleet.json`` and ``fleet-model.json`` (vehicles in lockstep),
+``models-sweep.json`` (inference per batch size, tch vs PyTorch),
+``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
+``sumo.json`` (simulator steps per second).
+
+    python bench/report.py            # after make bench
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import platform
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _load(path: Path) -> Any | None:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _criterion(name: str) -> dict[str, float] | None:
+    est = _load(ROOT / "target/criterion/camera_frame_256x256_rgb8" / name / "new/estimates.json")
+    if est is None:
+        return None
+    median = est["median"]
+    ci = median["confidence_interval"]
+    return {
+        "median_us": median["point_estimate"] / 1e3,
+        "ci95_us": [ci["lower_bound"] / 1e3, ci["upper_bound"] / 1e3],
+    }
+
+
+def _goal(name: str, figure: str, met: bool | None, detail: dict[str, Any]) -> dict[str, Any]:
+    return {"goal": name, "figure": figure, "met": met, **detail}
+
+
+def codec_goal() -> dict[str, Any]:
+    memcpy, decode = _criterion("memcpy"), _criterion("decode_borrowed")
+    if memcpy is None or decode is None:
+        return _goal(
+            "codec: decode a 256x256 RGB frame within 2x of memcpy",
+            "not measured",
+            None,
+            {},
+        )
+    ratio = decode["median_us"] / memcpy["median_us"]
+    return _goal(
+        "codec: decode a 256x256 RGB frame within 2x of memcpy",
+        f"decode {decode['median_us']:.2f} us, memcpy {memcpy['median_us']:.2f} us: {ratio:.2f}x",
+        ratio <= 2.0,
+        {
+            "decode": decode,
+            "memcpy": memcpy,
+            "encode": _criterion("encode_into_reused_buffer"),
+            "ratio": ratio,
+        },
+    )
+
+
+def bridge_goals(out: Path) -> list[dict[str, Any]]:
+    name = "bridge step round trip <= 1.2x a raw Zenoh ping-pong of the same bytes"
+    b = _load(out / "bridge.json")
+    goals = []
+    if b is None:
+        goals.append(_goal(name, "not measured", None, {}))
+    else:
+        goals.append(
+            _goal(
+                name,
+                f"p50 {b['bridge_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: {b['ratio_p50']:.2f}x "
+                f"(p99 {b['ratio_p99']:.2f}x)",
+                b["ratio_p50"] <= 1.2,
+                {"bridge": b},
+            )
+        )
+    goals.append(
+        _goal(
+            "the same with Zenoh shared memory on and off",
+            "not measured (shared memory is not enabled)",
+            None,
+            {},
+        )
+    )
+    return goals
+
+
+def policy_goals(out: Path) -> list[dict[str, Any]]:
+    rows = (_load(out / "models-sweep.json") or {}).get("results", [])
+    name_ratio = "policy (compact): tch <= 1.0x the PyTorch twin at batch 1, 4, 16, 32"
+    name_fall = "policy (compact): per-vehicle time falls with the batch size"
+    if not rows:
+        return [
+            _goal(name_ratio, "not measured", None, {}),
+            _goal(name_fall, "not measured", None, {}),
+        ]
+    ratios = {r["batch"]: r["ratio"] for r in rows}
+    per = {r["batch"]: r["tch_ms_per_frame"] for r in rows}
+    batches = sorted(per)
+    falling = all(per[a] > per[b] for a, b in itertools.pairwise(batches))
+    return [
+        _goal(
+            name_ratio,
+            ", ".join(f"b{b} {ratios[b]:.2f}x" for b in batches),
+            all(v <= 1.0 for v in ratios.values()),
+            {"rows": rows},
+        ),
+        _goal(
+            name_fall,
+            " -> ".join(f"{per[b]:.1f}" for b in batches) + " ms per vehicle",
+            falling,
+            {},
+        ),
+    ]
+
+
+def fleet_goal(out: Path) -> list[dict[str, Any]]:
+    name = "whole system: 8 or more vehicles at 20 Hz in lockstep with the compact model"
+    rows = _load(out / "fleet-model.json")
+    goals = []
+    if not rows:
+        goals.append(_goal(name, "not measured", None, {}))
+    else:
+        served = [r["vehicles"] for r in rows if r["steps_per_s"] >= 20.0 - 0.25]
+        best = max(served, default=0)
+        table = ", ".join(f"{r['vehicles']} at {r['steps_per_s']:.0f} steps/s" for r in rows)
+        goals.append(_goal(name, f"{best} vehicles at 20 Hz ({table})", best >= 8, {"rows": rows}))
+    goals.append(
+        _goal(
+            "the same on a GPU machine",
+            "not measured (no GPU lent to this project's runs)",
+            None,
+            {},
+        )
+    )
+    return goals
+
+
+def train_goal(out: Path) -> dict[str, Any]:
+    rows = [r for f in sorted(out.glob("train*.json")) for r in (_load(f) or {}).get("results", [])]
+    name = "training samples/s, tch vs the PyTorch twin (compact, paper)"
+    if not rows:
+        return _goal(name, "not measured", None, {})
+    figure = "; ".join(
+        f"{r['config']} b{r['batch']}: {r['tch_samples_per_s']:.1f} vs {r['pytorch_samples_per_s']:.1f} "
+        f"samples/s ({r['ratio']:.2f}x time)"
+        for r in rows
+    )
+    return _goal(name, figure, all(r["ratio"] <= 1.0 for r in rows), {"rows": rows})
+
+
+def simulators(out: Path) -> dict[str, Any]:
+    return {name: _load(out / f"{name}.json") for name in ("mujoco", "sumo", "fleet")}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "bench/out", help="the bench outputs")
+    ap.add_argument("--json", type=Path, default=ROOT / "bench/results.json")
+    args = ap.parse_args(argv)
+    goals = [
+        codec_goal(),
+        *bridge_goals(args.out),
+        *policy_goals(args.out),
+        *fleet_goal(args.out),
+    ]
+    goals.append(train_goal(args.out))
+    results = {
+        "machine": {
+            "platform": platform.platform(),
+            "processor": platform.processor(),
+            "cpus": _cpus(),
+        },
+        "goals": goals,
+        "simulators": simulators(args.out),
+    }
+    args.json.write_text(json.dumps(results, indent=2))
+    width = max(len(g["goal"]) for g in goals)
+    print(f"{'goal':<{width}}  {'met':<5} figure")
+    for g in goals:
+        met = {True: "yes", False: "NO", None: "-"}[g["met"]]
+        print(f"{g['goal']:<{width}}  {met:<5} {g['figure']}")
+    print(f"wrote {args.json}")
+    return 0
+
+
+def _cpus() -> int:
+    import os
+
+    return len(os.sched_getaffinity(0))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
