@@ -203,6 +203,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         )
     };
     let endpoint = free_endpoint()?;
+    let started = std::time::Instant::now();
     let summary = args.out.join("simulator.json");
     let mut sim = Command::new(&python);
     sim.current_dir(root.join("sim_adapters"))
@@ -265,10 +266,21 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "routes": summary["routes"],
         "steps": summary["steps"],
         "fallbacks": summary["fallbacks"],
+        "wall_time_s": started.elapsed().as_secs_f64(),
+        "wall_s_per_km": summary["global"]["km_driven"]
+            .as_f64()
+            .filter(|km| *km > 0.0)
+            .map(|km| started.elapsed().as_secs_f64() / km),
     });
     let path = args.out.join("results.json");
     std::fs::write(&path, serde_json::to_string_pretty(&results)?)?;
     print_table(&results);
+    if let Some(per_km) = results["wall_s_per_km"].as_f64() {
+        eprintln!(
+            "wall time {:.0} s, {per_km:.0} s per km driven",
+            started.elapsed().as_secs_f64()
+        );
+    }
     eprintln!("wrote {}", path.display());
     eprintln!(
         "trajectories over the map: {}/plots/<route>.png",

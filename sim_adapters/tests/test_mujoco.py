@@ -331,10 +331,11 @@ def test_collected_shards_hold_the_visible_boxes_of_each_sample(tmp_path) -> Non
     from detrive_sim.mujoco import collect
 
     sc = Scenario("t-collect", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=3)
-    samples = collect.collect_scenario(
+    samples, steps = collect.collect_scenario(
         sc, every=5, factor=2, noise_rate=0.0, rng=np.random.default_rng(0), max_steps=80
     )
     assert samples
+    assert steps == 80, "the scenario outlasts max_steps"
     collect.write_shard(tmp_path / "s.safetensors", samples, {"scenario": sc.name})
     t = load_file(str(tmp_path / "s.safetensors"))
     n = len(samples)

@@ -115,8 +115,9 @@ def collect_scenario(
     noise_rate: float,
     rng: np.random.Generator,
     max_steps: int = 4000,
-) -> list[Sample]:
-    """Drives one scenario with the (noisy) expert and returns its labelled samples."""
+) -> tuple[list[Sample], int]:
+    """Drives one scenario with the (noisy) expert; returns its labelled samples
+    and the number of control steps driven."""
     world = World(sc)
     header = p.Header(p.WorldId("collect"), p.VehicleId("ego0"), 0, 0, 0.0, 0)
     samples: list[Sample] = []
@@ -160,6 +161,7 @@ def collect_scenario(
         world.step()
     xy, yaw = world.ego_pose(0)
     poses.append((float(xy[0]), float(xy[1]), yaw))
+    steps = world.step_index
     world.close()
     # Clean stretches: the expert's own logged future, in the sample's ego frame.
     kept = []
@@ -177,7 +179,7 @@ def collect_scenario(
                 wps.append(reference_from_ego(c * dx + sn * dy, -sn * dx + c * dy))
             s.waypoints = np.array(wps, np.float32)
         kept.append(s)
-    return kept
+    return kept, steps
 
 
 def collect_student(
@@ -295,27 +297,32 @@ def main(argv: list[str] | None = None) -> int:
     factor = 256 // args.size
     if args.student:
         return _main_student(args, scenarios, factor)
-    total, start = 0, time.perf_counter()
+    total, steps, start = 0, 0, time.perf_counter()
     for i, sc in enumerate(scenarios):
         shard = args.out / f"{sc.name}.safetensors"
         if shard.is_file():
             log.info("%s: already collected, skipped", sc.name)
             continue
         rng = np.random.default_rng([args.seed, sc.seed])
-        samples = collect_scenario(sc, every=args.every, factor=factor, noise_rate=args.noise_rate, rng=rng)
+        samples, driven = collect_scenario(
+            sc, every=args.every, factor=factor, noise_rate=args.noise_rate, rng=rng
+        )
+        steps += driven
         if samples:
             write_shard(
                 shard, samples, {"scenario": sc.name, "seed": sc.seed, "every": args.every, "size": args.size}
             )
         total += len(samples)
+        elapsed = time.perf_counter() - start
         log.info(
-            "[%d/%d] %s: %d samples (%d in all, %.0f s)",
+            "[%d/%d] %s: %d samples (%d in all, %.0f s, %.1f steps/s)",
             i + 1,
             len(scenarios),
             sc.name,
             len(samples),
             total,
-            time.perf_counter() - start,
+            elapsed,
+            steps / max(elapsed, 1e-9),
         )
     return 0
 
