@@ -15,7 +15,6 @@ use serde_json::Value;
 
 use crate::model_cmd::DeviceArg;
 
-/// Which simulator.
 /// Flags of the front-camera videos (`serve --checkpoint`, `eval`).
 #[derive(clap::Args, Debug, Clone)]
 pub struct VideoArgs {
@@ -49,6 +48,7 @@ impl VideoArgs {
     }
 }
 
+/// Which simulator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Sim {
     /// `python -m detrive_sim.mujoco` (the embedded default).
@@ -246,7 +246,12 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         endpoint,
         args.out.join("simulator.log").display()
     );
-    let video_dir = (!args.no_video).then(|| args.out.join("video"));
+    let video_dir = (!args.no_video).then(|| {
+        args.video
+            .video
+            .clone()
+            .unwrap_or_else(|| args.out.join("video"))
+    });
     if let Some(model) = model {
         let policy = args
             .video
@@ -255,8 +260,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     }
     wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
-    if let Some(dir) = video_dir.filter(|d| d.is_dir()) {
-        name_videos(&dir, &summary)?;
+    if let Some(dir) = video_dir.as_deref().filter(|d| d.is_dir()) {
+        name_videos(dir, &summary)?;
     }
     let results = serde_json::json!({
         "policy": args.policy,
@@ -286,10 +291,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "trajectories over the map: {}/plots/<route>.png",
         args.out.display()
     );
-    if !expert && !args.no_video {
+    if let Some(dir) = video_dir.as_deref().filter(|_| !expert) {
         eprintln!(
-            "front camera with the model's waypoints and boxes: {}/video/<route>-<vehicle>.gif",
-            args.out.display()
+            "front camera with the model's waypoints and boxes: {}/<route>-<vehicle>.gif",
+            dir.display()
         );
     }
     Ok(results)

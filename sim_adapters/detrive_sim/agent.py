@@ -58,6 +58,16 @@ class _Vehicle:
     latest: Observation | None = None
     ended: dict[int, p.EpisodeEnd] = field(default_factory=dict)
     events: dict[tuple[int, int], list[p.EventKind]] = field(default_factory=dict)
+    """(episode, step) -> its events, for the newest :data:`EVENT_STEPS_KEPT` steps that had any."""
+
+    def remember(self, episode: int, step: int, kind: p.EventKind) -> None:
+        self.events.setdefault((episode, step), []).append(kind)
+        while len(self.events) > EVENT_STEPS_KEPT:
+            del self.events[next(iter(self.events))]  # the oldest
+
+
+EVENT_STEPS_KEPT = 4096
+"""Steps whose events an :class:`Agent` keeps per vehicle: a simulator that never stops must not grow it."""
 
 
 class Agent:
@@ -182,7 +192,7 @@ class Agent:
                     state.ended[message.header.episode] = message.phase
             elif kind == "events":
                 h = message.header
-                state.events.setdefault((h.episode, h.step), []).append(message.kind)
+                state.remember(h.episode, h.step, message.kind)
             else:
                 h = message.header
                 parts = state.parts.setdefault((h.episode, h.step), {})

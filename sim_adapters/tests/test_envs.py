@@ -17,6 +17,7 @@ from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test
 
 import detrive_sim.envs
+from detrive_sim import protocol as p
 from detrive_sim.envs import DetriveEnv, DetriveParallelEnv
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -170,3 +171,15 @@ def test_the_examples_run_and_a_recording_reads_into_numpy(tmp_path) -> None:
     assert data["steps"].tolist() == list(range(30))
     assert data["images"].shape == (30, 256, 256, 3)
     assert np.allclose(data["controls"], [[0.0, 0.5, 0.0]] * 30)
+
+
+def test_the_agent_keeps_the_events_of_a_bounded_number_of_steps(monkeypatch) -> None:
+    from detrive_sim import agent
+
+    monkeypatch.setattr(agent, "EVENT_STEPS_KEPT", 3)
+    state = agent._Vehicle()
+    for step in range(5):
+        state.remember(0, step, p.RedLight(step))
+    state.remember(0, 4, p.RedLight(9))
+    assert list(state.events) == [(0, 2), (0, 3), (0, 4)], "the oldest steps go first"
+    assert state.events[(0, 4)] == [p.RedLight(4), p.RedLight(9)]
