@@ -95,6 +95,8 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	cd sim_adapters && ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
 	$(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
 	$(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --json bench/out/train-paper.json
+	rm -rf bench/out/collect && cd sim_adapters && ../$(PY) -m detrive_sim.mujoco.collect \
+	    --scenario curve-0 --scenario town-loop-0 --out ../bench/out/collect
 	$(PY) bench/report.py
 
 FUZZ_SECONDS ?= 120

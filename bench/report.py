@@ -9,7 +9,8 @@ of ``bench/out/``: ``bridge.json`` (bridge step vs raw Zenoh),
 ``fleet.json`` and ``fleet-model.json`` (vehicles in lockstep),
 ``models-sweep.json`` (inference per batch size, tch vs PyTorch),
 ``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
-``sumo.json`` (simulator steps per second).
+``sumo.json`` (simulator steps per second), ``collect/`` (expert data
+collection steps per second).
 
     python bench/report.py            # after make bench
 """
@@ -164,7 +165,9 @@ def train_goal(out: Path) -> dict[str, Any]:
 
 
 def simulators(out: Path) -> dict[str, Any]:
-    return {name: _load(out / f"{name}.json") for name in ("mujoco", "sumo", "fleet")}
+    found = {name: _load(out / f"{name}.json") for name in ("mujoco", "sumo", "fleet")}
+    found["collection"] = _load(out / "collect/collect_summary_part0of1.json")
+    return found
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -189,6 +192,9 @@ def main(argv: list[str] | None = None) -> int:
         "simulators": simulators(args.out),
     }
     args.json.write_text(json.dumps(results, indent=2))
+    collection = results["simulators"]["collection"]
+    if collection and collection.get("steps_per_s"):
+        print(f"expert data collection (MuJoCo, rendered, labelled): {collection['steps_per_s']:.1f} steps/s")
     width = max(len(g["goal"]) for g in goals)
     print(f"{'goal':<{width}}  {'met':<5} figure")
     for g in goals:

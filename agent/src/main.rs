@@ -114,6 +114,36 @@ enum Command {
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
     },
+    /// Make a lab's certificates for Zenoh's TLS with client certificates.
+    ///
+    /// Writes DIR/ca.pem (every party's root certificate) and DIR/ca.key
+    /// (keep it private), then for each name NAME.pem, NAME.key (mode 0600)
+    /// and NAME.json5, a Zenoh config with TLS, mutual TLS and name
+    /// verification on. The certificate's common name is NAME, which Zenoh's
+    /// access control matches (`cert_common_names`). Give --hosts the names
+    /// or addresses listeners are reached by.
+    ///
+    /// Example, one router and two parties:
+    ///
+    ///   detrive certs --out lab --names router,simulator,agent --hosts router.lab,10.0.0.1
+    ///
+    ///   detrive router --zenoh-config lab/router.json5 --listen tls/0.0.0.0:7447
+    ///
+    ///   detrive serve --zenoh-config lab/agent.json5 --mode client --connect tls/router.lab:7447 ...
+    Certs {
+        /// Directory of the files.
+        #[arg(long)]
+        out: PathBuf,
+        /// Identities, comma-separated (letters, digits, '-', '_', '.').
+        #[arg(long, value_delimiter = ',', required = true)]
+        names: Vec<String>,
+        /// DNS names and IP addresses the certificates are valid for.
+        #[arg(long, value_delimiter = ',', default_value = "localhost,127.0.0.1")]
+        hosts: Vec<String>,
+        /// Validity in days.
+        #[arg(long, default_value_t = 365)]
+        days: u32,
+    },
     /// Benchmark baseline: a bare Zenoh echo, no protocol.
     ///
     /// Answers every sample on --request with --reply-bytes on --reply, in
@@ -421,6 +451,16 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Model { command } => {
             model_cmd::run(command)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Certs {
+            out,
+            names,
+            hosts,
+            days,
+        } => {
+            let pki = detrive_bridge::certs::lab_pki(&out, &names, &hosts, days)?;
+            println!("{}", serde_json::to_string_pretty(&pki)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Router {

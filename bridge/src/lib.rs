@@ -14,12 +14,14 @@
 //! * [`metrics`]: counters and latency percentiles, as JSON;
 //! * [`cli`]: the serving flags of an agent binary;
 //! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with;
-//! * [`record`]: MCAP recordings of a world's keys, and their replay.
+//! * [`record`]: MCAP recordings of a world's keys, and their replay;
+//! * [`certs`]: a lab's CA and certificates for Zenoh's (mutual) TLS.
 //!
 //! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
 
 pub mod assembly;
 mod batcher;
+pub mod certs;
 pub mod cli;
 pub mod discovery;
 pub mod error;

@@ -324,6 +324,10 @@ def main(argv: list[str] | None = None) -> int:
             elapsed,
             steps / max(elapsed, 1e-9),
         )
+    elapsed = time.perf_counter() - start
+    summary = {"scenarios": len(scenarios), "samples": total, "steps": steps, "seconds": elapsed}
+    summary["steps_per_s"] = steps / elapsed if steps else None
+    (args.out / f"collect_summary_part{k}of{n}.json").write_text(json.dumps(summary, indent=2))
     return 0
 
 
