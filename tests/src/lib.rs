@@ -204,6 +204,45 @@ pub fn fake_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
     Proc::spawn("fake simulator", &mut cmd)
 }
 
+/// `python -m detrive_sim.fake` with Zenoh flags of its own (a client of a
+/// router, a config file) and the fake's flags.
+pub fn fake_client(zenoh: &[&std::ffi::OsStr], args: &[&str]) -> Result<Proc, String> {
+    let mut cmd = std::process::Command::new(python()?);
+    cmd.current_dir(repo_root().join("sim_adapters"))
+        .args(["-m", "detrive_sim.fake"])
+        .args(zenoh)
+        .args(args);
+    Proc::spawn("fake simulator", &mut cmd)
+}
+
+/// Waits for a lockstep run of the fake simulator and its agent to end and
+/// checks that both succeeded and that every action was applied at its own
+/// step with no fallback. Returns the simulator's summary.
+pub fn exact_lockstep(sim: Proc, agent: Proc) -> Result<serde_json::Value, String> {
+    let sim_out = sim.finish(std::time::Duration::from_secs(180))?;
+    let agent_out = agent.finish(std::time::Duration::from_secs(30))?;
+    if !sim_out.success {
+        return Err(format!("simulator failed:\n{}", sim_out.stderr));
+    }
+    if !agent_out.success {
+        return Err(format!("agent failed:\n{}", agent_out.stderr));
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&sim_out.stdout).map_err(|e| format!("simulator summary: {e}"))?;
+    if summary["mismatches"] != 0 || summary["fallbacks"] != 0 {
+        return Err(format!("not exact: {summary:#}"));
+    }
+    Ok(summary)
+}
+
+/// Actions the simulator applied, over every agent that sent them.
+pub fn applied(summary: &serde_json::Value) -> u64 {
+    summary["applied_by_agent"]
+        .as_object()
+        .map(|m| m.values().filter_map(serde_json::Value::as_u64).sum())
+        .unwrap_or(0)
+}
+
 /// A freshly initialised checkpoint of a model preset, written by `detrive model init`
 /// into a scratch directory of this process.
 pub fn init_checkpoint(config: &str) -> Result<PathBuf, String> {

@@ -4,9 +4,8 @@
 use std::process::Command;
 use std::time::Duration;
 
-use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{Proc, agent, binary, free_port, python, repo_root};
-use serde_json::Value;
+use anyhow::{Result, anyhow};
+use detrive_tests::{Proc, agent, applied, binary, exact_lockstep, fake_client, free_port};
 
 #[test]
 fn lockstep_is_exact_through_a_router_with_clients_only() -> Result<()> {
@@ -18,46 +17,33 @@ fn lockstep_is_exact_through_a_router_with_clients_only() -> Result<()> {
     router
         .wait_for_stderr("router up", Duration::from_secs(30))
         .map_err(|e| anyhow!(e))?;
-    let mut cmd = Command::new(python().map_err(|e| anyhow!(e))?);
-    cmd.current_dir(repo_root().join("sim_adapters")).args([
-        "-m",
-        "detrive_sim.fake",
-        "--mode",
-        "client",
-        "--connect",
-        &endpoint,
-        "--world",
-        "routed",
-        "--vehicles",
-        "8",
-        "--steps",
-        "100",
-        "--expect",
-        "echo-step",
-    ]);
-    let sim = Proc::spawn("fake simulator", &mut cmd).map_err(|e| anyhow!(e))?;
+    let sim = fake_client(
+        &[
+            "--mode".as_ref(),
+            "client".as_ref(),
+            "--connect".as_ref(),
+            endpoint.as_ref(),
+        ],
+        &[
+            "--world",
+            "routed",
+            "--vehicles",
+            "8",
+            "--steps",
+            "100",
+            "--expect",
+            "echo-step",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
     // The agent helper connects to `port`: the router, here in client mode.
     let served = agent(
         port,
         &["--world", "routed", "--exit-with-world", "--mode", "client"],
     )
     .map_err(|e| anyhow!(e))?;
-    let sim_out = sim
-        .finish(Duration::from_secs(180))
-        .map_err(|e| anyhow!(e))?;
-    let agent_out = served
-        .finish(Duration::from_secs(30))
-        .map_err(|e| anyhow!(e))?;
+    let summary = exact_lockstep(sim, served).map_err(|e| anyhow!(e));
     router.kill();
-    ensure!(sim_out.success, "simulator failed:\n{}", sim_out.stderr);
-    ensure!(agent_out.success, "agent failed:\n{}", agent_out.stderr);
-    let summary: Value = serde_json::from_str(&sim_out.stdout)?;
-    assert_eq!(summary["mismatches"], 0, "{summary:#}");
-    assert_eq!(summary["fallbacks"], 0, "{summary:#}");
-    let applied: u64 = summary["applied_by_agent"]
-        .as_object()
-        .map(|m| m.values().filter_map(Value::as_u64).sum())
-        .unwrap_or(0);
-    assert_eq!(applied, 800, "{summary:#}");
+    assert_eq!(applied(&summary?), 800);
     Ok(())
 }

@@ -9,7 +9,7 @@ use std::process::Command;
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{Proc, binary, free_port, python, repo_root};
+use detrive_tests::{Proc, applied, binary, exact_lockstep, fake_client, free_port};
 use serde_json::Value;
 
 fn certs(dir: &Path, names: &str) -> Result<()> {
@@ -23,6 +23,18 @@ fn certs(dir: &Path, names: &str) -> Result<()> {
         String::from_utf8_lossy(&out.stderr)
     );
     Ok(())
+}
+
+/// The Zenoh flags of a client of `endpoint` with a config file.
+fn client<'a>(config: &'a Path, endpoint: &'a str) -> [&'a std::ffi::OsStr; 6] {
+    [
+        "--zenoh-config".as_ref(),
+        config.as_os_str(),
+        "--mode".as_ref(),
+        "client".as_ref(),
+        "--connect".as_ref(),
+        endpoint.as_ref(),
+    ]
 }
 
 /// `detrive serve --policy echo-step` as a client of `endpoint` with a Zenoh config.
@@ -98,36 +110,29 @@ fn lockstep_is_exact_over_mutual_tls_and_strangers_are_refused() -> Result<()> {
         );
     }
 
-    let mut cmd = Command::new(python().map_err(|e| anyhow!(e))?);
-    cmd.current_dir(repo_root().join("sim_adapters"))
-        .args(["-m", "detrive_sim.fake", "--zenoh-config"])
-        .arg(lab.join("simulator.json5"))
-        .args(["--mode", "client", "--connect", &endpoint])
-        .args(["--world", "tls", "--vehicles", "4", "--steps", "50"])
-        .args(["--expect", "echo-step"]);
-    let sim = Proc::spawn("fake simulator", &mut cmd).map_err(|e| anyhow!(e))?;
+    let sim_config = lab.join("simulator.json5");
+    let sim = fake_client(
+        &client(&sim_config, &endpoint),
+        &[
+            "--world",
+            "tls",
+            "--vehicles",
+            "4",
+            "--steps",
+            "50",
+            "--expect",
+            "echo-step",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
     let served = agent(
         &lab.join("agent.json5"),
         &endpoint,
         &["--world", "tls", "--exit-with-world"],
     )?;
-    let sim_out = sim
-        .finish(Duration::from_secs(180))
-        .map_err(|e| anyhow!(e))?;
-    let agent_out = served
-        .finish(Duration::from_secs(30))
-        .map_err(|e| anyhow!(e))?;
+    let summary = exact_lockstep(sim, served).map_err(|e| anyhow!(e));
     router.kill();
-    ensure!(sim_out.success, "simulator failed:\n{}", sim_out.stderr);
-    ensure!(agent_out.success, "agent failed:\n{}", agent_out.stderr);
-    let summary: Value = serde_json::from_str(&sim_out.stdout)?;
-    assert_eq!(summary["mismatches"], 0, "{summary:#}");
-    assert_eq!(summary["fallbacks"], 0, "{summary:#}");
-    let applied: u64 = summary["applied_by_agent"]
-        .as_object()
-        .map(|m| m.values().filter_map(Value::as_u64).sum())
-        .unwrap_or(0);
-    assert_eq!(applied, 200, "{summary:#}");
+    assert_eq!(applied(&summary?), 200);
     Ok(())
 }
 
@@ -186,30 +191,28 @@ fn a_router_with_passwords_refuses_a_wrong_one_and_serves_the_right_one() -> Res
         wrong.stderr
     );
 
-    let mut cmd = Command::new(python().map_err(|e| anyhow!(e))?);
-    cmd.current_dir(repo_root().join("sim_adapters"))
-        .args(["-m", "detrive_sim.fake", "--zenoh-config"])
-        .arg(dir.join("simulator.json5"))
-        .args(["--mode", "client", "--connect", &endpoint])
-        .args(["--world", "pw", "--vehicles", "2", "--steps", "30"])
-        .args(["--expect", "echo-step"]);
-    let sim = Proc::spawn("fake simulator", &mut cmd).map_err(|e| anyhow!(e))?;
+    let sim_config = dir.join("simulator.json5");
+    let sim = fake_client(
+        &client(&sim_config, &endpoint),
+        &[
+            "--world",
+            "pw",
+            "--vehicles",
+            "2",
+            "--steps",
+            "30",
+            "--expect",
+            "echo-step",
+        ],
+    )
+    .map_err(|e| anyhow!(e))?;
     let served = agent(
         &dir.join("agent.json5"),
         &endpoint,
         &["--world", "pw", "--exit-with-world"],
     )?;
-    let sim_out = sim
-        .finish(Duration::from_secs(180))
-        .map_err(|e| anyhow!(e))?;
-    let agent_out = served
-        .finish(Duration::from_secs(30))
-        .map_err(|e| anyhow!(e))?;
+    let summary = exact_lockstep(sim, served).map_err(|e| anyhow!(e));
     router.kill();
-    ensure!(sim_out.success, "simulator failed:\n{}", sim_out.stderr);
-    ensure!(agent_out.success, "agent failed:\n{}", agent_out.stderr);
-    let summary: Value = serde_json::from_str(&sim_out.stdout)?;
-    assert_eq!(summary["mismatches"], 0, "{summary:#}");
-    assert_eq!(summary["fallbacks"], 0, "{summary:#}");
+    assert_eq!(applied(&summary?), 60);
     Ok(())
 }
