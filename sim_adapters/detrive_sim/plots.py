@@ -98,8 +98,10 @@ def trajectory_png(
                 label=None if label in seen else label,
             )
             if label not in seen:
+                # Alternate above and below, so that neighbouring labels do not overlap.
+                offset = (6, -14) if len(seen) % 2 else (6, 6)
                 ax.annotate(
-                    label, (x, y), xytext=(6, 6), textcoords="offset points", fontsize=8, color="#e8143c"
+                    label, (x, y), xytext=offset, textcoords="offset points", fontsize=8, color="#e8143c"
                 )
             seen.add(label)
         ax.set_xlim(lo[0], hi[0])
