@@ -27,8 +27,9 @@ pub struct VideoArgs {
     /// Put every N-th step into the videos (4: 5 frames a second at 20 Hz).
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u64).range(1..))]
     pub video_every: u64,
-    /// At most this many frames per video.
-    #[arg(long, default_value_t = 600)]
+    /// At most this many frames per video (300 at every 4th step: the
+    /// first minute of a route, about 6 MB at 256x256).
+    #[arg(long, default_value_t = 300)]
     pub video_max_frames: usize,
 }
 
