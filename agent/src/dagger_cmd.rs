@@ -146,6 +146,9 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             .stderr(log)
             .spawn()
             .context("starting the collector")?;
+        // One thread while the collector renders beside it (see `eval --threads`);
+        // the retraining below sets its own.
+        tch::set_num_threads(1);
         let model = checkpoint::load(&student, tch::Device::Cpu, None)?;
         let image = model.config().image;
         crate::eval_cmd::serve_child_world(

@@ -95,8 +95,10 @@ pub struct EvalArgs {
     /// Where the model runs.
     #[arg(long, value_enum, default_value = "cpu")]
     device: DeviceArg,
-    /// libtorch intra-op threads.
-    #[arg(long, default_value_t = 2)]
+    /// libtorch intra-op threads. The simulator runs on the same machine and
+    /// renders on its own core: on a 2-core machine, 2 threads oversubscribe
+    /// and made the compact policy's step 2.5x slower (p50 21 -> 54 ms).
+    #[arg(long, default_value_t = 1)]
     threads: i32,
     #[command(flatten)]
     video: VideoArgs,
