@@ -121,6 +121,19 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             );
         }
         data.require_detection()?;
+        let classes = model.config().detrive().map_or(0, |(detr, ..)| detr.classes);
+        if let Some((_, box_classes)) = &data.detection
+            && box_classes.numel() > 0
+        {
+            let highest = box_classes.max().int64_value(&[]);
+            if highest >= classes {
+                anyhow::bail!(
+                    "--detection-weight: the data has boxes of class {highest}, {} detects classes 0..{}",
+                    model.config().name,
+                    classes - 1
+                );
+            }
+        }
     }
     let split = train::split_by_shard(&data.shards, args.val_fraction, args.seed);
     eprintln!(
