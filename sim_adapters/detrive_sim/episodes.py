@@ -222,6 +222,7 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
             time.sleep(max(0.0, period - (time.perf_counter() - tick)))
     elapsed = time.perf_counter() - start
     scores = []
+    road: plots.RoadMap | None = None
     for i, ego in enumerate(world.egos):
         end = ego.monitor.ended if ego.monitor.ended is not None else p.EndReason.ABORTED
         name = sc.name if len(world.egos) == 1 else f"{sc.name}/{ego.name}"
@@ -233,8 +234,9 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         if sim is not None and i not in ended_sent:
             _publish_end(sim, world, world_id, ids[i], i, episode, step)
         if traces is not None and opts.plots:
+            road = road or world.road_map()  # once per episode
             plot = Path(opts.plots) / f"{name.replace('/', '-')}.png"
-            plots.trajectory_png(plot, world.road_map(), ego.route.points, traces[i], scores[-1])
+            plots.trajectory_png(plot, road, ego.route.points, traces[i], scores[-1])
     notable = {
         e.name: [repr(k) for k in events[i] if not isinstance(k, p.RouteProgress | p.OutsideRouteLanes)][:50]
         for i, e in enumerate(world.egos)
