@@ -121,7 +121,10 @@ pub fn run(args: TrainArgs) -> anyhow::Result<()> {
             );
         }
         data.require_detection()?;
-        let classes = model.config().detrive().map_or(0, |(detr, ..)| detr.classes);
+        let classes = model
+            .config()
+            .detrive()
+            .map_or(0, |(detr, ..)| detr.classes);
         if let Some((_, box_classes)) = &data.detection
             && box_classes.numel() > 0
         {
