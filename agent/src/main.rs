@@ -114,6 +114,33 @@ enum Command {
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
     },
+    /// Build training shards from MCAP recordings of any simulator.
+    ///
+    /// One shard per recording (OUT/<name>.safetensors, the layout `detrive
+    /// train` reads): a sample for every step (or every --every-th) with a
+    /// camera frame, speed, route and expert label; the ground-truth image
+    /// boxes become detection targets when every such step has them. Record
+    /// with the simulator's privileged keys on, for example:
+    ///
+    ///   python -m detrive_sim.mujoco run --driver expert --privileged objects,expert ...
+    ///
+    ///   detrive record --world W --out run.mcap --exit-with-world ...
+    ///
+    ///   detrive dataset --recording run.mcap --out data/recorded
+    Dataset {
+        /// MCAP recordings (repeatable).
+        #[arg(long, required = true)]
+        recording: Vec<PathBuf>,
+        /// Directory of the shards.
+        #[arg(long)]
+        out: PathBuf,
+        /// The model the images are sized for (preset or config JSON).
+        #[arg(long, default_value = "compact")]
+        config: String,
+        /// Take every N-th step.
+        #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u64).range(1..))]
+        every: u64,
+    },
     /// Make a lab's certificates for Zenoh's TLS with client certificates.
     ///
     /// Writes DIR/ca.pem (every party's root certificate) and DIR/ca.key
@@ -451,6 +478,33 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Model { command } => {
             model_cmd::run(command)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Dataset {
+            recording,
+            out,
+            config,
+            every,
+        } => {
+            let image = model_cmd::parse_config(&config)?.image;
+            let mut reports = Vec::new();
+            for path in &recording {
+                let report = detrive_agent::train::recording::shard_from_recording(
+                    path,
+                    &out,
+                    (image.height, image.width),
+                    every,
+                )?;
+                eprintln!(
+                    "{}: {} samples{} -> {}",
+                    path.display(),
+                    report.samples,
+                    if report.boxes { " with boxes" } else { "" },
+                    report.shard.display()
+                );
+                reports.push(report);
+            }
+            println!("{}", serde_json::to_string_pretty(&reports)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Certs {

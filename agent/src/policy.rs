@@ -115,32 +115,13 @@ impl ModelPolicy {
 
     /// One observation's image [3, h, w] (RGB, 0..255) at the model's size.
     fn image(&mut self, frame: &CameraFrame<'_>) -> Result<Tensor, InputError> {
-        let format = frame.format;
-        let (channels, order): (i64, [i64; 3]) = match format.encoding {
-            Encoding::Rgb8 => (3, [0, 1, 2]),
-            Encoding::Bgr8 => (3, [2, 1, 0]),
-            Encoding::Rgba8 => (4, [0, 1, 2]),
-            other => return Err(InputError::Encoding(other)),
-        };
-        let (h, w) = (i64::from(format.height), i64::from(format.width));
-        let stride = i64::from(format.stride_bytes);
-        // The codec checked that data holds stride * height bytes.
-        let rows = Tensor::from_slice(&frame.data[..]).view([h, stride]);
-        let pixels = rows.narrow(1, 0, w * channels).view([h, w, channels]);
-        let index = Tensor::from_slice(&order);
-        let rgb = pixels
-            .index_select(2, &index)
-            .permute([2, 0, 1])
-            .to_kind(Kind::Float); // [3, h, w]
         let config = self.model.config().image;
-        if (h, w) == (config.height, config.width) {
-            return Ok(rgb);
+        let rgb = frame_to_rgb(frame, (config.height, config.width))?;
+        let format = frame.format;
+        if (i64::from(format.height), i64::from(format.width)) != (config.height, config.width) {
+            self.counts.resized += 1;
         }
-        self.counts.resized += 1;
-        Ok(rgb
-            .unsqueeze(0)
-            .upsample_bilinear2d([config.height, config.width], false, None, None)
-            .squeeze_dim(0))
+        Ok(rgb)
     }
 
     fn prepare(&mut self, obs: &Observation) -> Result<(Tensor, f32, i64, [f32; 2]), InputError> {
@@ -192,6 +173,38 @@ impl ModelPolicy {
         let _guard = tch::no_grad_guard();
         self.model.forward(&inputs, false)
     }
+}
+
+/// A camera frame as the model's input: [3, h, w] RGB floats in 0..255 at
+/// `(h, w)` (RGB8, BGR8 and RGBA8, any stride; resized bilinearly).
+pub fn frame_to_rgb(
+    frame: &CameraFrame<'_>,
+    (height, width): (i64, i64),
+) -> Result<Tensor, InputError> {
+    let format = frame.format;
+    let (channels, order): (i64, [i64; 3]) = match format.encoding {
+        Encoding::Rgb8 => (3, [0, 1, 2]),
+        Encoding::Bgr8 => (3, [2, 1, 0]),
+        Encoding::Rgba8 => (4, [0, 1, 2]),
+        other => return Err(InputError::Encoding(other)),
+    };
+    let (h, w) = (i64::from(format.height), i64::from(format.width));
+    let stride = i64::from(format.stride_bytes);
+    // The codec checked that data holds stride * height bytes.
+    let rows = Tensor::from_slice(&frame.data[..]).view([h, stride]);
+    let pixels = rows.narrow(1, 0, w * channels).view([h, w, channels]);
+    let index = Tensor::from_slice(&order);
+    let rgb = pixels
+        .index_select(2, &index)
+        .permute([2, 0, 1])
+        .to_kind(Kind::Float); // [3, h, w]
+    if (h, w) == (height, width) {
+        return Ok(rgb);
+    }
+    Ok(rgb
+        .unsqueeze(0)
+        .upsample_bilinear2d([height, width], false, None, None)
+        .squeeze_dim(0))
 }
 
 fn rows(t: &Tensor) -> Result<Vec<Vec<f32>>, PolicyError> {

@@ -10,6 +10,7 @@
 
 pub mod dataset;
 pub mod plot;
+pub mod recording;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
