@@ -92,16 +92,21 @@ fn corners(b: &[f64]) -> [f64; 4] {
     ]
 }
 
-/// Generalised IoU of two (cx, cy, w, h) boxes (Rezatofighi et al. 2019).
-pub fn giou(a: &[f64], b: &[f64]) -> f64 {
+/// Intersection, union and enclosing-box areas of two (cx, cy, w, h) boxes.
+fn overlap(a: &[f64], b: &[f64]) -> (f64, f64, f64) {
     let (a, b) = (corners(a), corners(b));
     let area = |c: &[f64; 4]| (c[2] - c[0]).max(0.0) * (c[3] - c[1]).max(0.0);
     let inter =
         (a[2].min(b[2]) - a[0].max(b[0])).max(0.0) * (a[3].min(b[3]) - a[1].max(b[1])).max(0.0);
     let union = area(&a) + area(&b) - inter;
     let hull = (a[2].max(b[2]) - a[0].min(b[0])) * (a[3].max(b[3]) - a[1].min(b[1]));
-    let eps = 1e-9;
-    inter / (union + eps) - (hull - union) / (hull + eps)
+    (inter, union, hull)
+}
+
+/// Generalised IoU of two (cx, cy, w, h) boxes (Rezatofighi et al. 2019).
+pub fn giou(a: &[f64], b: &[f64]) -> f64 {
+    let (inter, union, hull) = overlap(a, b);
+    inter / (union + 1e-9) - (hull - union) / (hull + 1e-9)
 }
 
 /// Element-wise GIoU of matched (cx, cy, w, h) boxes [n, 4] -> [n], differentiable.
@@ -230,11 +235,8 @@ pub fn detection_loss(detections: &Detections, targets: &DetectionTargets) -> De
 
 /// Intersection over union of two (cx, cy, w, h) boxes.
 pub fn iou(a: &[f64], b: &[f64]) -> f64 {
-    let (a, b) = (corners(a), corners(b));
-    let area = |c: &[f64; 4]| (c[2] - c[0]).max(0.0) * (c[3] - c[1]).max(0.0);
-    let inter =
-        (a[2].min(b[2]) - a[0].max(b[0])).max(0.0) * (a[3].min(b[3]) - a[1].max(b[1])).max(0.0);
-    inter / (area(&a) + area(&b) - inter + 1e-9)
+    let (inter, union, _) = overlap(a, b);
+    inter / (union + 1e-9)
 }
 
 /// A detection the model reports: a query whose most likely class is an

@@ -17,6 +17,9 @@ use crate::policy::frame_to_rgb;
 /// Detection targets kept per sample, as the collector (`MAX_BOXES`).
 pub const MAX_BOXES: usize = 16;
 
+/// Time between the label's waypoints that the model is trained for, seconds.
+pub const WAYPOINT_SPACING_S: f32 = 0.5;
+
 /// Why a recording gave no shard.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordingError {
@@ -49,7 +52,8 @@ pub struct ShardReport {
     pub samples: usize,
     /// Whether it holds detection targets.
     pub boxes: bool,
-    /// Steps left out for a missing part, an unreadable frame or a label of another length.
+    /// Steps left out for a missing part, an unreadable frame, or a label of
+    /// another length or waypoint spacing than 4 at 0.5 s.
     pub incomplete_steps: usize,
     /// Payloads that did not decode.
     pub undecodable: usize,
@@ -133,7 +137,10 @@ pub fn shard_from_recording(
         else {
             continue;
         };
-        if label.waypoints_in_ego_m.len() != 4 {
+        // The model's targets are 4 waypoints 0.5 s apart, as the collector writes them.
+        if label.waypoints_in_ego_m.len() != 4
+            || (label.waypoint_spacing_s - WAYPOINT_SPACING_S).abs() > 1e-3
+        {
             continue;
         }
         let Ok(rgb) = frame_to_rgb(&frame, image_hw) else {
