@@ -171,6 +171,40 @@ enum Command {
         #[arg(long, default_value_t = 365)]
         days: u32,
     },
+    /// Write a router config whose access control follows a roster.
+    ///
+    /// The roster (JSON5) names the simulators, the evaluators and the
+    /// agents with the vehicles each may drive. The router config written to
+    /// --out is --router-config (for example the router.json5 of `detrive
+    /// certs`) with an `access_control` block: an agent may claim and drive
+    /// only its vehicles and receives only their sensors, no events and no
+    /// privileged keys (unless its entry says `privileged: true`); an
+    /// evaluator receives everything and publishes nothing; a simulator may
+    /// do anything in its world; anyone else is denied. Identities are the
+    /// certificates' common names (`auth: "tls"`, the default) or the user
+    /// names of user/password authentication (`auth: "usrpwd"`).
+    ///
+    /// Example roster:
+    ///
+    ///   { world: "lab", simulators: ["simulator"], evaluators: ["evaluator"],
+    ///     agents: [{ identity: "agent-a", vehicles: ["ego0", "ego1"] },
+    ///              { identity: "agent-b", vehicles: ["ego2", "ego3"] }] }
+    ///
+    ///   detrive acl --roster roster.json5 --router-config lab/router.json5 --out lab/router-acl.json5
+    ///
+    ///   detrive router --zenoh-config lab/router-acl.json5 --listen tls/0.0.0.0:7447
+    Acl {
+        /// The roster (JSON5).
+        #[arg(long)]
+        roster: PathBuf,
+        /// The router config to add access control to (default: an empty
+        /// config with multicast scouting off).
+        #[arg(long, value_name = "FILE")]
+        router_config: Option<PathBuf>,
+        /// Where to write the router's config.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Benchmark baseline: a bare Zenoh echo, no protocol.
     ///
     /// Answers every sample on --request with --reply-bytes on --reply, in
@@ -515,6 +549,17 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         } => {
             let pki = detrive_bridge::certs::lab_pki(&out, &names, &hosts, days)?;
             println!("{}", serde_json::to_string_pretty(&pki)?);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Acl {
+            roster,
+            router_config,
+            out,
+        } => {
+            let roster = detrive_bridge::acl::Roster::from_file(&roster)?;
+            let report =
+                detrive_bridge::acl::write_router_config(&roster, router_config.as_deref(), &out)?;
+            println!("{}", serde_json::to_string_pretty(&report)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Router {

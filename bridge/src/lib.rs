@@ -15,10 +15,12 @@
 //! * [`cli`]: the serving flags of an agent binary;
 //! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with;
 //! * [`record`]: MCAP recordings of a world's keys, and their replay;
-//! * [`certs`]: a lab's CA and certificates for Zenoh's (mutual) TLS.
+//! * [`certs`]: a lab's CA and certificates for Zenoh's (mutual) TLS;
+//! * [`acl`]: Zenoh access control from a roster of who drives which vehicles.
 //!
 //! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
 
+pub mod acl;
 pub mod assembly;
 mod batcher;
 pub mod certs;

@@ -530,6 +530,11 @@ impl Pattern {
         format!("{}/privileged/*", self.vehicle_prefix())
     }
 
+    /// Every key of the matched worlds, world-level and vehicle-level.
+    pub fn every_key(&self) -> String {
+        format!("{ROOT}/{}/**", self.world_chunk())
+    }
+
     /// Everything about the matched vehicles. Note that `**` matches zero
     /// chunks too, so this also matches the world-level key whose topic
     /// equals the vehicle chunk (`<world>/info` for `*` or a vehicle named
@@ -623,5 +628,7 @@ mod tests {
             Pattern::world(&world).vehicle(&vehicle).all_vehicle_keys(),
             "detrive/v1/town01/ego0/**"
         );
+        assert_eq!(Pattern::world(&world).every_key(), "detrive/v1/town01/**");
+        assert_eq!(Pattern::any_world().every_key(), "detrive/v1/*/**");
     }
 }
