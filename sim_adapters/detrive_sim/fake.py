@@ -11,11 +11,18 @@ the real step protocol, and checks them. Use it to test an agent (yours or
 With ``--expect echo-step`` every applied action must carry the step it
 answers and the controls that ``detrive serve --policy echo-step`` computes
 for that step. It prints a JSON summary and exits non-zero if a check fails.
+
+The summary's ``actions_sha256`` digests the applied action stream, byte for
+byte, step by step and vehicle by vehicle: two runs with the same inputs and
+a deterministic policy give the same digest wherever the processes run. With
+``--zero-wall-time`` the headers carry no wall-clock time (0, "unknown"), so
+the actions, which echo the observation's header, are comparable too.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import logging
 import math
@@ -30,7 +37,7 @@ from .net import ZenohArgs, add_zenoh_args
 from .protocol.wire import to_f32
 from .runtime import Simulator
 
-__all__ = ["echo_step_controls", "main", "parser", "percentiles", "run"]
+__all__ = ["echo_step_controls", "main", "parser", "percentiles", "run", "step_ranges"]
 
 
 def echo_step_controls(step: int) -> p.Controls:
@@ -44,6 +51,17 @@ def percentiles(values: list[float]) -> dict[str, float]:
     a = np.sort(np.asarray(values))
     at = lambda q: float(a[round((len(a) - 1) * q)])  # noqa: E731
     return {"count": len(a), "p50_ms": at(0.5), "p99_ms": at(0.99), "max_ms": float(a[-1])}
+
+
+def step_ranges(steps: list[int]) -> list[list[int]]:
+    """Sorted steps as inclusive ``[first, last]`` runs: [1, 2, 3, 7] -> [[1, 3], [7, 7]]."""
+    ranges: list[list[int]] = []
+    for step in steps:
+        if ranges and step == ranges[-1][1] + 1:
+            ranges[-1][1] = step
+        else:
+            ranges.append([step, step])
+    return ranges
 
 
 def _vehicle_specs(n: int, width: int, height: int) -> list[p.VehicleSpec]:
@@ -67,6 +85,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     mismatches: list[str] = []
     by_agent: dict[str, int] = {}
     garbage = [b"definitely not a Detrive payload", b"DT\x09\x00\x04\x00" + bytes(40)]
+    digest = hashlib.sha256()
+    fallback_steps: list[int] = []
     try:
         with Simulator(
             session,
@@ -92,7 +112,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                 sim_time = step * period
                 pixels = np.repeat((base + np.uint8(step % 256))[:, :, None], 3, axis=2)
                 for spec in specs:
-                    h = p.Header(args.world, spec.vehicle, args.episode, step, sim_time, time.time_ns())
+                    wall = 0 if args.zero_wall_time else time.time_ns()
+                    h = p.Header(args.world, spec.vehicle, args.episode, step, sim_time, wall)
                     frame = p.CameraFrame(
                         h,
                         p.SensorId("front"),
@@ -110,7 +131,11 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                         for junk in garbage:
                             session.put(p.keys.speed(args.world, spec.vehicle), junk)
                 for vid, a in sim.collect().items():
+                    digest.update(f"{vid}:".encode())
+                    digest.update(b"-" if a.action is None else p.encode(a.action))
                     if a.action is None:
+                        if not fallback_steps or fallback_steps[-1] != step:
+                            fallback_steps.append(step)
                         continue
                     applied_total += 1
                     by_agent[a.action.agent] = by_agent.get(a.action.agent, 0) + 1
@@ -158,6 +183,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "applied_by_agent": by_agent,
         **{k: v for k, v in totals.items() if k != "applied"},
         "mismatches": len(mismatches),
+        "actions_sha256": digest.hexdigest(),
+        "fallback_steps": step_ranges(fallback_steps),
         "first_mismatches": mismatches[:5],
         "round_trip_ms": percentiles(round_trips),
         "per_vehicle": per_vehicle,
@@ -206,6 +233,11 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument(
         "--require-all", action="store_true", help="fail unless every step of every vehicle got its action"
+    )
+    ap.add_argument(
+        "--zero-wall-time",
+        action="store_true",
+        help="headers carry wall time 0 (unknown), so that runs' action streams compare byte for byte",
     )
     ap.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
     add_zenoh_args(ap)

@@ -191,3 +191,11 @@ def test_world_info_is_announced_and_queryable(sessions) -> None:
         assert isinstance(infos[0].mode, p.RealTime)
         live = list(agent_session.liveliness().get(keys.Pattern(WORLD).vehicle_presence(), timeout=5.0))
         assert [str(r.ok.key_expr) for r in live if r.ok is not None] == [keys.vehicle_presence(WORLD, EGO)]
+
+
+def test_fallback_steps_are_reported_as_runs() -> None:
+    from detrive_sim.fake import step_ranges
+
+    assert step_ranges([]) == []
+    assert step_ranges([4]) == [[4, 4]]
+    assert step_ranges([1, 2, 3, 7, 9, 10]) == [[1, 3], [7, 7], [9, 10]]

@@ -7,6 +7,8 @@
 
 use std::path::{Path, PathBuf};
 
+pub mod netns;
+
 /// The repository root.
 pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -207,12 +209,27 @@ pub fn fake_simulator(port: u16, args: &[&str]) -> Result<Proc, String> {
 /// `python -m detrive_sim.fake` with Zenoh flags of its own (a client of a
 /// router, a config file) and the fake's flags.
 pub fn fake_client(zenoh: &[&std::ffi::OsStr], args: &[&str]) -> Result<Proc, String> {
+    Proc::spawn("fake simulator", &mut fake_command(zenoh, args)?)
+}
+
+/// The command line of [`fake_client`], to start elsewhere (another namespace).
+pub fn fake_command(
+    zenoh: &[&std::ffi::OsStr],
+    args: &[&str],
+) -> Result<std::process::Command, String> {
     let mut cmd = std::process::Command::new(python()?);
     cmd.current_dir(repo_root().join("sim_adapters"))
         .args(["-m", "detrive_sim.fake"])
         .args(zenoh)
         .args(args);
-    Proc::spawn("fake simulator", &mut cmd)
+    Ok(cmd)
+}
+
+/// `detrive` with arguments, to start as a process.
+pub fn detrive(args: &[&str]) -> Result<std::process::Command, String> {
+    let mut cmd = std::process::Command::new(binary("detrive")?);
+    cmd.args(args);
+    Ok(cmd)
 }
 
 /// Waits for a lockstep run of the fake simulator and its agent to end and
