@@ -60,6 +60,8 @@ pub struct Proc {
     name: String,
     /// Stderr, once a reader thread owns it (see [`Proc::wait_for_stderr`]).
     stderr_reader: Option<std::thread::JoinHandle<String>>,
+    /// Stderr lines as the reader thread reads them.
+    stderr_lines: Option<std::sync::mpsc::Receiver<String>>,
 }
 
 impl Proc {
@@ -74,12 +76,18 @@ impl Proc {
             child,
             name: name.to_owned(),
             stderr_reader: None,
+            stderr_lines: None,
         })
     }
 
     /// The process id.
     pub fn pid(&self) -> u32 {
         self.child.id()
+    }
+
+    /// Whether the process has not exited yet.
+    pub fn is_running(&mut self) -> bool {
+        matches!(self.child.try_wait(), Ok(None))
     }
 
     /// Sends SIGKILL (a crash, as far as the other processes can tell).
@@ -133,36 +141,53 @@ impl Proc {
         }
     }
 
-    /// Waits until a line of stderr contains `needle`, for at most `timeout`.
-    /// Stderr stays complete in the [`Output`] of [`Proc::finish`].
+    /// Waits until a line of stderr contains `needle`, for at most `timeout`
+    /// (lines read by an earlier wait do not count again). Stderr stays
+    /// complete in the [`Output`] of [`Proc::finish`].
     pub fn wait_for_stderr(
         &mut self,
         needle: &str,
         timeout: std::time::Duration,
     ) -> Result<(), String> {
         use std::io::BufRead;
-        let stderr = self
-            .child
-            .stderr
-            .take()
-            .ok_or_else(|| format!("{}: already waiting on stderr", self.name))?;
-        let (tx, rx) = std::sync::mpsc::channel();
-        let needle_owned = needle.to_owned();
-        self.stderr_reader = Some(std::thread::spawn(move || {
-            let mut all = String::new();
-            let mut reader = std::io::BufReader::new(stderr);
-            let mut line = String::new();
-            while reader.read_line(&mut line).map(|n| n > 0).unwrap_or(false) {
-                if line.contains(&needle_owned) {
-                    let _ = tx.send(());
+        if self.stderr_lines.is_none() {
+            let stderr = self
+                .child
+                .stderr
+                .take()
+                .ok_or_else(|| format!("{}: stderr is not piped", self.name))?;
+            let (tx, rx) = std::sync::mpsc::channel();
+            self.stderr_lines = Some(rx);
+            self.stderr_reader = Some(std::thread::spawn(move || {
+                let mut all = String::new();
+                let mut reader = std::io::BufReader::new(stderr);
+                let mut line = String::new();
+                while reader.read_line(&mut line).map(|n| n > 0).unwrap_or(false) {
+                    let _ = tx.send(line.clone());
+                    all.push_str(&line);
+                    line.clear();
                 }
-                all.push_str(&line);
-                line.clear();
+                all
+            }));
+        }
+        let lines = self
+            .stderr_lines
+            .as_ref()
+            .ok_or_else(|| format!("{}: no stderr reader", self.name))?;
+        let deadline = std::time::Instant::now() + timeout;
+        loop {
+            let left = deadline.saturating_duration_since(std::time::Instant::now());
+            match lines.recv_timeout(left) {
+                Ok(line) if line.contains(needle) => return Ok(()),
+                Ok(_) => {}
+                Err(_) => {
+                    return Err(format!(
+                        "{} never printed {needle:?} within {timeout:?}",
+                        self.name
+                    ));
+                }
             }
-            all
-        }));
-        rx.recv_timeout(timeout)
-            .map_err(|_| format!("{} never printed {needle:?} within {timeout:?}", self.name))
+        }
     }
 }
 

@@ -132,6 +132,11 @@ impl Hosts {
         wrapped
     }
 
+    /// Starts `cmd` inside `host`'s namespace.
+    pub fn spawn(&self, host: Host, name: &str, cmd: &Command) -> Result<crate::Proc, String> {
+        crate::Proc::spawn(name, &mut self.on(host, cmd))
+    }
+
     /// The router's end of the link to `host` (Sim or Agent).
     fn link(host: Host) -> &'static str {
         match host {

@@ -70,12 +70,16 @@ fn serve_args(checkpoint: &Path) -> Vec<String> {
     .collect()
 }
 
-fn spawn(name: &str, hosts: Option<(&Hosts, Host)>, cmd: std::process::Command) -> Result<Proc> {
-    let mut cmd = match hosts {
-        Some((hosts, host)) => hosts.on(host, &cmd),
-        None => cmd,
-    };
-    Proc::spawn(name, &mut cmd).map_err(err)
+fn spawn(
+    name: &str,
+    hosts: Option<(&Hosts, Host)>,
+    mut cmd: std::process::Command,
+) -> Result<Proc> {
+    match hosts {
+        Some((hosts, host)) => hosts.spawn(host, name, &cmd),
+        None => Proc::spawn(name, &mut cmd),
+    }
+    .map_err(err)
 }
 
 /// Waits for the simulator and the agent; the simulator's summary, which
