@@ -20,7 +20,7 @@ APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libosmesa6 \
 
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: help setup build demo test test-rust test-python lint bench fuzz clean
+.PHONY: help setup build demo test test-rust test-python test-fuzz lint bench fuzz clean
 
 help: ## List the targets.
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | column -t -s $$'\t'
@@ -69,7 +69,7 @@ demo: setup ## The main job: the shipped Detrive model drives MuJoCo test routes
 	@echo "  runs/demo-model/video/*.gif"
 	@echo "the model's training log and loss curve: models/compact-mujoco/train_log.json, loss.svg"
 
-test: setup test-rust test-python ## Run the whole test suite.
+test: setup test-rust test-python test-fuzz ## Run the whole test suite (Rust, Python, bounded fuzzing).
 
 test-rust: $(STAMPS)/venv
 	cargo test --release --workspace
@@ -99,11 +99,28 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	    --scenario curve-0 --scenario town-loop-0 --out ../bench/out/collect
 	$(PY) bench/report.py
 
+# Every decoder a remote peer reaches: message payloads (decode) and keys
+# (keys). Seeds: the golden vectors and protocol/fuzz/seeds/; what the fuzzer
+# finds goes to protocol/fuzz/corpus/ (not committed), crashes to artifacts/.
+FUZZ_TARGETS := decode keys
+FUZZ_SEEDS_decode := ../tests/vectors
+FUZZ_SEEDS_keys := seeds/keys
 FUZZ_SECONDS ?= 120
-fuzz: $(STAMPS)/venv ## Fuzz the decoder for FUZZ_SECONDS (cargo-fuzz on the stable toolchain).
+fuzz: ## Fuzz every decoder for FUZZ_SECONDS each (cargo-fuzz on the stable toolchain).
 	@command -v cargo-fuzz >/dev/null || cargo install --locked cargo-fuzz
-	mkdir -p protocol/fuzz/corpus/decode
-	cd protocol/fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run decode corpus/decode ../tests/vectors -- -max_total_time=$(FUZZ_SECONDS)
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p protocol/fuzz/corpus/$$t; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  seeds=$$(case $$t in decode) echo "$(FUZZ_SEEDS_decode)";; keys) echo "$(FUZZ_SEEDS_keys)";; esac); \
+	  log=protocol/fuzz/fuzz-$$t.log; \
+	  if (cd protocol/fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run $$t corpus/$$t $$seeds -- \
+	      -max_total_time=$(FUZZ_SECONDS)) >$$log 2>&1; then \
+	    grep -E '^(INFO: seed corpus|Done )' $$log; \
+	  else tail -60 $$log; echo "fuzz: $$t failed (full log $$log, the input in protocol/fuzz/artifacts/$$t/)"; exit 1; fi; \
+	done
+
+test-fuzz: ## The bounded fuzz run of make test: every target for 30 s from its seeds.
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30
 
 clean: ## Remove build outputs and stamps (keeps .venv/).
 	cargo clean
