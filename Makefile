@@ -85,6 +85,7 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	cargo bench -p detrive-protocol --bench codec
+	./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \

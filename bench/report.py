@@ -10,7 +10,8 @@ of ``bench/out/``: ``bridge.json`` (bridge step vs raw Zenoh),
 ``models-sweep.json`` (inference per batch size, tch vs PyTorch),
 ``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
 ``sumo.json`` (simulator steps per second), ``collect/`` (expert data
-collection steps per second).
+collection steps per second), ``topologies.json`` (step latency per
+deployment: peer to peer, router, three hosts, TCP and TLS).
 
     python bench/report.py            # after make bench
 """
@@ -170,6 +171,11 @@ def simulators(out: Path) -> dict[str, Any]:
     return found
 
 
+def topologies(out: Path) -> dict[str, Any] | None:
+    """Step latency per deployment (``bench-topologies``): figures, no goal."""
+    return _load(out / "topologies.json")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "bench/out", help="the bench outputs")
@@ -190,11 +196,15 @@ def main(argv: list[str] | None = None) -> int:
         },
         "goals": goals,
         "simulators": simulators(args.out),
+        "topologies": topologies(args.out),
     }
     args.json.write_text(json.dumps(results, indent=2))
     collection = results["simulators"]["collection"]
     if collection and collection.get("steps_per_s"):
         print(f"expert data collection (MuJoCo, rendered, labelled): {collection['steps_per_s']:.1f} steps/s")
+    for row in (results["topologies"] or {}).get("rows", []):
+        p50, p99 = row["p50_ms"], row["p99_ms"]
+        print(f"{row['layout']}: step p50 {p50['median']:.2f} ms, p99 {p99['median']:.2f} ms")
     width = max(len(g["goal"]) for g in goals)
     print(f"{'goal':<{width}}  {'met':<5} figure")
     for g in goals:

@@ -20,12 +20,19 @@ pub fn repo_root() -> PathBuf {
 /// The path of a workspace binary built in the same profile as this test,
 /// or an error saying how to build it.
 pub fn binary(name: &str) -> Result<PathBuf, String> {
-    // The test executable is target/<profile>/deps/<name>-<hash>.
+    // A test executable is target/<profile>/deps/<name>-<hash>, a binary of
+    // this crate target/<profile>/<name>.
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let profile_dir = exe
         .parent()
-        .and_then(Path::parent)
-        .ok_or_else(|| format!("unexpected test path {}", exe.display()))?;
+        .and_then(|dir| {
+            if dir.file_name().is_some_and(|n| n == "deps") {
+                dir.parent()
+            } else {
+                Some(dir)
+            }
+        })
+        .ok_or_else(|| format!("unexpected executable path {}", exe.display()))?;
     let path = profile_dir.join(name);
     if path.is_file() {
         Ok(path)
