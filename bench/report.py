@@ -83,21 +83,27 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
     else:
         goals.append(
             _goal(
-                name,
+                f"{name} (shared memory off)",
                 f"p50 {b['bridge_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: {b['ratio_p50']:.2f}x "
                 f"(p99 {b['ratio_p99']:.2f}x)",
                 b["ratio_p50"] <= 1.2,
                 {"bridge": b},
             )
         )
-    goals.append(
-        _goal(
-            "the same with Zenoh shared memory on and off",
-            "not measured (shared memory is not enabled)",
-            None,
-            {},
+    name = "the same with Zenoh shared memory on (goal <= 1.2x; off is the row above)"
+    if b is None or "ratio_shm_p50" not in b:
+        goals.append(_goal(name, "not measured", None, {}))
+    else:
+        goals.append(
+            _goal(
+                name,
+                f"p50 {b['bridge_shm_p50_ms']:.3f} ms vs raw {b['raw_shm_p50_ms']:.3f} ms: "
+                f"{b['ratio_shm_p50']:.2f}x (p99 {b['ratio_shm_p99']:.2f}x); shared memory makes the "
+                f"bridge step {b['bridge_p50_ms'] / b['bridge_shm_p50_ms']:.2f}x faster",
+                b["ratio_shm_p50"] <= 1.2,
+                {},
+            )
         )
-    )
     return goals
 
 

@@ -13,6 +13,12 @@ Each figure is the median (and p99) of the per-step round trip over
 ``--steps`` steps after ``--warmup``, repeated ``--repeats`` times; the table
 gives the median of the repeats and their spread. Figures, not gates.
 
+Both runs are made with Zenoh's shared memory off and on (``--shm``): on,
+payloads over 3 KiB travel through a shared-memory pool between the two
+processes instead of the loopback socket (Zenoh's transport optimisation;
+both sides must have it: the Python wheel does, the Rust build enables
+zenoh's ``shared-memory`` feature).
+
     python -m detrive_sim.bench_bridge --detrive ../target/release/detrive
 """
 
@@ -59,11 +65,31 @@ def _frame(width: int, height: int, header: p.Header, pixels: np.ndarray) -> p.C
     )
 
 
-def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int) -> dict[str, float]:
+def shm_config(directory: Path, enabled: bool) -> Path:
+    """A Zenoh config file with shared memory on or off (and scouting off)."""
+    path = directory / f"zenoh-shm-{'on' if enabled else 'off'}.json5"
+    config = {
+        "scouting": {"multicast": {"enabled": False}},
+        "transport": {"shared_memory": {"enabled": enabled}},
+    }
+    path.write_text(json.dumps(config))
+    return path
+
+
+def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int, config: Path) -> dict[str, float]:
     port = _free_port()
-    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"]).open()
+    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
     echo = subprocess.Popen(
-        [detrive, "raw-echo", "--connect", f"tcp/127.0.0.1:{port}", "--reply-bytes", "96"],
+        [
+            detrive,
+            "raw-echo",
+            "--zenoh-config",
+            str(config),
+            "--connect",
+            f"tcp/127.0.0.1:{port}",
+            "--reply-bytes",
+            "96",
+        ],
         stderr=subprocess.DEVNULL,
     )
     got = threading.Event()
@@ -94,9 +120,11 @@ def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int) -> dict[s
         session.close()
 
 
-def run_bridge(detrive: str, width: int, height: int, steps: int, warmup: int) -> dict[str, float]:
+def run_bridge(
+    detrive: str, width: int, height: int, steps: int, warmup: int, config: Path
+) -> dict[str, float]:
     port = _free_port()
-    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"]).open()
+    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
     world = p.WorldId("bench")
     fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
     spec = p.VehicleSpec(
@@ -120,6 +148,8 @@ def run_bridge(detrive: str, width: int, height: int, steps: int, warmup: int) -
             "--exit-with-world",
             "--report-every-s",
             "0",
+            "--zenoh-config",
+            str(config),
             "--connect",
             f"tcp/127.0.0.1:{port}",
         ],
@@ -272,6 +302,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
     ap.add_argument(
+        "--shm",
+        choices=["off", "on", "both"],
+        default="both",
+        help="Zenoh shared memory for the raw and bridge runs (default: %(default)s)",
+    )
+    ap.add_argument(
         "--fleet",
         type=lambda v: [int(n) for n in v.split(",")],
         metavar="N,N,...",
@@ -296,10 +332,19 @@ def main(argv: list[str] | None = None) -> int:
         + len(p.encode(p.Speed(h, 3.0)))
         + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
     )
-    runs: dict[str, list[dict[str, float]]] = {"raw": [], "bridge": []}
-    for _ in range(args.repeats):
-        runs["raw"].append(run_raw(args.detrive, protocol_bytes, args.steps, args.warmup))
-        runs["bridge"].append(run_bridge(args.detrive, args.width, args.height, args.steps, args.warmup))
+    modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
+    runs: dict[str, list[dict[str, float]]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for shm in modes:
+            config = shm_config(Path(tmp), shm)
+            suffix = "_shm" if shm else ""
+            for _ in range(args.repeats):
+                runs.setdefault(f"raw{suffix}", []).append(
+                    run_raw(args.detrive, protocol_bytes, args.steps, args.warmup, config)
+                )
+                runs.setdefault(f"bridge{suffix}", []).append(
+                    run_bridge(args.detrive, args.width, args.height, args.steps, args.warmup, config)
+                )
     summary: dict[str, object] = {
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
@@ -310,20 +355,28 @@ def main(argv: list[str] | None = None) -> int:
             values = [r[q] for r in rs]
             summary[f"{name}_{q}"] = statistics.median(values)
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
-    summary["ratio_p50"] = summary["bridge_p50_ms"] / summary["raw_p50_ms"]  # type: ignore[operator]
-    summary["ratio_p99"] = summary["bridge_p99_ms"] / summary["raw_p99_ms"]  # type: ignore[operator]
+    for suffix in ("", "_shm"):
+        if f"raw{suffix}" not in runs:
+            continue
+        for q in ("p50", "p99"):
+            summary[f"ratio{suffix}_{q}"] = summary[f"bridge{suffix}_{q}_ms"] / summary[f"raw{suffix}_{q}_ms"]  # type: ignore[operator]
     print(
         f"step round trip, {args.width}x{args.height} RGB8 ({protocol_bytes} bytes), "
         f"{args.steps} steps x {args.repeats} repeats, median [min, max] of the repeats"
     )
-    print(f"{'':8} {'p50 ms':>22} {'p99 ms':>22}")
-    for name in ("raw", "bridge"):
+    print(f"{'':11} {'p50 ms':>22} {'p99 ms':>22}")
+    for name in runs:
         cells = []
         for q in ("p50_ms", "p99_ms"):
             lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
             cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
-        print(f"{name:8} {cells[0]:>22} {cells[1]:>22}")
-    print(f"ratio bridge / raw: p50 {summary['ratio_p50']:.2f}, p99 {summary['ratio_p99']:.2f}")
+        print(f"{name:11} {cells[0]:>22} {cells[1]:>22}")
+    for suffix, label in (("", "shared memory off"), ("_shm", "shared memory on")):
+        if f"ratio{suffix}_p50" in summary:
+            print(
+                f"ratio bridge / raw, {label}: p50 {summary[f'ratio{suffix}_p50']:.2f}, "
+                f"p99 {summary[f'ratio{suffix}_p99']:.2f}"
+            )
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(summary, indent=2) + "\n")
