@@ -10,8 +10,9 @@
 //! Faults are injected on the router's two links: [`Hosts::partition`]
 //! takes a link down (everything in flight and queued on it is lost), and
 //! [`Hosts::shape`] puts a token-bucket filter on it (a slow link, whose
-//! queue delays what is sent). Dropping [`Hosts`] deletes the namespaces
-//! and with them the links.
+//! queue delays what is sent). Each host's processes get a `/dev/shm` of
+//! their own, so that Zenoh's shared memory cannot bypass the links.
+//! Dropping [`Hosts`] deletes the namespaces and with them the links.
 
 use std::process::Command;
 use std::sync::atomic::{AtomicU32, Ordering};
@@ -113,11 +114,16 @@ impl Hosts {
     }
 
     /// `cmd` run inside `host`'s namespace (same program, arguments,
-    /// working directory and environment).
+    /// working directory and environment), with a `/dev/shm` of its own:
+    /// namespaces share the machine's shared memory, and Zenoh would carry
+    /// large payloads through it, past the links, as it does between
+    /// processes of one host. Hosts do not share memory.
     pub fn on(&self, host: Host, cmd: &Command) -> Command {
         let mut wrapped = Command::new("ip");
+        // `ip netns exec` runs the command in a mount namespace of its own.
         wrapped
-            .args(["netns", "exec", &self.ns(host)])
+            .args(["netns", "exec", &self.ns(host), "sh", "-c"])
+            .arg(r#"mount -t tmpfs tmpfs /dev/shm && exec "$0" "$@""#)
             .arg(cmd.get_program())
             .args(cmd.get_args());
         if let Some(dir) = cmd.get_current_dir() {
