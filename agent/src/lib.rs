@@ -11,6 +11,7 @@
 //! * [`inspect`]: decodes protocol payloads to JSON, for adapter authors;
 //! * [`model`]: the network, sub-network by sub-network, its configs and checkpoints;
 //! * [`policy`]: the model as the bridge's `Policy` (preprocessing, batching, PID per vehicle);
+//! * [`rl`]: the reinforcement-learning expert's PPO pieces (Beta policy head, GAE, PPO loss);
 //! * [`train`]: imitation training from collected shards.
 
 pub mod control;
@@ -18,5 +19,6 @@ pub mod doctor;
 pub mod inspect;
 pub mod model;
 pub mod policy;
+pub mod rl;
 pub mod train;
 pub mod video;

@@ -1,0 +1,138 @@
+//! The Beta distribution of Roach's policy head: one independent Beta per
+//! action dimension on [0, 1] (the actions map linearly to acceleration
+//! and steer in [-1, 1]). Log-probabilities, entropy, the KL divergence
+//! PPO stops on and the exploration prior is measured with, and sampling
+//! through two Gamma draws, all batched over leading dimensions.
+
+use tch::{Kind, Tensor};
+
+/// Actions are kept this far inside (0, 1): the log-density is infinite on
+/// the boundary.
+pub const EPS: f64 = 1e-6;
+
+/// Independent Beta(alpha, beta) distributions, elementwise; the last
+/// dimension is the action dimension.
+#[derive(Debug)]
+pub struct Beta {
+    /// Concentration alpha, > 0.
+    pub alpha: Tensor,
+    /// Concentration beta, > 0.
+    pub beta: Tensor,
+}
+
+/// ln B(a, b) = ln Γ(a) + ln Γ(b) - ln Γ(a + b).
+fn ln_beta_fn(a: &Tensor, b: &Tensor) -> Tensor {
+    a.lgamma() + b.lgamma() - (a + b).lgamma()
+}
+
+impl Beta {
+    /// A distribution from its concentrations (same shapes).
+    pub fn new(alpha: Tensor, beta: Tensor) -> Self {
+        Self { alpha, beta }
+    }
+
+    /// Log-density of `x` (clamped to [EPS, 1 - EPS]), summed over the last
+    /// dimension: the log-probability of a whole action.
+    pub fn log_prob(&self, x: &Tensor) -> Tensor {
+        let x = x.clamp(EPS, 1.0 - EPS);
+        let a1: Tensor = &self.alpha - 1.0;
+        let b1: Tensor = &self.beta - 1.0;
+        let one_minus: Tensor = x.ones_like() - &x;
+        let per_dim = a1 * x.log() + b1 * one_minus.log() - ln_beta_fn(&self.alpha, &self.beta);
+        per_dim.sum_dim_intlist(-1, false, Kind::Float)
+    }
+
+    /// Differential entropy, summed over the last dimension.
+    pub fn entropy(&self) -> Tensor {
+        let (a, b) = (&self.alpha, &self.beta);
+        let ab = a + b;
+        let per_dim = ln_beta_fn(a, b) - (a - 1.0) * a.digamma() - (b - 1.0) * b.digamma()
+            + (&ab - 2.0) * ab.digamma();
+        per_dim.sum_dim_intlist(-1, false, Kind::Float)
+    }
+
+    /// KL(self || other), summed over the last dimension.
+    pub fn kl(&self, other: &Beta) -> Tensor {
+        let (a1, b1) = (&self.alpha, &self.beta);
+        let (a2, b2) = (&other.alpha, &other.beta);
+        let ab1 = a1 + b1;
+        let per_dim = ln_beta_fn(a2, b2) - ln_beta_fn(a1, b1)
+            + (a1 - a2) * a1.digamma()
+            + (b1 - b2) * b1.digamma()
+            + (a2 - a1 + b2 - b1) * ab1.digamma();
+        per_dim.sum_dim_intlist(-1, false, Kind::Float)
+    }
+
+    /// The mean a / (a + b): the deterministic action.
+    pub fn mean(&self) -> Tensor {
+        &self.alpha / (&self.alpha + &self.beta)
+    }
+
+    /// One sample per element, X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b)
+    /// (libtorch's generator: seed it with `tch::manual_seed` for a
+    /// deterministic run).
+    pub fn sample(&self) -> Tensor {
+        let _guard = tch::no_grad_guard();
+        let x = self.alpha.internal_standard_gamma();
+        let y = self.beta.internal_standard_gamma();
+        (&x / (&x + &y)).clamp(EPS, 1.0 - EPS)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scalar(t: &Tensor) -> f64 {
+        t.double_value(&[])
+    }
+
+    fn beta(a: &[f64], b: &[f64]) -> Beta {
+        Beta::new(Tensor::from_slice(a), Tensor::from_slice(b))
+    }
+
+    #[test]
+    fn log_prob_matches_the_density_by_hand() {
+        // Beta(2, 3) at 0.4: x (1-x)^2 / B(2, 3), B(2, 3) = 1! 2! / 4! = 1/12,
+        // so 12 * 0.4 * 0.36 = 1.728.
+        let d = beta(&[2.0], &[3.0]);
+        let lp = scalar(&d.log_prob(&Tensor::from_slice(&[0.4])));
+        assert!((lp - 1.728_f64.ln()).abs() < 1e-5, "{lp}");
+        // Two dimensions add: Beta(1, 1) is uniform (log-density 0).
+        let d = beta(&[2.0, 1.0], &[3.0, 1.0]);
+        let lp = scalar(&d.log_prob(&Tensor::from_slice(&[0.4, 0.9])));
+        assert!((lp - 1.728_f64.ln()).abs() < 1e-5, "{lp}");
+    }
+
+    #[test]
+    fn entropy_and_kl_match_known_values() {
+        // The uniform distribution has entropy 0; Beta(2, 2): ln B(2,2) = ln(1/6),
+        // minus 2 psi(2) plus 2 psi(4): psi(2) = 1 - g, psi(4) = 11/6 - g,
+        // entropy = -ln 6 - 2 (1 - g) + 2 (11/6 - g) = -ln 6 + 5/3.
+        let e = scalar(&beta(&[1.0], &[1.0]).entropy());
+        assert!(e.abs() < 1e-6, "{e}");
+        let e = scalar(&beta(&[2.0], &[2.0]).entropy());
+        assert!((e - (5.0 / 3.0 - 6_f64.ln())).abs() < 1e-5, "{e}");
+        // KL to itself is 0; KL(Beta(2,2) || uniform) = -entropy(Beta(2,2)).
+        let d = beta(&[2.0, 0.7], &[2.0, 3.1]);
+        assert!(scalar(&d.kl(&beta(&[2.0, 0.7], &[2.0, 3.1]))).abs() < 1e-6);
+        let kl = scalar(&beta(&[2.0], &[2.0]).kl(&beta(&[1.0], &[1.0])));
+        assert!((kl - (6_f64.ln() - 5.0 / 3.0)).abs() < 1e-5, "{kl}");
+    }
+
+    #[test]
+    fn samples_have_the_mean_and_follow_the_seed() {
+        let d = Beta::new(
+            Tensor::full([20_000], 2.0, (Kind::Double, tch::Device::Cpu)),
+            Tensor::full([20_000], 6.0, (Kind::Double, tch::Device::Cpu)),
+        );
+        tch::manual_seed(7);
+        let a = d.sample();
+        tch::manual_seed(7);
+        let b = d.sample();
+        assert!(a.equal(&b), "the same seed gave other samples");
+        let mean = a.mean(Kind::Double).double_value(&[]);
+        assert!((mean - 0.25).abs() < 0.01, "{mean}");
+        assert!(a.min().double_value(&[]) > 0.0 && a.max().double_value(&[]) < 1.0);
+    }
+}

@@ -1,0 +1,14 @@
+//! The paper's teacher, a Roach-style reinforcement-learning expert on the
+//! bird's-eye view: the pieces that exist so far.
+//!
+//! * [`beta`]: the Beta distributions of the policy head (log-probability,
+//!   entropy, KL, seeded sampling);
+//! * [`ppo`]: generalised advantage estimation, the clipped PPO loss with
+//!   its value and entropy terms, the KL estimate for early stopping, the
+//!   exploration prior's term.
+//!
+//! Not yet: the BEV network, the reward, vectorised rollouts over the
+//! bridge, `detrive expert train` (issue #10).
+
+pub mod beta;
+pub mod ppo;

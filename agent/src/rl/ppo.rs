@@ -1,0 +1,259 @@
+//! PPO as Roach trains its expert: generalised advantage estimation, the
+//! clipped surrogate, the value and entropy terms, the KL estimate that
+//! stops an update early, and the exploration prior's KL on the states
+//! that led to a termination.
+
+use tch::{Kind, Tensor};
+
+use super::beta::Beta;
+
+/// Advantages and returns of one environment's rollout, by generalised
+/// advantage estimation (Schulman et al. 2016).
+///
+/// `rewards[t]`, `values[t]` and `terminated[t]` belong to step t; a step
+/// that terminated the episode (a collision, reaching the end) is not
+/// bootstrapped, and the advantage does not flow back across it. A rollout
+/// cut by its length, not by the episode, bootstraps from `last_value`, the
+/// value of the state after its last step.
+pub fn gae(
+    rewards: &[f32],
+    values: &[f32],
+    terminated: &[bool],
+    last_value: f32,
+    gamma: f32,
+    lambda: f32,
+) -> (Vec<f32>, Vec<f32>) {
+    let n = rewards.len();
+    assert!(
+        values.len() == n && terminated.len() == n,
+        "gae: {n} rewards, {} values, {} termination flags",
+        values.len(),
+        terminated.len()
+    );
+    let mut advantages = vec![0.0; n];
+    let mut running = 0.0;
+    for t in (0..n).rev() {
+        let next_value = if t + 1 < n { values[t + 1] } else { last_value };
+        let carry = if terminated[t] { 0.0 } else { 1.0 };
+        let delta = rewards[t] + gamma * next_value * carry - values[t];
+        running = delta + gamma * lambda * carry * running;
+        advantages[t] = running;
+    }
+    let returns = advantages.iter().zip(values).map(|(a, v)| a + v).collect();
+    (advantages, returns)
+}
+
+/// The coefficients of the PPO loss.
+#[derive(Debug, Clone, Copy)]
+pub struct PpoCoefficients {
+    /// The ratio clip range (Roach: 0.2).
+    pub clip: f64,
+    /// Weight of the value loss (Roach: 0.5).
+    pub value: f64,
+    /// Weight of the entropy bonus (Roach: 0.01).
+    pub entropy: f64,
+}
+
+impl Default for PpoCoefficients {
+    fn default() -> Self {
+        Self {
+            clip: 0.2,
+            value: 0.5,
+            entropy: 0.01,
+        }
+    }
+}
+
+/// The terms of one PPO minibatch loss.
+#[derive(Debug)]
+pub struct PpoLoss {
+    /// The clipped surrogate, negated (to minimise).
+    pub policy: Tensor,
+    /// Mean squared error of the value head against the returns.
+    pub value: Tensor,
+    /// Mean entropy of the policy (the bonus is `-coef * entropy`).
+    pub entropy: Tensor,
+    /// policy + value coef * value - entropy coef * entropy.
+    pub total: Tensor,
+    /// KL(old || new) estimated from the samples, `mean((r - 1) - ln r)`:
+    /// the quantity an update stops early on.
+    pub approx_kl: f64,
+    /// The fraction of samples whose ratio was clipped.
+    pub clip_fraction: f64,
+}
+
+/// The PPO loss of a minibatch: `new_log_prob`, `entropy` and `value` from
+/// the current network, `old_log_prob`, `advantages` and `returns` from the
+/// rollout (all 1-D, one entry per sample).
+pub fn ppo_loss(
+    new_log_prob: &Tensor,
+    old_log_prob: &Tensor,
+    advantages: &Tensor,
+    value: &Tensor,
+    returns: &Tensor,
+    entropy: &Tensor,
+    k: PpoCoefficients,
+) -> PpoLoss {
+    let log_ratio = new_log_prob - old_log_prob;
+    let ratio = log_ratio.exp();
+    let surrogate = &ratio * advantages;
+    let clipped = ratio.clamp(1.0 - k.clip, 1.0 + k.clip) * advantages;
+    let policy = -surrogate.minimum(&clipped).mean(Kind::Float);
+    let value_loss = (value - returns).square().mean(Kind::Float);
+    let entropy = entropy.mean(Kind::Float);
+    let total = &policy + k.value * &value_loss - k.entropy * &entropy;
+    let (approx_kl, clip_fraction) = tch::no_grad(|| {
+        let kl = ((&ratio - 1.0) - &log_ratio)
+            .mean(Kind::Float)
+            .double_value(&[]);
+        let clipped = (&ratio - 1.0)
+            .abs()
+            .gt(k.clip)
+            .to_kind(Kind::Float)
+            .mean(Kind::Float)
+            .double_value(&[]);
+        (kl, clipped)
+    });
+    PpoLoss {
+        policy,
+        value: value_loss,
+        entropy,
+        total,
+        approx_kl,
+        clip_fraction,
+    }
+}
+
+/// The exploration prior's term: the mean KL(policy || prior) over the
+/// samples `mask` marks (1.0: within the last steps before a termination,
+/// where Roach pulls the policy towards a prior, for example one that
+/// brakes less after a timeout or steers less after leaving the lane);
+/// zero when none is marked.
+pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
+    let kl = policy.kl(prior);
+    let marked = mask.sum(Kind::Float).clamp_min(1.0);
+    (kl * mask).sum(Kind::Float) / marked
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f32, b: f32) -> bool {
+        (a - b).abs() < 1e-5
+    }
+
+    #[test]
+    fn gae_by_hand() {
+        // gamma 0.9, lambda 0.5; values 1, 2, 3; last value 4.
+        // deltas: 1 + 0.9*2 - 1 = 1.8; 0 + 0.9*3 - 2 = 0.7; 2 + 0.9*4 - 3 = 2.6
+        // advantages from the back: 2.6; 0.7 + 0.45*2.6 = 1.87; 1.8 + 0.45*1.87 = 2.6415
+        let (adv, ret) = gae(
+            &[1.0, 0.0, 2.0],
+            &[1.0, 2.0, 3.0],
+            &[false; 3],
+            4.0,
+            0.9,
+            0.5,
+        );
+        for (got, want) in adv.iter().zip([2.6415, 1.87, 2.6]) {
+            assert!(close(*got, want), "{adv:?}");
+        }
+        for (got, want) in ret.iter().zip([3.6415, 3.87, 5.6]) {
+            assert!(close(*got, want), "{ret:?}");
+        }
+        // A termination at step 1: no bootstrap from step 2, no flow across it.
+        // step 2: 2 + 0.9*4 - 3 = 2.6; step 1: 0 - 2 = -2; step 0: 1.8 + 0.45*(-2) = 0.9
+        let (adv, _) = gae(
+            &[1.0, 0.0, 2.0],
+            &[1.0, 2.0, 3.0],
+            &[false, true, false],
+            4.0,
+            0.9,
+            0.5,
+        );
+        for (got, want) in adv.iter().zip([0.9, -2.0, 2.6]) {
+            assert!(close(*got, want), "{adv:?}");
+        }
+    }
+
+    #[test]
+    fn ppo_loss_by_hand() {
+        // Two samples: ratios e^0.5 = 1.6487 (advantage +1, clipped to 1.2)
+        // and e^-0.1 = 0.9048 (advantage -2, inside the clip: -1.8097).
+        // policy = -mean(min(1.6487, 1.2), min(-1.8097, -1.8097)) = -(1.2 - 1.8097)/2 = 0.30484
+        let new = Tensor::from_slice(&[0.5_f32, -0.1]);
+        let old = Tensor::from_slice(&[0.0_f32, 0.0]);
+        let adv = Tensor::from_slice(&[1.0_f32, -2.0]);
+        let value = Tensor::from_slice(&[1.0_f32, 0.0]);
+        let returns = Tensor::from_slice(&[0.0_f32, 2.0]);
+        let entropy = Tensor::from_slice(&[0.3_f32, 0.1]);
+        let l = ppo_loss(
+            &new,
+            &old,
+            &adv,
+            &value,
+            &returns,
+            &entropy,
+            PpoCoefficients::default(),
+        );
+        let get = |t: &Tensor| t.double_value(&[]) as f32;
+        let ratio1 = 0.5_f32.exp();
+        let ratio2 = (-0.1_f32).exp();
+        assert!(
+            close(get(&l.policy), -(1.2 - 2.0 * ratio2) / 2.0),
+            "{}",
+            get(&l.policy)
+        );
+        assert!(close(get(&l.value), (1.0 + 4.0) / 2.0));
+        assert!(close(get(&l.entropy), 0.2));
+        assert!(close(
+            get(&l.total),
+            get(&l.policy) + 0.5 * 2.5 - 0.01 * 0.2
+        ));
+        let kl = ((ratio1 - 1.0 - 0.5) + (ratio2 - 1.0 + 0.1)) / 2.0;
+        assert!((l.approx_kl as f32 - kl).abs() < 1e-5, "{}", l.approx_kl);
+        assert!((l.clip_fraction - 0.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_surrogate_gradient_stops_outside_the_clip() {
+        // A ratio already past 1 + clip with a positive advantage gets no
+        // gradient; one inside gets d/dlp (r * A) = r * A.
+        let new = Tensor::from_slice(&[0.5_f32, 0.05]).set_requires_grad(true);
+        let old = Tensor::from_slice(&[0.0_f32, 0.0]);
+        let adv = Tensor::from_slice(&[1.0_f32, 1.0]);
+        let zeros = Tensor::zeros([2], (Kind::Float, tch::Device::Cpu));
+        let l = ppo_loss(
+            &new,
+            &old,
+            &adv,
+            &zeros,
+            &zeros,
+            &zeros,
+            PpoCoefficients::default(),
+        );
+        l.policy.backward();
+        let grad = Vec::<f32>::try_from(new.grad()).unwrap();
+        assert!(close(grad[0], 0.0), "{grad:?}");
+        assert!(close(grad[1], -0.05_f32.exp() / 2.0), "{grad:?}");
+    }
+
+    #[test]
+    fn the_exploration_term_averages_the_marked_samples_only() {
+        let policy = Beta::new(
+            Tensor::from_slice(&[2.0_f32, 1.0, 2.0, 1.0]).view([2, 2]),
+            Tensor::from_slice(&[2.0_f32, 1.0, 2.0, 1.0]).view([2, 2]),
+        );
+        let prior = Beta::new(
+            Tensor::ones([2, 2], (Kind::Float, tch::Device::Cpu)),
+            Tensor::ones([2, 2], (Kind::Float, tch::Device::Cpu)),
+        );
+        // Each row: KL(Beta(2,2) || U) + KL(U || U) = ln 6 - 5/3.
+        let want = 6_f32.ln() - 5.0 / 3.0;
+        let one = exploration_loss(&policy, &prior, &Tensor::from_slice(&[1.0_f32, 0.0]));
+        assert!(close(one.double_value(&[]) as f32, want));
+        let none = exploration_loss(&policy, &prior, &Tensor::from_slice(&[0.0_f32, 0.0]));
+        assert!(close(none.double_value(&[]) as f32, 0.0));
+    }
+}
