@@ -257,6 +257,23 @@ pub fn fake_command(
     Ok(cmd)
 }
 
+/// Runs `cmd` to completion: its stdout, or an error with its stderr.
+pub fn completed(cmd: &mut std::process::Command) -> Result<String, String> {
+    let out = cmd
+        .output()
+        .map_err(|e| format!("running {:?}: {e}", cmd.get_program()))?;
+    if out.status.success() {
+        Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+    } else {
+        Err(format!(
+            "{:?} {:?} failed:\n{}",
+            cmd.get_program(),
+            cmd.get_args().collect::<Vec<_>>(),
+            String::from_utf8_lossy(&out.stderr)
+        ))
+    }
+}
+
 /// `detrive` with arguments, to start as a process.
 pub fn detrive(args: &[&str]) -> Result<std::process::Command, String> {
     let mut cmd = std::process::Command::new(binary("detrive")?);

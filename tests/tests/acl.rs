@@ -25,7 +25,7 @@ use std::time::Duration;
 use anyhow::{Context, Result, anyhow, ensure};
 use detrive_protocol::codec;
 use detrive_protocol::{Action, AgentId, Controls, Key, Privileged, Speed, VehicleId, WorldId};
-use detrive_tests::{Proc, applied, binary, fake_client, free_port};
+use detrive_tests::{Proc, applied, binary, completed, fake_client, free_port};
 use serde_json::Value;
 use zenoh::Session;
 
@@ -33,14 +33,8 @@ const WORLD: &str = "acl";
 const STEPS: u64 = 80;
 
 fn detrive(args: &[&std::ffi::OsStr]) -> Result<()> {
-    let out = Command::new(binary("detrive").map_err(|e| anyhow!(e))?)
-        .args(args)
-        .output()?;
-    ensure!(
-        out.status.success(),
-        "detrive {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let mut cmd = detrive_tests::detrive(&[]).map_err(|e| anyhow!(e))?;
+    completed(cmd.args(args)).map_err(|e| anyhow!(e))?;
     Ok(())
 }
 

@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
 use detrive_tests::netns::{Host, Hosts, ROUTER_FROM_AGENT, ROUTER_FROM_SIM};
-use detrive_tests::{Proc, detrive, fake_command, free_port, init_checkpoint};
+use detrive_tests::{Proc, completed, detrive, fake_command, free_port, init_checkpoint};
 use serde_json::Value;
 
 const WORLD: &str = "mh";
@@ -165,7 +165,7 @@ fn three_hosts_apply_the_same_action_stream_as_one_byte_for_byte() -> Result<()>
     // (valid for the router's two addresses) and the roster's ACL.
     let lab = std::env::temp_dir().join(format!("detrive-multihost-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&lab);
-    let status = detrive(&[
+    let mut certs = detrive(&[
         "certs",
         "--names",
         "router,simulator,agent",
@@ -173,14 +173,8 @@ fn three_hosts_apply_the_same_action_stream_as_one_byte_for_byte() -> Result<()>
         &format!("{ROUTER_FROM_SIM},{ROUTER_FROM_AGENT}"),
         "--out",
     ])
-    .map_err(err)?
-    .arg(&lab)
-    .output()?;
-    ensure!(
-        status.status.success(),
-        "{}",
-        String::from_utf8_lossy(&status.stderr)
-    );
+    .map_err(err)?;
+    completed(certs.arg(&lab)).map_err(err)?;
     let roster = lab.join("roster.json5");
     std::fs::write(
         &roster,
@@ -189,20 +183,15 @@ fn three_hosts_apply_the_same_action_stream_as_one_byte_for_byte() -> Result<()>
         ),
     )?;
     let acl = lab.join("router-acl.json5");
-    let status = detrive(&["acl"])
-        .map_err(err)?
+    let mut make_acl = detrive(&["acl"]).map_err(err)?;
+    make_acl
         .arg("--roster")
         .arg(&roster)
         .arg("--router-config")
         .arg(lab.join("router.json5"))
         .arg("--out")
-        .arg(&acl)
-        .output()?;
-    ensure!(
-        status.status.success(),
-        "{}",
-        String::from_utf8_lossy(&status.stderr)
-    );
+        .arg(&acl);
+    completed(&mut make_acl).map_err(err)?;
     let mut tls_router = router(
         &hosts,
         "tls/0.0.0.0:7447",

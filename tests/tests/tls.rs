@@ -9,19 +9,13 @@ use std::process::Command;
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{Proc, applied, binary, exact_lockstep, fake_client, free_port};
+use detrive_tests::{Proc, applied, binary, completed, exact_lockstep, fake_client, free_port};
 use serde_json::Value;
 
 fn certs(dir: &Path, names: &str) -> Result<()> {
-    let out = Command::new(binary("detrive").map_err(|e| anyhow!(e))?)
-        .args(["certs", "--names", names, "--out"])
-        .arg(dir)
-        .output()?;
-    ensure!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let mut cmd =
+        detrive_tests::detrive(&["certs", "--names", names, "--out"]).map_err(|e| anyhow!(e))?;
+    completed(cmd.arg(dir)).map_err(|e| anyhow!(e))?;
     Ok(())
 }
 

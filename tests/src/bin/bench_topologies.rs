@@ -18,7 +18,7 @@ use std::process::{Command, ExitCode};
 use std::time::Duration;
 
 use detrive_tests::netns::{Host, Hosts, ROUTER_FROM_AGENT, ROUTER_FROM_SIM};
-use detrive_tests::{Proc, binary, fake_command, free_port};
+use detrive_tests::{Proc, binary, completed, fake_command, free_port};
 use serde_json::{Value, json};
 
 struct Options {
@@ -177,7 +177,8 @@ fn strings(v: &[&str]) -> Vec<String> {
 
 fn certs(dir: &Path, hosts: &str) -> Result<(), String> {
     let _ = std::fs::remove_dir_all(dir);
-    let out = Command::new(binary("detrive")?)
+    let mut cmd = Command::new(binary("detrive")?);
+    let out = cmd
         .args([
             "certs",
             "--names",
@@ -186,14 +187,8 @@ fn certs(dir: &Path, hosts: &str) -> Result<(), String> {
             hosts,
             "--out",
         ])
-        .arg(dir)
-        .output()
-        .map_err(|e| e.to_string())?;
-    if out.status.success() {
-        Ok(())
-    } else {
-        Err(String::from_utf8_lossy(&out.stderr).into_owned())
-    }
+        .arg(dir);
+    completed(out).map(drop)
 }
 
 fn tls_client(lab: &Path, who: &str, endpoint: &str) -> Vec<String> {
