@@ -5,10 +5,13 @@
 //!   entropy, KL, seeded sampling);
 //! * [`ppo`]: generalised advantage estimation, the clipped PPO loss with
 //!   its value and entropy terms, the KL estimate for early stopping, the
-//!   exploration prior's term.
+//!   exploration prior's term;
+//! * [`net`]: Roach's actor-critic network (BEV CNN, state MLP, Beta and
+//!   value heads), at Roach's 192 x 192 or a 96 x 96 view for CPU.
 //!
-//! Not yet: the BEV network, the reward, vectorised rollouts over the
-//! bridge, `detrive expert train` (issue #10).
+//! Not yet: the reward, vectorised rollouts over the bridge, `detrive
+//! expert train` (issue #10).
 
 pub mod beta;
+pub mod net;
 pub mod ppo;

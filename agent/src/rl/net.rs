@@ -1,0 +1,247 @@
+//! Roach's policy network: a six-layer CNN over the bird's-eye view and an
+//! MLP over the ego state, fused into one feature vector that feeds a Beta
+//! policy head over (acceleration, steer) and a value head.
+//!
+//! The layer sizes follow Roach (Zhang et al. 2021): convolutions of 8, 16,
+//! 32, 64, 128 and 256 channels (kernels 5, 5, 5, 3, 3, 3; strides 2 but the
+//! last), a 256-256 state MLP, a 512-256 fusion, 256-256 heads. The Beta
+//! concentrations are `1 + softplus(...)`, so every distribution is
+//! unimodal (no mass piled on the bounds).
+
+use tch::nn::{self, Module};
+use tch::{Kind, Tensor};
+
+use super::beta::Beta;
+
+/// Input sizes of the network.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RoachConfig {
+    /// Planes of the bird's-eye view (the adapters' 12 Roach channels).
+    pub bev_channels: i64,
+    /// Side of the square bird's-eye view in pixels.
+    pub bev_size: i64,
+    /// Length of the ego state vector.
+    pub state_dim: i64,
+}
+
+impl RoachConfig {
+    /// Roach's input: 192 x 192 at 5 px/m.
+    pub fn roach() -> Self {
+        Self {
+            bev_channels: 12,
+            bev_size: 192,
+            state_dim: 6,
+        }
+    }
+
+    /// A smaller view for CPU training: 96 x 96 (at 2.5 px/m it covers the
+    /// same 38 m as Roach's).
+    pub fn cpu() -> Self {
+        Self {
+            bev_size: 96,
+            ..Self::roach()
+        }
+    }
+}
+
+/// The network's outputs for a batch.
+#[derive(Debug)]
+pub struct RoachOutput {
+    /// The action distribution, [N, 2] (acceleration, steer in [0, 1]).
+    pub dist: Beta,
+    /// The state value, [N].
+    pub value: Tensor,
+}
+
+/// The actor-critic network.
+#[derive(Debug)]
+pub struct RoachPolicy {
+    cnn: nn::Sequential,
+    state: nn::Sequential,
+    fuse: nn::Sequential,
+    policy: nn::Sequential,
+    alpha: nn::Linear,
+    beta: nn::Linear,
+    value: nn::Sequential,
+    config: RoachConfig,
+}
+
+fn mlp(vs: &nn::Path, name: &str, sizes: &[i64]) -> nn::Sequential {
+    let mut seq = nn::seq();
+    for (i, w) in sizes.windows(2).enumerate() {
+        seq = seq
+            .add(nn::linear(
+                vs / format!("{name}{i}"),
+                w[0],
+                w[1],
+                Default::default(),
+            ))
+            .add_fn(Tensor::relu);
+    }
+    seq
+}
+
+impl RoachPolicy {
+    /// The network's variables under `vs`.
+    pub fn new(vs: &nn::Path, config: RoachConfig) -> Self {
+        let layers: [(i64, i64, i64); 6] = [
+            (8, 5, 2),
+            (16, 5, 2),
+            (32, 5, 2),
+            (64, 3, 2),
+            (128, 3, 2),
+            (256, 3, 1),
+        ];
+        let mut cnn = nn::seq();
+        let mut channels = config.bev_channels;
+        for (i, (out, kernel, stride)) in layers.into_iter().enumerate() {
+            let conv = nn::ConvConfig {
+                stride,
+                padding: kernel / 2,
+                ..Default::default()
+            };
+            cnn = cnn
+                .add(nn::conv2d(
+                    vs / "cnn" / i.to_string(),
+                    channels,
+                    out,
+                    kernel,
+                    conv,
+                ))
+                .add_fn(Tensor::relu);
+            channels = out;
+        }
+        let cnn = cnn.add_fn(|x| x.flatten(1, -1));
+        let flat = tch::no_grad(|| {
+            let probe = Tensor::zeros(
+                [1, config.bev_channels, config.bev_size, config.bev_size],
+                (Kind::Float, vs.device()),
+            );
+            cnn.forward(&probe).size()[1]
+        });
+        Self {
+            cnn,
+            state: mlp(&(vs / "state"), "fc", &[config.state_dim, 256, 256]),
+            fuse: mlp(&(vs / "fuse"), "fc", &[flat + 256, 512, 256]),
+            policy: mlp(&(vs / "policy"), "fc", &[256, 256, 256]),
+            alpha: nn::linear(vs / "alpha", 256, 2, Default::default()),
+            beta: nn::linear(vs / "beta", 256, 2, Default::default()),
+            value: mlp(&(vs / "value"), "fc", &[256, 256, 256]).add(nn::linear(
+                vs / "value_out",
+                256,
+                1,
+                Default::default(),
+            )),
+            config,
+        }
+    }
+
+    /// The input sizes.
+    pub fn config(&self) -> RoachConfig {
+        self.config
+    }
+
+    /// Runs the network: `bev` [N, C, S, S] bytes or floats in 0..255,
+    /// `state` [N, state_dim].
+    pub fn forward(&self, bev: &Tensor, state: &Tensor) -> RoachOutput {
+        let image = bev.to_kind(Kind::Float) / 255.0;
+        let features = Tensor::cat(&[self.cnn.forward(&image), self.state.forward(state)], 1);
+        let features = self.fuse.forward(&features);
+        let hidden = self.policy.forward(&features);
+        let dist = Beta::new(
+            self.alpha.forward(&hidden).softplus() + 1.0,
+            self.beta.forward(&hidden).softplus() + 1.0,
+        );
+        let value = self.value.forward(&features).squeeze_dim(1);
+        RoachOutput { dist, value }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::ppo::{PpoCoefficients, ppo_loss};
+    use super::*;
+    use tch::nn::OptimizerConfig;
+    use tch::{Device, nn::VarStore};
+
+    fn inputs(config: RoachConfig, n: i64) -> (Tensor, Tensor) {
+        let s = config.bev_size;
+        let bev = Tensor::randint(
+            256,
+            [n, config.bev_channels, s, s],
+            (Kind::Uint8, Device::Cpu),
+        );
+        let state = Tensor::randn([n, config.state_dim], (Kind::Float, Device::Cpu));
+        (bev, state)
+    }
+
+    #[test]
+    fn both_sizes_give_a_distribution_and_a_value_per_sample() {
+        for config in [RoachConfig::roach(), RoachConfig::cpu()] {
+            tch::manual_seed(0);
+            let vs = VarStore::new(Device::Cpu);
+            let net = RoachPolicy::new(&vs.root(), config);
+            let (bev, state) = inputs(config, 3);
+            let out = net.forward(&bev, &state);
+            assert_eq!(out.dist.alpha.size(), [3, 2]);
+            assert_eq!(out.value.size(), [3]);
+            assert!(out.dist.alpha.min().double_value(&[]) > 1.0);
+            let a = out.dist.sample();
+            assert_eq!(out.dist.log_prob(&a).size(), [3]);
+        }
+    }
+
+    #[test]
+    fn the_same_seed_builds_the_same_network() {
+        let config = RoachConfig::cpu();
+        let build = || {
+            tch::manual_seed(42);
+            let vs = VarStore::new(Device::Cpu);
+            let net = RoachPolicy::new(&vs.root(), config);
+            (vs, net)
+        };
+        let ((_a, net_a), (_b, net_b)) = (build(), build());
+        tch::manual_seed(1);
+        let (bev, state) = inputs(config, 2);
+        let (x, y) = (net_a.forward(&bev, &state), net_b.forward(&bev, &state));
+        assert!(x.value.equal(&y.value) && x.dist.alpha.equal(&y.dist.alpha));
+    }
+
+    #[test]
+    fn ppo_steps_raise_the_probability_of_an_advantaged_action() {
+        // One batch, one action with a positive advantage per sample: a few
+        // PPO updates must make those actions more likely.
+        tch::manual_seed(3);
+        let config = RoachConfig::cpu();
+        let vs = VarStore::new(Device::Cpu);
+        let net = RoachPolicy::new(&vs.root(), config);
+        let mut opt = nn::Adam::default().build(&vs, 1e-4).unwrap();
+        let (bev, state) = inputs(config, 8);
+        let first = net.forward(&bev, &state);
+        let actions = first.dist.sample();
+        let old = first.dist.log_prob(&actions).detach();
+        let advantages = Tensor::ones([8], (Kind::Float, Device::Cpu));
+        let returns = Tensor::zeros([8], (Kind::Float, Device::Cpu));
+        for _ in 0..5 {
+            let out = net.forward(&bev, &state);
+            let lp = out.dist.log_prob(&actions);
+            let entropy = out.dist.entropy();
+            let loss = ppo_loss(
+                &lp,
+                &old,
+                &advantages,
+                &out.value,
+                &returns,
+                &entropy,
+                PpoCoefficients::default(),
+            );
+            opt.backward_step(&loss.total);
+        }
+        let after = net.forward(&bev, &state).dist.log_prob(&actions);
+        let gain = (after - &old).mean(Kind::Float).double_value(&[]);
+        assert!(
+            gain > 0.0,
+            "log-probability of the advantaged actions changed by {gain}"
+        );
+    }
+}
