@@ -92,7 +92,14 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
         )
     name = "the same with Zenoh shared memory on (goal <= 1.2x; off is the row above)"
     if b is None or "ratio_shm_p50" not in b:
-        goals.append(_goal(name, "not measured", None, {}))
+        goals.append(
+            _goal(
+                name,
+                "not measured (the Rust side is built without Zenoh's shared memory; README, Performance)",
+                None,
+                {},
+            )
+        )
     else:
         goals.append(
             _goal(

@@ -16,8 +16,10 @@ gives the median of the repeats and their spread. Figures, not gates.
 Both runs are made with Zenoh's shared memory off and on (``--shm``): on,
 payloads over 3 KiB travel through a shared-memory pool between the two
 processes instead of the loopback socket (Zenoh's transport optimisation;
-both sides must have it: the Python wheel does, the Rust build enables
-zenoh's ``shared-memory`` feature).
+both sides must have it: the Python wheel does; ``detrive`` does only when
+built with zenoh's ``shared-memory`` feature, which this project leaves out
+for now, see the README's Performance section, so ``--shm on`` measures
+something only with such a build).
 
     python -m detrive_sim.bench_bridge --detrive ../target/release/detrive
 """
@@ -304,8 +306,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--shm",
         choices=["off", "on", "both"],
-        default="both",
-        help="Zenoh shared memory for the raw and bridge runs (default: %(default)s)",
+        default="off",
+        help="Zenoh shared memory for the raw and bridge runs (default: %(default)s; see above)",
     )
     ap.add_argument(
         "--fleet",

@@ -12,11 +12,12 @@ With ``--expect echo-step`` every applied action must carry the step it
 answers and the controls that ``detrive serve --policy echo-step`` computes
 for that step. It prints a JSON summary and exits non-zero if a check fails.
 
-The summary's ``actions_sha256`` digests the applied action stream, byte for
-byte, step by step and vehicle by vehicle: two runs with the same inputs and
-a deterministic policy give the same digest wherever the processes run. With
-``--zero-wall-time`` the headers carry no wall-clock time (0, "unknown"), so
-the actions, which echo the observation's header, are comparable too.
+With ``--digest-actions`` the summary's ``actions_sha256`` digests the
+applied action stream, byte for byte, step by step and vehicle by vehicle:
+two runs with the same inputs and a deterministic policy give the same
+digest wherever the processes run. With ``--zero-wall-time`` the headers
+carry no wall-clock time (0, "unknown"), so the actions, which echo the
+observation's header, are comparable too.
 """
 
 from __future__ import annotations
@@ -85,7 +86,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     mismatches: list[str] = []
     by_agent: dict[str, int] = {}
     garbage = [b"definitely not a Detrive payload", b"DT\x09\x00\x04\x00" + bytes(40)]
-    digest = hashlib.sha256()
+    digest = hashlib.sha256() if args.digest_actions else None
     fallback_steps: list[int] = []
     try:
         with Simulator(
@@ -131,8 +132,9 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                         for junk in garbage:
                             session.put(p.keys.speed(args.world, spec.vehicle), junk)
                 for vid, a in sim.collect().items():
-                    digest.update(f"{vid}:".encode())
-                    digest.update(b"-" if a.action is None else p.encode(a.action))
+                    if digest is not None:
+                        digest.update(f"{vid}:".encode())
+                        digest.update(b"-" if a.action is None else p.encode(a.action))
                     if a.action is None:
                         if not fallback_steps or fallback_steps[-1] != step:
                             fallback_steps.append(step)
@@ -183,7 +185,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "applied_by_agent": by_agent,
         **{k: v for k, v in totals.items() if k != "applied"},
         "mismatches": len(mismatches),
-        "actions_sha256": digest.hexdigest(),
+        "actions_sha256": digest.hexdigest() if digest is not None else None,
         "fallback_steps": step_ranges(fallback_steps),
         "first_mismatches": mismatches[:5],
         "round_trip_ms": percentiles(round_trips),
@@ -233,6 +235,11 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument(
         "--require-all", action="store_true", help="fail unless every step of every vehicle got its action"
+    )
+    ap.add_argument(
+        "--digest-actions",
+        action="store_true",
+        help="digest the applied action stream (actions_sha256 in the summary)",
     )
     ap.add_argument(
         "--zero-wall-time",

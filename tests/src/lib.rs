@@ -244,6 +244,19 @@ pub fn fake_client(zenoh: &[&std::ffi::OsStr], args: &[&str]) -> Result<Proc, St
     Proc::spawn("fake simulator", &mut fake_command(zenoh, args)?)
 }
 
+/// The Zenoh flags of a client of `endpoint` with a config file (TLS
+/// certificates, passwords), for [`fake_client`] or `detrive serve`.
+pub fn client_flags<'a>(config: &'a Path, endpoint: &'a str) -> [&'a std::ffi::OsStr; 6] {
+    [
+        "--zenoh-config".as_ref(),
+        config.as_os_str(),
+        "--mode".as_ref(),
+        "client".as_ref(),
+        "--connect".as_ref(),
+        endpoint.as_ref(),
+    ]
+}
+
 /// The command line of [`fake_client`], to start elsewhere (another namespace).
 pub fn fake_command(
     zenoh: &[&std::ffi::OsStr],

@@ -25,7 +25,7 @@ use std::time::Duration;
 use anyhow::{Context, Result, anyhow, ensure};
 use detrive_protocol::codec;
 use detrive_protocol::{Action, AgentId, Controls, Key, Privileged, Speed, VehicleId, WorldId};
-use detrive_tests::{Proc, applied, binary, completed, fake_client, free_port};
+use detrive_tests::{Proc, applied, binary, client_flags, completed, fake_client, free_port};
 use serde_json::Value;
 use zenoh::Session;
 
@@ -238,14 +238,7 @@ fn run(ids: &Ids, lab: &Path, router_config: &Path) -> Result<Run> {
 /// The simulator and the two agents, to the end of the run; the simulator's summary.
 fn drive(lab: &Path, endpoint: &str) -> Result<Value> {
     let config = lab.join("simulator.json5");
-    let zenoh: [&std::ffi::OsStr; 6] = [
-        "--zenoh-config".as_ref(),
-        config.as_os_str(),
-        "--mode".as_ref(),
-        "client".as_ref(),
-        "--connect".as_ref(),
-        endpoint.as_ref(),
-    ];
+    let zenoh = client_flags(&config, endpoint);
     let steps = STEPS.to_string();
     let sim = fake_client(
         &zenoh,

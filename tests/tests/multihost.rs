@@ -12,7 +12,9 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
 use detrive_tests::netns::{Host, Hosts, ROUTER_FROM_AGENT, ROUTER_FROM_SIM};
-use detrive_tests::{Proc, completed, detrive, fake_command, free_port, init_checkpoint};
+use detrive_tests::{
+    Proc, client_flags, completed, detrive, fake_command, free_port, init_checkpoint,
+};
 use serde_json::Value;
 
 const WORLD: &str = "mh";
@@ -23,7 +25,7 @@ fn err(e: String) -> anyhow::Error {
 
 /// The fake simulator's flags for the comparison runs: two vehicles, 40
 /// steps, 128x128 frames, no wall-clock time in the headers (so that the
-/// actions, which echo them, compare across runs).
+/// actions, which echo them, compare across runs), the action stream digested.
 const SIM: &[&str] = &[
     "--world",
     WORLD,
@@ -40,6 +42,7 @@ const SIM: &[&str] = &[
     "--wait-agents-s",
     "60",
     "--zero-wall-time",
+    "--digest-actions",
     "--require-all",
 ];
 
@@ -199,14 +202,7 @@ fn three_hosts_apply_the_same_action_stream_as_one_byte_for_byte() -> Result<()>
     )?;
     let sim_config = lab.join("simulator.json5");
     let tls_endpoint = format!("tls/{ROUTER_FROM_SIM}:7447");
-    let tls_sim = [
-        "--zenoh-config".as_ref(),
-        sim_config.as_os_str(),
-        "--mode".as_ref(),
-        "client".as_ref(),
-        "--connect".as_ref(),
-        tls_endpoint.as_ref(),
-    ];
+    let tls_sim = client_flags(&sim_config, &tls_endpoint);
     let sim = spawn(
         "simulator",
         Some((&hosts, Host::Sim)),

@@ -9,7 +9,9 @@ use std::process::Command;
 use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
-use detrive_tests::{Proc, applied, binary, completed, exact_lockstep, fake_client, free_port};
+use detrive_tests::{
+    Proc, applied, binary, client_flags, completed, exact_lockstep, fake_client, free_port,
+};
 use serde_json::Value;
 
 fn certs(dir: &Path, names: &str) -> Result<()> {
@@ -17,18 +19,6 @@ fn certs(dir: &Path, names: &str) -> Result<()> {
         detrive_tests::detrive(&["certs", "--names", names, "--out"]).map_err(|e| anyhow!(e))?;
     completed(cmd.arg(dir)).map_err(|e| anyhow!(e))?;
     Ok(())
-}
-
-/// The Zenoh flags of a client of `endpoint` with a config file.
-fn client<'a>(config: &'a Path, endpoint: &'a str) -> [&'a std::ffi::OsStr; 6] {
-    [
-        "--zenoh-config".as_ref(),
-        config.as_os_str(),
-        "--mode".as_ref(),
-        "client".as_ref(),
-        "--connect".as_ref(),
-        endpoint.as_ref(),
-    ]
 }
 
 /// `detrive serve --policy echo-step` as a client of `endpoint` with a Zenoh config.
@@ -106,7 +96,7 @@ fn lockstep_is_exact_over_mutual_tls_and_strangers_are_refused() -> Result<()> {
 
     let sim_config = lab.join("simulator.json5");
     let sim = fake_client(
-        &client(&sim_config, &endpoint),
+        &client_flags(&sim_config, &endpoint),
         &[
             "--world",
             "tls",
@@ -187,7 +177,7 @@ fn a_router_with_passwords_refuses_a_wrong_one_and_serves_the_right_one() -> Res
 
     let sim_config = dir.join("simulator.json5");
     let sim = fake_client(
-        &client(&sim_config, &endpoint),
+        &client_flags(&sim_config, &endpoint),
         &[
             "--world",
             "pw",

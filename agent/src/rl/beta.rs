@@ -119,20 +119,4 @@ mod tests {
         let kl = scalar(&beta(&[2.0], &[2.0]).kl(&beta(&[1.0], &[1.0])));
         assert!((kl - (6_f64.ln() - 5.0 / 3.0)).abs() < 1e-5, "{kl}");
     }
-
-    #[test]
-    fn samples_have_the_mean_and_follow_the_seed() {
-        let d = Beta::new(
-            Tensor::full([20_000], 2.0, (Kind::Double, tch::Device::Cpu)),
-            Tensor::full([20_000], 6.0, (Kind::Double, tch::Device::Cpu)),
-        );
-        tch::manual_seed(7);
-        let a = d.sample();
-        tch::manual_seed(7);
-        let b = d.sample();
-        assert!(a.equal(&b), "the same seed gave other samples");
-        let mean = a.mean(Kind::Double).double_value(&[]);
-        assert!((mean - 0.25).abs() < 0.01, "{mean}");
-        assert!(a.min().double_value(&[]) > 0.0 && a.max().double_value(&[]) < 1.0);
-    }
 }

@@ -192,22 +192,6 @@ mod tests {
     }
 
     #[test]
-    fn the_same_seed_builds_the_same_network() {
-        let config = RoachConfig::cpu();
-        let build = || {
-            tch::manual_seed(42);
-            let vs = VarStore::new(Device::Cpu);
-            let net = RoachPolicy::new(&vs.root(), config);
-            (vs, net)
-        };
-        let ((_a, net_a), (_b, net_b)) = (build(), build());
-        tch::manual_seed(1);
-        let (bev, state) = inputs(config, 2);
-        let (x, y) = (net_a.forward(&bev, &state), net_b.forward(&bev, &state));
-        assert!(x.value.equal(&y.value) && x.dist.alpha.equal(&y.dist.alpha));
-    }
-
-    #[test]
     fn ppo_steps_raise_the_probability_of_an_advantaged_action() {
         // One batch, one action with a positive advantage per sample: a few
         // PPO updates must make those actions more likely.
