@@ -7,11 +7,15 @@
 //!   its value and entropy terms, the KL estimate for early stopping, the
 //!   exploration prior's term;
 //! * [`net`]: Roach's actor-critic network (BEV CNN, state MLP, Beta and
-//!   value heads), at Roach's 192 x 192 or a 96 x 96 view for CPU.
+//!   value heads), at Roach's 192 x 192 or a 96 x 96 view for CPU;
+//! * [`reward`]: Roach's reward terms (speed towards a hazard-dependent
+//!   target, lateral and heading errors, steering change, terminations).
 //!
-//! Not yet: the reward, vectorised rollouts over the bridge, `detrive
-//! expert train` (issue #10).
+//! Not yet: computing the reward's inputs from the simulator's ground
+//! truth and events, vectorised rollouts over the bridge, `detrive expert
+//! train` (issue #10).
 
 pub mod beta;
 pub mod net;
 pub mod ppo;
+pub mod reward;
