@@ -244,6 +244,17 @@ pub fn fake_client(zenoh: &[&std::ffi::OsStr], args: &[&str]) -> Result<Proc, St
     Proc::spawn("fake simulator", &mut fake_command(zenoh, args)?)
 }
 
+/// The Zenoh flags of a client of `endpoint` (a router), for
+/// [`fake_client`] or `detrive serve`.
+pub fn client_of(endpoint: &str) -> [&std::ffi::OsStr; 4] {
+    [
+        "--mode".as_ref(),
+        "client".as_ref(),
+        "--connect".as_ref(),
+        endpoint.as_ref(),
+    ]
+}
+
 /// The Zenoh flags of a client of `endpoint` with a config file (TLS
 /// certificates, passwords), for [`fake_client`] or `detrive serve`.
 pub fn client_flags<'a>(config: &'a Path, endpoint: &'a str) -> [&'a std::ffi::OsStr; 6] {

@@ -21,7 +21,7 @@ use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
 use detrive_tests::netns::{Host, Hosts, ROUTER_FROM_AGENT, ROUTER_FROM_SIM};
-use detrive_tests::{Proc, applied, detrive, fake_command, free_port};
+use detrive_tests::{Proc, applied, client_of, detrive, fake_command, free_port};
 use serde_json::Value;
 
 fn err(e: String) -> anyhow::Error {
@@ -42,14 +42,15 @@ fn start_router(mut cmd: std::process::Command) -> Result<Proc> {
 
 /// The fake simulator's flags: echo-step checked, paced at 20 Hz so that a
 /// fault lands mid-episode, a deadline that a dead link misses quickly.
-fn sim_args(world: &str, steps: &str, extra: &[&str]) -> Vec<String> {
+fn sim_args(world: &str, steps: u64, extra: &[&str]) -> Vec<String> {
+    let steps = steps.to_string();
     [
         "--world",
         world,
         "--vehicles",
         "2",
         "--steps",
-        steps,
+        &steps,
         "--expect",
         "echo-step",
         "--pace",
@@ -64,18 +65,9 @@ fn sim_args(world: &str, steps: &str, extra: &[&str]) -> Vec<String> {
     .collect()
 }
 
-fn client(endpoint: &str) -> [&std::ffi::OsStr; 4] {
-    [
-        "--mode".as_ref(),
-        "client".as_ref(),
-        "--connect".as_ref(),
-        endpoint.as_ref(),
-    ]
-}
-
 fn fake(endpoint: &str, args: &[String]) -> Result<std::process::Command> {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    fake_command(&client(endpoint), &args).map_err(err)
+    fake_command(&client_of(endpoint), &args).map_err(err)
 }
 
 /// `detrive serve --policy echo-step` as a client of `endpoint`; it stays
@@ -157,12 +149,12 @@ fn a_restarted_router_is_rejoined_and_lockstep_resumes_at_the_right_step() -> Re
     let steps = 200;
     let mut sim = Proc::spawn(
         "simulator",
-        &mut fake(&endpoint, &sim_args("router-restart", "200", &[]))?,
+        &mut fake(&endpoint, &sim_args("router-restart", steps, &[]))?,
     )
     .map_err(err)?;
     let mut agent =
         Proc::spawn("agent", &mut echo_agent(&endpoint, "router-restart")?).map_err(err)?;
-    sim.wait_for_stderr("step 40 of 200", Duration::from_secs(120))
+    sim.wait_for_stderr(&format!("step 40 of {steps}"), Duration::from_secs(120))
         .map_err(err)?;
     router.kill();
     std::thread::sleep(Duration::from_secs(2));
@@ -182,7 +174,7 @@ fn after_a_killed_simulator_the_agent_serves_the_next_one_exactly() -> Result<()
         Proc::spawn("agent", &mut echo_agent(&endpoint, "sim-restart")?).map_err(err)?;
     let mut first = Proc::spawn(
         "first simulator",
-        &mut fake(&endpoint, &sim_args("sim-restart", "200", &[]))?,
+        &mut fake(&endpoint, &sim_args("sim-restart", 200, &[]))?,
     )
     .map_err(err)?;
     first
@@ -198,7 +190,7 @@ fn after_a_killed_simulator_the_agent_serves_the_next_one_exactly() -> Result<()
             &endpoint,
             &sim_args(
                 "sim-restart",
-                "60",
+                60,
                 &["--episode", "1", "--deadline-ms", "2000"],
             ),
         )?,
@@ -248,15 +240,15 @@ fn a_partitioned_and_a_lossy_agent_link_fall_back_and_lockstep_resumes_exactly()
     let hosts = Hosts::new().map_err(err)?;
     let steps = 300;
     let (mut router, mut sim, mut agent) =
-        three_hosts(&hosts, "partition", &sim_args("partition", "300", &[]))?;
-    sim.wait_for_stderr("step 60 of 300", Duration::from_secs(120))
+        three_hosts(&hosts, "partition", &sim_args("partition", steps, &[]))?;
+    sim.wait_for_stderr(&format!("step 60 of {steps}"), Duration::from_secs(120))
         .map_err(err)?;
     hosts.partition(Host::Agent, true).map_err(err)?;
     std::thread::sleep(Duration::from_secs(3));
     hosts.partition(Host::Agent, false).map_err(err)?;
     // Then a lossy link: 150 ms cuts every 300 ms for 3 s, each losing what
     // is in flight.
-    sim.wait_for_stderr("step 150 of 300", Duration::from_secs(120))
+    sim.wait_for_stderr(&format!("step 150 of {steps}"), Duration::from_secs(120))
         .map_err(err)?;
     for _ in 0..10 {
         hosts.partition(Host::Agent, true).map_err(err)?;
@@ -319,7 +311,7 @@ fn a_slow_link_keeps_lockstep_exact_and_real_time_reports_its_latency() -> Resul
     let (mut router, sim, mut agent) = three_hosts(
         &hosts,
         "slow-lockstep",
-        &sim_args("slow-lockstep", "40", &["--deadline-ms", "5000"]),
+        &sim_args("slow-lockstep", 40, &["--deadline-ms", "5000"]),
     )?;
     let summary = summary(sim)?;
     agent.kill();

@@ -13,7 +13,8 @@ use std::time::Duration;
 use anyhow::{Result, anyhow, ensure};
 use detrive_tests::netns::{Host, Hosts, ROUTER_FROM_AGENT, ROUTER_FROM_SIM};
 use detrive_tests::{
-    Proc, client_flags, completed, detrive, fake_command, free_port, init_checkpoint,
+    Proc, client_flags, client_of, completed, detrive, exact_lockstep, fake_command, free_port,
+    init_checkpoint,
 };
 use serde_json::Value;
 
@@ -88,19 +89,10 @@ fn spawn(
 /// Waits for the simulator and the agent; the simulator's summary, which
 /// must show every step of every vehicle applied at its own step.
 fn finish(sim: Proc, agent: Proc) -> Result<Value> {
-    let sim_out = sim.finish(Duration::from_secs(300)).map_err(err)?;
-    let agent_out = agent.finish(Duration::from_secs(60)).map_err(err)?;
+    let summary = exact_lockstep(sim, agent).map_err(err)?;
     ensure!(
-        sim_out.success,
-        "simulator failed:\n{}\n{}",
-        sim_out.stdout,
-        sim_out.stderr
-    );
-    ensure!(agent_out.success, "agent failed:\n{}", agent_out.stderr);
-    let summary: Value = serde_json::from_str(&sim_out.stdout)?;
-    ensure!(
-        summary["mismatches"] == 0 && summary["fallbacks"] == 0 && summary["applied"] == 80,
-        "not exact: {summary:#}"
+        summary["applied"] == 80,
+        "not every step applied: {summary:#}"
     );
     Ok(summary)
 }
@@ -142,24 +134,17 @@ fn three_hosts_apply_the_same_action_stream_as_one_byte_for_byte() -> Result<()>
     // Three hosts, plain TCP through the router.
     let hosts = Hosts::new().map_err(err)?;
     let mut plain_router = router(&hosts, "tcp/0.0.0.0:7447", &[])?;
-    let client = |to: &str| -> Vec<String> {
-        ["--mode", "client", "--connect", to]
-            .iter()
-            .map(ToString::to_string)
-            .collect()
-    };
-    let sim_at = client(&format!("tcp/{ROUTER_FROM_SIM}:7447"));
-    let agent_at = client(&format!("tcp/{ROUTER_FROM_AGENT}:7447"));
-    let as_os = |v: &[String]| -> Vec<std::ffi::OsString> { v.iter().map(Into::into).collect() };
-    let sim_flags = as_os(&sim_at);
-    let sim_flags: Vec<&OsStr> = sim_flags.iter().map(AsRef::as_ref).collect();
+    let (sim_at, agent_at) = (
+        format!("tcp/{ROUTER_FROM_SIM}:7447"),
+        format!("tcp/{ROUTER_FROM_AGENT}:7447"),
+    );
     let sim = spawn(
         "simulator",
         Some((&hosts, Host::Sim)),
-        fake_command(&sim_flags, SIM).map_err(err)?,
+        fake_command(&client_of(&sim_at), SIM).map_err(err)?,
     )?;
     let mut cmd = detrive(&serve).map_err(err)?;
-    cmd.args(&agent_at);
+    cmd.args(client_of(&agent_at));
     let agent = spawn("agent", Some((&hosts, Host::Agent)), cmd)?;
     let three_hosts = finish(sim, agent)?;
     plain_router.kill();
