@@ -88,6 +88,7 @@ fn observation(
             gnss: None,
         },
         header,
+        ground_truth: Default::default(),
     }
 }
 

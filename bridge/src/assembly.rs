@@ -5,12 +5,25 @@
 //! observation per vehicle. A part of a newer step evicts an incomplete
 //! older observation (counted); a complete observation that was not served
 //! before the next one completed is superseded (counted: latest wins).
+//!
+//! An agent that asked for ground truth also waits for the step's
+//! bird's-eye view and ego state, and gets the events and episode messages
+//! that arrived since its previous observation (at most
+//! [`MAX_PENDING_EVENTS`] kept; more are counted and dropped).
 
 use std::time::Instant;
 
-use detrive_protocol::{CameraFrame, Header, Route, SensorId, SensorSpec, Speed};
+use detrive_protocol::{
+    BirdsEyeView, CameraFrame, EgoState, Episode, Event, Header, Privileged, Route, SensorId,
+    SensorSpec, Speed,
+};
 
-use crate::policy::Observation;
+use crate::policy::{GroundTruth, Observation};
+
+/// At most this many events and episode messages wait for a vehicle's next
+/// observation (a step has a handful; a vehicle whose observations stopped
+/// must not grow without bound).
+pub const MAX_PENDING_EVENTS: usize = 4096;
 
 /// One sensor message, decoded.
 #[derive(Debug, Clone)]
@@ -21,6 +34,10 @@ pub enum Part {
     Speed(Speed),
     /// The route.
     Route(Route),
+    /// The bird's-eye view (ground truth).
+    Bev(BirdsEyeView<'static>),
+    /// The true ego state (ground truth).
+    Ego(EgoState),
 }
 
 impl Part {
@@ -30,6 +47,8 @@ impl Part {
             Self::Camera(m) => &m.header,
             Self::Speed(m) => &m.header,
             Self::Route(m) => &m.header,
+            Self::Bev(m) => &m.header,
+            Self::Ego(m) => &m.header,
         }
     }
 }
@@ -47,6 +66,9 @@ pub struct AssemblyCounts {
     pub stale_parts: u64,
     /// Parts from a camera the world did not declare.
     pub unknown_sensor: u64,
+    /// Events or episode messages dropped because more than
+    /// [`MAX_PENDING_EVENTS`] waited.
+    pub dropped_events: u64,
 }
 
 /// A complete observation and when its first part arrived.
@@ -68,20 +90,36 @@ struct Partial {
     cameras: Vec<Option<CameraFrame<'static>>>,
     speed: Option<Speed>,
     route: Option<Route>,
+    bev: Option<BirdsEyeView<'static>>,
+    ego: Option<EgoState>,
 }
 
 impl Partial {
-    fn is_complete(&self) -> bool {
-        self.speed.is_some() && self.route.is_some() && self.cameras.iter().all(Option::is_some)
+    fn is_complete(&self, needs: Needs) -> bool {
+        self.speed.is_some()
+            && self.route.is_some()
+            && self.cameras.iter().all(Option::is_some)
+            && (!needs.bev || self.bev.is_some())
+            && (!needs.ego || self.ego.is_some())
     }
+}
+
+/// Which ground truth completes an observation.
+#[derive(Debug, Clone, Copy, Default)]
+struct Needs {
+    bev: bool,
+    ego: bool,
 }
 
 /// Assembles the observations of one vehicle.
 #[derive(Debug)]
 pub struct Assembler {
     cameras: Vec<SensorId>,
+    needs: Needs,
     partial: Option<Partial>,
     ready: Option<Ready>,
+    /// Events and episode messages for the next observation.
+    pending: GroundTruth,
     /// The newest (episode, step) completed, to refuse late parts of it.
     last_completed: Option<(u64, u64)>,
     counts: AssemblyCounts,
@@ -99,11 +137,46 @@ impl Assembler {
             .collect();
         Self {
             cameras,
+            needs: Needs::default(),
             partial: None,
             ready: None,
+            pending: GroundTruth::default(),
             last_completed: None,
             counts: AssemblyCounts::default(),
         }
+    }
+
+    /// Also waits for these kinds of ground truth in every observation
+    /// (`Bev` and `Ego` are assembled; the other kinds are not part of an
+    /// observation and are ignored).
+    pub fn requiring(mut self, ground_truth: &[Privileged]) -> Self {
+        self.needs = Needs {
+            bev: ground_truth.contains(&Privileged::Bev),
+            ego: ground_truth.contains(&Privileged::Ego),
+        };
+        self
+    }
+
+    /// Keeps an event for the vehicle's next observation.
+    pub fn push_event(&mut self, event: Event) {
+        if self.pending_len() >= MAX_PENDING_EVENTS {
+            self.counts.dropped_events += 1;
+        } else {
+            self.pending.events.push(event);
+        }
+    }
+
+    /// Keeps an episode start or end for the vehicle's next observation.
+    pub fn push_episode(&mut self, episode: Episode) {
+        if self.pending_len() >= MAX_PENDING_EVENTS {
+            self.counts.dropped_events += 1;
+        } else {
+            self.pending.episodes.push(episode);
+        }
+    }
+
+    fn pending_len(&self) -> usize {
+        self.pending.events.len() + self.pending.episodes.len()
     }
 
     /// Adds one part that arrived at `now`. Returns true when it completed
@@ -125,7 +198,7 @@ impl Assembler {
                     return false;
                 }
             },
-            Part::Speed(_) | Part::Route(_) => None,
+            Part::Speed(_) | Part::Route(_) | Part::Bev(_) | Part::Ego(_) => None,
         };
         let partial = match &mut self.partial {
             Some(p) if (p.episode, p.step) == (episode, step) => p,
@@ -144,6 +217,8 @@ impl Assembler {
                     cameras: vec![None; self.cameras.len()],
                     speed: None,
                     route: None,
+                    bev: None,
+                    ego: None,
                 })
             }
         };
@@ -155,8 +230,10 @@ impl Assembler {
             }
             Part::Speed(speed) => partial.speed = Some(speed),
             Part::Route(route) => partial.route = Some(route),
+            Part::Bev(bev) => partial.bev = Some(bev),
+            Part::Ego(ego) => partial.ego = Some(ego),
         }
-        if !partial.is_complete() {
+        if !partial.is_complete(self.needs) {
             return false;
         }
         let Some(Partial {
@@ -164,20 +241,32 @@ impl Assembler {
             cameras,
             speed: Some(speed),
             route: Some(route),
+            bev,
+            ego,
             ..
         }) = self.partial.take()
         else {
             return false;
         };
+        let mut ground_truth = std::mem::take(&mut self.pending);
+        ground_truth.bev = bev;
+        ground_truth.ego = ego;
+        if let Some(old) = self.ready.take() {
+            self.counts.superseded += 1;
+            // Its events are not lost with it: they come first.
+            let mut old = old.observation.ground_truth;
+            old.events.append(&mut ground_truth.events);
+            old.episodes.append(&mut ground_truth.episodes);
+            ground_truth.events = old.events;
+            ground_truth.episodes = old.episodes;
+        }
         let observation = Observation {
             header: speed.header.clone(),
             cameras: cameras.into_iter().flatten().collect(),
             speed,
             route,
+            ground_truth,
         };
-        if self.ready.is_some() {
-            self.counts.superseded += 1;
-        }
         self.ready = Some(Ready {
             observation,
             first_part_at,
@@ -322,6 +411,77 @@ mod tests {
             a.push(part, now);
         }
         assert_eq!(a.take_ready().unwrap().observation.header.episode, 1);
+    }
+
+    fn ego(episode: u64, step: u64) -> Part {
+        Part::Ego(EgoState {
+            header: header(episode, step),
+            world_from_ego: Pose3::IDENTITY,
+            velocity_in_ego_mps: [step as f32, 0.0, 0.0],
+            acceleration_in_ego_mps2: [0.0; 3],
+            yaw_rate_rps: 0.0,
+            applied: detrive_protocol::Controls {
+                steer: 0.0,
+                throttle: 0.0,
+                brake: 0.0,
+            },
+        })
+    }
+
+    fn event(episode: u64, step: u64, completed_m: f32) -> Event {
+        Event {
+            header: header(episode, step),
+            kind: detrive_protocol::EventKind::RouteProgress {
+                completed_m,
+                total_m: 100.0,
+            },
+        }
+    }
+
+    #[test]
+    fn ground_truth_completes_the_observation_and_events_come_with_the_next() {
+        let mut a = Assembler::new(&sensors()).requiring(&[Privileged::Ego]);
+        let now = Instant::now();
+        for part in [camera(0, 1, "front"), speed(0, 1), route(0, 1)] {
+            assert!(!a.push(part, now), "complete without its ego state");
+        }
+        assert!(a.push(ego(0, 1), now));
+        let first = a.take_ready().unwrap().observation;
+        assert_eq!(first.ground_truth.ego.unwrap().velocity_in_ego_mps[0], 1.0);
+        assert!(first.ground_truth.events.is_empty());
+        // What happened during step 1 arrives before the parts of step 2.
+        a.push_event(event(0, 1, 3.0));
+        for part in [camera(0, 2, "front"), speed(0, 2), route(0, 2), ego(0, 2)] {
+            a.push(part, now);
+        }
+        let second = a.take_ready().unwrap().observation;
+        assert_eq!(second.ground_truth.events, vec![event(0, 1, 3.0)]);
+    }
+
+    #[test]
+    fn a_superseded_observation_hands_its_events_on() {
+        let mut a = Assembler::new(&sensors());
+        let now = Instant::now();
+        for step in [1, 2] {
+            a.push_event(event(0, step, step as f32));
+            for part in [camera(0, step, "front"), speed(0, step), route(0, step)] {
+                a.push(part, now);
+            }
+        }
+        let ready = a.take_ready().unwrap().observation;
+        assert_eq!(
+            ready.ground_truth.events,
+            vec![event(0, 1, 1.0), event(0, 2, 2.0)]
+        );
+    }
+
+    #[test]
+    fn pending_events_are_bounded() {
+        let mut a = Assembler::new(&sensors());
+        for i in 0..MAX_PENDING_EVENTS + 3 {
+            a.push_event(event(0, i as u64, 0.0));
+        }
+        assert_eq!(a.counts().dropped_events, 3);
     }
 
     #[test]

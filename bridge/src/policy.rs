@@ -3,7 +3,9 @@
 
 use std::time::Duration;
 
-use detrive_protocol::{CameraFrame, Controls, Header, Route, Speed};
+use detrive_protocol::{
+    BirdsEyeView, CameraFrame, Controls, EgoState, Episode, Event, Header, Route, Speed,
+};
 
 /// Everything an agent sees of one vehicle at one step: one message from
 /// each sensor its world declared, all with the same episode and step.
@@ -17,6 +19,27 @@ pub struct Observation {
     pub speed: Speed,
     /// The route message (command and target point).
     pub route: Route,
+    /// Ground truth, only for an agent that asked for it
+    /// ([`crate::ServeConfig::ground_truth`]): a learner or an expert, never
+    /// an agent under evaluation (a lab's access control denies it these
+    /// keys). Empty otherwise.
+    pub ground_truth: GroundTruth,
+}
+
+/// The ground truth that came with an observation.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct GroundTruth {
+    /// The bird's-eye view of the same step, when asked for.
+    pub bev: Option<BirdsEyeView<'static>>,
+    /// The true ego state of the same step, when asked for.
+    pub ego: Option<EgoState>,
+    /// The vehicle's events since its previous observation, in arrival
+    /// order: what happened during the previous step (collisions, red
+    /// lights, progress), when asked for.
+    pub events: Vec<Event>,
+    /// Episode starts and ends since the previous observation (an episode's
+    /// end arrives before the next episode's first observation).
+    pub episodes: Vec<Episode>,
 }
 
 /// What a policy decided for one observation.

@@ -13,7 +13,10 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use detrive_protocol::keys::{Key, Pattern};
-use detrive_protocol::{AgentId, CameraFrame, Route, Speed, StepMode, VehicleId, WorldId, codec};
+use detrive_protocol::{
+    AgentId, BirdsEyeView, CameraFrame, EgoState, Episode, Event, Privileged, Route, Speed,
+    StepMode, VehicleId, WorldId, codec,
+};
 use zenoh::Session;
 use zenoh::pubsub::Publisher;
 use zenoh::qos::{CongestionControl, Priority};
@@ -50,6 +53,12 @@ pub struct ServeConfig {
     /// Stop when the simulator's presence token goes away (instead of
     /// waiting for it to come back).
     pub exit_with_world: bool,
+    /// Ground truth every observation waits for (`Bev`, `Ego`), for a
+    /// learner or an expert; empty for an agent under evaluation.
+    pub ground_truth: Vec<Privileged>,
+    /// Deliver each vehicle's events and episode messages with its next
+    /// observation ([`crate::policy::GroundTruth::events`]).
+    pub events: bool,
 }
 
 impl ServeConfig {
@@ -64,6 +73,8 @@ impl ServeConfig {
             report_interval: Some(Duration::from_secs(10)),
             metrics_window: 8192,
             exit_with_world: false,
+            ground_truth: Vec::new(),
+            events: false,
         }
     }
 }
@@ -104,6 +115,37 @@ fn decode_part(key: &Key, payload: &[u8]) -> Option<Result<Part, codec::CodecErr
         }
         Key::Speed { .. } => codec::decode::<Speed>(payload).map(Part::Speed),
         Key::Route { .. } => codec::decode::<Route>(payload).map(Part::Route),
+        Key::Privileged {
+            kind: Privileged::Bev,
+            ..
+        } => codec::decode::<BirdsEyeView<'_>>(payload).map(|b| Part::Bev(b.into_owned())),
+        Key::Privileged {
+            kind: Privileged::Ego,
+            ..
+        } => codec::decode::<EgoState>(payload).map(Part::Ego),
+        _ => return None,
+    })
+}
+
+/// An event or episode message, for the vehicle's next observation.
+enum Happening {
+    Event(Event),
+    Episode(Episode),
+}
+
+impl Happening {
+    fn header(&self) -> &detrive_protocol::Header {
+        match self {
+            Self::Event(e) => &e.header,
+            Self::Episode(e) => &e.header,
+        }
+    }
+}
+
+fn decode_happening(key: &Key, payload: &[u8]) -> Option<Result<Happening, codec::CodecError>> {
+    Some(match key {
+        Key::Events { .. } => codec::decode::<Event>(payload).map(Happening::Event),
+        Key::Episode { .. } => codec::decode::<Episode>(payload).map(Happening::Episode),
         _ => return None,
     })
 }
@@ -118,11 +160,18 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
     }
     let now = Instant::now();
     let payload = sample.payload().to_bytes();
-    let Some(decoded) = decode_part(&key, &payload) else {
-        return;
+    let decoded = match decode_part(&key, &payload) {
+        Some(part) => part.map(Ok),
+        None => match decode_happening(&key, &payload) {
+            Some(happening) => happening.map(Err),
+            None => return,
+        },
     };
-    let result = decoded.map_err(|e| e.to_string()).and_then(|part| {
-        let h = part.header();
+    let result = decoded.map_err(|e| e.to_string()).and_then(|item| {
+        let h = match &item {
+            Ok(part) => part.header(),
+            Err(happening) => happening.header(),
+        };
         if h.world != shared.world || h.vehicle != *vehicle {
             Err(format!(
                 "header names world {:?} vehicle {:?}, the key names {:?} {:?}",
@@ -132,18 +181,20 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
                 vehicle.as_str()
             ))
         } else {
-            Ok(part)
+            Ok(item)
         }
     });
     let Some(mut slot) = shared.slot(vehicle) else {
         return;
     };
     match result {
-        Ok(part) => {
+        Ok(Ok(part)) => {
             if slot.assembler.push(part, now) {
                 wake.ring();
             }
         }
+        Ok(Err(Happening::Event(event))) => slot.assembler.push_event(event),
+        Ok(Err(Happening::Episode(episode))) => slot.assembler.push_episode(episode),
         Err(reason) => {
             slot.metrics.decode_errors += 1;
             drop(slot);
@@ -188,7 +239,7 @@ pub async fn serve<P: Policy>(
                 .map(|v| v.sensors.as_slice())
                 .unwrap_or_default();
             let slot = VehicleSlot {
-                assembler: Assembler::new(sensors),
+                assembler: Assembler::new(sensors).requiring(&config.ground_truth),
                 metrics: VehicleMetrics::new(config.metrics_window),
             };
             (id.clone(), Mutex::new(slot))
@@ -289,7 +340,15 @@ impl Io {
     ) -> Result<(Self, BTreeMap<VehicleId, Publisher<'static>>), BridgeError> {
         let pattern = Pattern::world(&config.world);
         let mut subscribers = Vec::new();
-        for expr in [pattern.cameras(), pattern.speed(), pattern.route()] {
+        let mut exprs = vec![pattern.cameras(), pattern.speed(), pattern.route()];
+        for kind in &config.ground_truth {
+            exprs.push(pattern.privileged_kind(*kind));
+        }
+        if config.events {
+            exprs.push(pattern.events());
+            exprs.push(pattern.episodes());
+        }
+        for expr in exprs {
             let (shared, wake) = (shared.clone(), wake.clone());
             let subscriber = session
                 .declare_subscriber(expr)

@@ -530,6 +530,11 @@ impl Pattern {
         format!("{}/privileged/*", self.vehicle_prefix())
     }
 
+    /// One kind of privileged data of the matched vehicles.
+    pub fn privileged_kind(&self, kind: Privileged) -> String {
+        format!("{}/privileged/{}", self.vehicle_prefix(), kind.chunk())
+    }
+
     /// Every key of the matched worlds, world-level and vehicle-level.
     pub fn every_key(&self) -> String {
         format!("{ROOT}/{}/**", self.world_chunk())
