@@ -17,5 +17,7 @@
 
 pub mod beta;
 pub mod net;
+pub mod observe;
 pub mod ppo;
 pub mod reward;
+pub mod rng;

@@ -11,7 +11,8 @@
 //! * r_position = -0.5 lateral error (m) - heading error (rad);
 //! * r_action = -0.1 when the steering changed by more than 0.01;
 //! * r_terminal = -1 at a termination, and minus the speed (m/s) too when
-//!   it was a collision or a red light (faster is worse).
+//!   it was a collision or a red light (faster is worse); 0 for reaching
+//!   the end of the route.
 //!
 //! The hazard distances (`slow_from_m`, `stop_at_m`) are this project's
 //! defaults, to be tuned with the expert's training; the terms' shapes and
@@ -26,6 +27,8 @@ pub enum Termination {
     RedLight,
     /// Leaving the route, being blocked, or running out of time.
     Other,
+    /// Reaching the end of the route: the episode ends without a penalty.
+    Completed,
 }
 
 /// The reward's constants.
@@ -104,7 +107,7 @@ impl RewardConfig {
             0.0
         };
         let terminal = match s.terminated {
-            None => 0.0,
+            None | Some(Termination::Completed) => 0.0,
             Some(Termination::Other) => -1.0,
             Some(Termination::Collision | Termination::RedLight) => -1.0 - s.speed_mps.abs(),
         };
