@@ -174,29 +174,69 @@ fn bytes_of(name: &str, tensor: &Tensor) -> Result<Bytes, CheckpointError> {
 /// Writes `model` to `path` (through a temporary file, so a crash never
 /// leaves a half-written checkpoint), with `extra` metadata beside the config.
 pub fn save(model: &Model, path: &Path, extra: &[(&str, String)]) -> Result<(), CheckpointError> {
-    let io = |source| CheckpointError::Io {
+    let config = serde_json::to_string(model.config()).map_err(|e| CheckpointError::Io {
         path: path.to_owned(),
-        source,
-    };
-    let mut variables: Vec<(String, Tensor)> = model.var_store().variables().into_iter().collect();
-    variables.sort_by(|a, b| a.0.cmp(&b.0));
-    let bytes = variables
-        .iter()
-        .map(|(name, tensor)| Ok((name.clone(), bytes_of(name, tensor)?)))
-        .collect::<Result<Vec<_>, CheckpointError>>()?;
-    let config = serde_json::to_string(model.config()).map_err(|e| io(std::io::Error::other(e)))?;
+        source: std::io::Error::other(e),
+    })?;
     let mut metadata: HashMap<String, String> = extra
         .iter()
         .map(|(k, v)| ((*k).to_owned(), v.clone()))
         .collect();
     metadata.insert(FORMAT_KEY.into(), FORMAT.into());
     metadata.insert(CONFIG_KEY.into(), config);
+    let variables: Vec<(String, Tensor)> = model.var_store().variables().into_iter().collect();
+    write_tensors(path, &variables, metadata)
+}
+
+/// Writes named tensors and metadata to a safetensors file at `path`
+/// (sorted by name; through a temporary file, renamed into place).
+pub fn write_tensors(
+    path: &Path,
+    tensors: &[(String, Tensor)],
+    metadata: HashMap<String, String>,
+) -> Result<(), CheckpointError> {
+    let io = |source| CheckpointError::Io {
+        path: path.to_owned(),
+        source,
+    };
+    let mut bytes = tensors
+        .iter()
+        .map(|(name, tensor)| Ok((name.clone(), bytes_of(name, tensor)?)))
+        .collect::<Result<Vec<_>, CheckpointError>>()?;
+    bytes.sort_by(|a, b| a.0.cmp(&b.0));
     let serialised =
         safetensors::tensor::serialize(bytes.iter().map(|(n, b)| (n.as_str(), b)), &Some(metadata))
             .map_err(|e| io(std::io::Error::other(e.to_string())))?;
     let partial = path.with_extension("safetensors.partial");
     std::fs::write(&partial, serialised).map_err(io)?;
     std::fs::rename(&partial, path).map_err(io)
+}
+
+/// Every tensor of a safetensors file (on the CPU) and its metadata.
+pub fn read_tensors(
+    path: &Path,
+) -> Result<(HashMap<String, Tensor>, HashMap<String, String>), CheckpointError> {
+    let buffer = std::fs::read(path).map_err(|source| CheckpointError::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    let format = |e: safetensors::SafeTensorError| CheckpointError::Format {
+        path: path.to_owned(),
+        reason: format!("{e:?}"),
+    };
+    let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format)?;
+    let metadata = metadata.metadata().clone().unwrap_or_default();
+    let file = SafeTensors::deserialize(&buffer).map_err(format)?;
+    let mut tensors = HashMap::new();
+    for (name, view) in file.tensors() {
+        let kind = kind_of(view.dtype()).ok_or_else(|| CheckpointError::Format {
+            path: path.to_owned(),
+            reason: format!("tensor {name} has dtype {:?}", view.dtype()),
+        })?;
+        let shape: Vec<i64> = view.shape().iter().map(|&d| d as i64).collect();
+        tensors.insert(name, Tensor::from_data_size(view.data(), &shape, kind));
+    }
+    Ok((tensors, metadata))
 }
 
 /// The metadata of a checkpoint (config and extras), without its tensors.

@@ -15,7 +15,9 @@
 //! truth and events, vectorised rollouts over the bridge, `detrive expert
 //! train` (issue #10).
 
+pub mod adam;
 pub mod beta;
+pub mod learner;
 pub mod net;
 pub mod observe;
 pub mod ppo;

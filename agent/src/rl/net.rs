@@ -14,7 +14,7 @@ use tch::{Kind, Tensor};
 use super::beta::Beta;
 
 /// Input sizes of the network.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct RoachConfig {
     /// Planes of the bird's-eye view (the adapters' 12 Roach channels).
     pub bev_channels: i64,

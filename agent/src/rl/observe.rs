@@ -256,7 +256,8 @@ pub fn outcome(events: &[Event], episodes: &[Episode]) -> Outcome {
         if let EpisodePhase::End { reason, .. } = &e.phase {
             out = match reason {
                 EndReason::RouteCompleted => Outcome::Terminated(Termination::Completed),
-                EndReason::RouteDeviation | EndReason::AgentBlocked | EndReason::RouteTimeout => {
+                EndReason::AgentBlocked => Outcome::Terminated(Termination::Blocked),
+                EndReason::RouteDeviation | EndReason::RouteTimeout => {
                     Outcome::Terminated(Termination::Other)
                 }
                 EndReason::Aborted | EndReason::SimulatorShutdown => Outcome::Truncated,
@@ -449,6 +450,10 @@ mod tests {
         );
         assert_eq!(
             outcome(&[], &[end(EndReason::AgentBlocked)]),
+            Outcome::Terminated(Termination::Blocked)
+        );
+        assert_eq!(
+            outcome(&[], &[end(EndReason::RouteDeviation)]),
             Outcome::Terminated(Termination::Other)
         );
         assert_eq!(

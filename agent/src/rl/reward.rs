@@ -25,7 +25,9 @@ pub enum Termination {
     Collision,
     /// Driving through a red light.
     RedLight,
-    /// Leaving the route, being blocked, or running out of time.
+    /// Standing still with nothing ahead for too long.
+    Blocked,
+    /// Leaving the route or running out of time.
     Other,
     /// Reaching the end of the route: the episode ends without a penalty.
     Completed,
@@ -108,7 +110,7 @@ impl RewardConfig {
         };
         let terminal = match s.terminated {
             None | Some(Termination::Completed) => 0.0,
-            Some(Termination::Other) => -1.0,
+            Some(Termination::Other | Termination::Blocked) => -1.0,
             Some(Termination::Collision | Termination::RedLight) => -1.0 - s.speed_mps.abs(),
         };
         Reward {

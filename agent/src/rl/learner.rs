@@ -1,0 +1,860 @@
+//! The PPO learner that serves many vehicles, in many worlds, at once: each
+//! world's bridge calls [`LearnerPolicy::act`] from its own policy thread;
+//! all of them share one network, one rollout buffer and one optimiser.
+//!
+//! Rollouts are synchronous, as in a vectorised environment: every vehicle
+//! contributes `steps_per_vehicle` transitions to an update. A vehicle whose
+//! share is full waits (its simulator waits with it, in lockstep) until the
+//! last one fills its share and runs the update; then all go on with the
+//! new network. A vehicle that sends nothing for `wait_timeout` does not
+//! hold the others up: the update runs without it (logged).
+//!
+//! Determinism: a vehicle's action sample depends only on the seed, its
+//! world, its id, the episode and the step (see [`super::rng`]); an update
+//! sees the transitions in (world, vehicle, step) order and shuffles them
+//! with a generator keyed by the seed and the update's number. With the
+//! simulators deterministic, one thread for libtorch and every vehicle's
+//! share full at each update, a seed gives the same run.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::{Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use detrive_bridge::{Decision, Observation, Policy, PolicyError};
+use detrive_protocol::Controls;
+use serde::{Deserialize, Serialize};
+use tch::nn::VarStore;
+use tch::{Device, Kind, Tensor};
+
+use super::adam::Adam;
+use super::beta::Beta;
+use super::net::{RoachConfig, RoachPolicy};
+use super::observe::{Bev, Outcome, STATE_DIM, outcome, state_vector};
+use super::ppo::{PpoCoefficients, exploration_loss, ppo_loss};
+use super::reward::{RewardConfig, StepState, Termination};
+use super::rng::SplitMix64;
+use crate::model::checkpoint::{self, CheckpointError};
+
+/// The learner's settings (written into every checkpoint).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct LearnerOptions {
+    /// Seed of the network's initialisation, the action samples and the
+    /// minibatch order.
+    pub seed: u64,
+    /// Transitions each vehicle contributes to an update.
+    pub steps_per_vehicle: usize,
+    /// Vehicles to wait for before the first update (all worlds' vehicles).
+    pub vehicles: usize,
+    /// Passes over a rollout (Roach: 20; fewer on a CPU).
+    pub epochs: usize,
+    /// Minibatch size (Roach: 256).
+    pub minibatch: usize,
+    /// Adam's learning rate (Roach: 1e-5 over 10 M steps; this project's
+    /// default is larger for a budget of hours).
+    pub learning_rate: f64,
+    /// Discount.
+    pub gamma: f32,
+    /// GAE's lambda (Roach: 0.9).
+    pub lambda: f32,
+    /// Stop an update's epochs once the KL estimate passes 1.5 times this.
+    pub target_kl: f64,
+    /// Clip of the gradients' global norm (Roach: 0.5).
+    pub max_grad_norm: f64,
+    /// Weight of the exploration prior's KL term (Roach: 0.05).
+    pub exploration_weight: f64,
+    /// Steps before a termination that the prior applies to (Roach: 100).
+    pub exploration_steps: usize,
+    /// Standing still (under 0.1 m/s) with no hazard for this many steps
+    /// ends a trajectory as blocked (10 s at 20 Hz).
+    pub blocked_steps: u32,
+    /// Side of the network's bird's-eye view.
+    pub bev_size: u32,
+    /// The reward's constants.
+    #[serde(skip, default)]
+    pub reward: RewardConfig,
+    /// PPO's clip, value and entropy weights.
+    #[serde(skip, default)]
+    pub ppo: PpoCoefficients,
+    /// How long a vehicle with a full share waits for the others.
+    #[serde(skip, default = "default_wait")]
+    pub wait_timeout: Duration,
+}
+
+fn default_wait() -> Duration {
+    Duration::from_secs(60)
+}
+
+impl Default for LearnerOptions {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            steps_per_vehicle: 512,
+            vehicles: 1,
+            epochs: 4,
+            minibatch: 256,
+            learning_rate: 3e-4,
+            gamma: 0.99,
+            lambda: 0.9,
+            target_kl: 0.03,
+            max_grad_norm: 0.5,
+            exploration_weight: 0.05,
+            exploration_steps: 100,
+            blocked_steps: 200,
+            bev_size: 96,
+            reward: RewardConfig::default(),
+            ppo: PpoCoefficients::default(),
+            wait_timeout: default_wait(),
+        }
+    }
+}
+
+/// The network's action in [0, 1]^2 (acceleration, steer) as controls:
+/// acceleration 2a - 1 is throttle when positive and brake when negative,
+/// steer is 2s - 1 (Roach's mapping).
+pub fn controls(action: [f32; 2]) -> Controls {
+    let acc = 2.0 * action[0] - 1.0;
+    Controls {
+        steer: (2.0 * action[1] - 1.0).clamp(-1.0, 1.0),
+        throttle: acc.clamp(0.0, 1.0),
+        brake: (-acc).clamp(0.0, 1.0),
+    }
+}
+
+/// One observation turned into the network's inputs and the reward's.
+struct Prepared {
+    bev: Vec<u8>,
+    state: [f32; STATE_DIM],
+    step: StepState,
+    outcome: Outcome,
+}
+
+/// Reads one observation; `None` names what is missing.
+fn prepare(obs: &Observation, options: &LearnerOptions) -> Result<Prepared, String> {
+    let gt = &obs.ground_truth;
+    let view = gt
+        .bev
+        .as_ref()
+        .ok_or("no bird's-eye view (serve with ground truth bev)")?;
+    let ego = gt
+        .ego
+        .as_ref()
+        .ok_or("no ego state (serve with ground truth ego)")?;
+    let bev = Bev::new(view).map_err(|e| e.to_string())?;
+    let mut pixels = Vec::with_capacity(12 * (options.bev_size as usize).pow(2));
+    bev.append_input(options.bev_size, &mut pixels)
+        .map_err(|e| e.to_string())?;
+    let (lateral_m, heading_rad) = bev.route_errors().unwrap_or((5.0, 0.0));
+    Ok(Prepared {
+        bev: pixels,
+        state: state_vector(ego, options.reward.v_max),
+        step: StepState {
+            speed_mps: ego.velocity_in_ego_mps[0],
+            hazard_m: bev.hazard_m(),
+            lateral_m,
+            heading_rad,
+            ..StepState::default()
+        },
+        outcome: outcome(&gt.events, &gt.episodes),
+    })
+}
+
+/// The action taken at a step, waiting for the next observation's reward.
+struct Open {
+    bev: Vec<u8>,
+    state: [f32; STATE_DIM],
+    action: [f32; 2],
+    log_prob: f32,
+    value: f32,
+    episode: u64,
+}
+
+/// A finished step.
+struct Transition {
+    open: Open,
+    reward: f32,
+    /// The value of the state it led to (0 after a termination).
+    next_value: f32,
+    /// The advantage does not flow back across this step.
+    chain_end: bool,
+    termination: Option<Termination>,
+}
+
+#[derive(Default)]
+struct Track {
+    closed: Vec<Transition>,
+    open: Option<Open>,
+    previous_steer: f32,
+    still_steps: u32,
+    trajectory_return: f32,
+    last_seen: Option<Instant>,
+}
+
+/// What one update saw and did (a line of the training log).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct UpdateLog {
+    /// The update's number (1-based).
+    pub update: u64,
+    /// Environment steps so far, all vehicles.
+    pub total_steps: u64,
+    /// Transitions in this update.
+    pub samples: usize,
+    /// Mean reward per step.
+    pub mean_reward: f64,
+    /// Returns of the trajectories that ended during this rollout.
+    pub trajectory_returns: Vec<f64>,
+    /// Terminations by kind: collision, red light, blocked, other, completed.
+    pub terminations: [u32; 5],
+    /// Policy, value and entropy terms, averaged over the minibatches run.
+    pub policy_loss: f64,
+    /// Value loss.
+    pub value_loss: f64,
+    /// Entropy.
+    pub entropy: f64,
+    /// The last minibatch's KL estimate.
+    pub approx_kl: f64,
+    /// Mean clip fraction.
+    pub clip_fraction: f64,
+    /// Epochs run (fewer than asked when the KL stopped it).
+    pub epochs: usize,
+    /// Seconds the rollout took (since the previous update).
+    pub rollout_s: f64,
+    /// Seconds the update took.
+    pub update_s: f64,
+    /// Vehicles that were not in this update (they sent nothing in time).
+    pub missing_vehicles: Vec<String>,
+}
+
+fn termination_index(t: Termination) -> usize {
+    match t {
+        Termination::Collision => 0,
+        Termination::RedLight => 1,
+        Termination::Blocked => 2,
+        Termination::Other => 3,
+        Termination::Completed => 4,
+    }
+}
+
+struct State {
+    net: RoachPolicy,
+    vs: VarStore,
+    adam: Adam,
+    tracks: BTreeMap<(String, String), Track>,
+    updates: u64,
+    total_steps: u64,
+    rollout_started: Instant,
+    finished_returns: Vec<f64>,
+    terminations: [u32; 5],
+    log: Vec<UpdateLog>,
+    /// Called after each update with the new log line (checkpoints, plots).
+    on_update: Option<Box<dyn FnMut(&LearnerView<'_>) + Send>>,
+}
+
+/// The learner as its update callback sees it.
+pub struct LearnerView<'a> {
+    /// The network's variables.
+    pub vs: &'a VarStore,
+    /// The optimiser.
+    pub adam: &'a Adam,
+    /// Every update so far.
+    pub log: &'a [UpdateLog],
+    /// The settings.
+    pub options: &'a LearnerOptions,
+    /// The network's input sizes.
+    pub config: RoachConfig,
+}
+
+/// The shared learner.
+pub struct Learner {
+    state: Mutex<State>,
+    updated: Condvar,
+    options: LearnerOptions,
+}
+
+fn roach_config(options: &LearnerOptions) -> RoachConfig {
+    RoachConfig {
+        bev_size: i64::from(options.bev_size),
+        ..RoachConfig::roach()
+    }
+}
+
+impl Learner {
+    /// A fresh learner: the network initialised from the seed.
+    pub fn new(options: LearnerOptions) -> Self {
+        tch::manual_seed(options.seed as i64);
+        let vs = VarStore::new(Device::Cpu);
+        let net = RoachPolicy::new(&vs.root(), roach_config(&options));
+        let params = vs.variables().into_iter().collect();
+        let adam = Adam::new(params, options.learning_rate, Some(options.max_grad_norm));
+        Self {
+            state: Mutex::new(State {
+                net,
+                vs,
+                adam,
+                tracks: BTreeMap::new(),
+                updates: 0,
+                total_steps: 0,
+                rollout_started: Instant::now(),
+                finished_returns: Vec::new(),
+                terminations: [0; 5],
+                log: Vec::new(),
+                on_update: None,
+            }),
+            updated: Condvar::new(),
+            options,
+        }
+    }
+
+    /// A learner that continues from a checkpoint written by
+    /// [`Learner::save`] (its network, optimiser moments, update count and
+    /// log; `options` should be the checkpoint's, see [`read_options`]).
+    pub fn resume(options: LearnerOptions, path: &Path) -> Result<Self, CheckpointError> {
+        let learner = Self::new(options);
+        let (tensors, metadata) = checkpoint::read_tensors(path)?;
+        let bad = |reason: String| CheckpointError::Format {
+            path: path.to_owned(),
+            reason,
+        };
+        {
+            let mut st = learner.lock();
+            let _guard = tch::no_grad_guard();
+            for (name, mut var) in st.vs.variables() {
+                let saved = tensors
+                    .get(&format!("net/{name}"))
+                    .ok_or_else(|| bad(format!("no net/{name}")))?;
+                if saved.size() != var.size() {
+                    return Err(bad(format!("net/{name} has shape {:?}", saved.size())));
+                }
+                var.copy_(saved);
+            }
+            let t = metadata
+                .get(ADAM_T_KEY)
+                .and_then(|t| t.parse().ok())
+                .ok_or_else(|| bad(format!("no {ADAM_T_KEY}")))?;
+            st.adam.load_state(&tensors, t).map_err(bad)?;
+            let log: Vec<UpdateLog> = metadata
+                .get(LOG_KEY)
+                .map(|l| serde_json::from_str(l))
+                .transpose()
+                .map_err(|e| bad(format!("{LOG_KEY}: {e}")))?
+                .unwrap_or_default();
+            st.updates = log.last().map_or(0, |l| l.update);
+            st.total_steps = log.last().map_or(0, |l| l.total_steps);
+            st.log = log;
+        }
+        Ok(learner)
+    }
+
+    fn lock(&self) -> MutexGuard<'_, State> {
+        self.state
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// Sets the function called after every update.
+    pub fn on_update(&self, f: impl FnMut(&LearnerView<'_>) + Send + 'static) {
+        self.lock().on_update = Some(Box::new(f));
+    }
+
+    /// The training log so far.
+    pub fn log(&self) -> Vec<UpdateLog> {
+        self.lock().log.clone()
+    }
+
+    /// Updates done.
+    pub fn updates(&self) -> u64 {
+        self.lock().updates
+    }
+
+    /// Serves one batch of one world: closes the steps these observations
+    /// end, updates when every vehicle's share is full, then samples the
+    /// next actions.
+    pub fn act(&self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
+        let o = &self.options;
+        let prepared = batch
+            .iter()
+            .map(|obs| {
+                prepare(obs, o).map_err(|why| {
+                    PolicyError(format!("vehicle {}: {why}", obs.header.vehicle.as_str()))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let keys: Vec<(String, String)> = batch
+            .iter()
+            .map(|obs| {
+                (
+                    obs.header.world.as_str().to_owned(),
+                    obs.header.vehicle.as_str().to_owned(),
+                )
+            })
+            .collect();
+        let mut st = self.lock();
+        let (bev, state) = inputs(&prepared, o);
+        let values = tch::no_grad(|| st.net.forward(&bev, &state).value);
+        let values = floats(&values);
+        for ((p, key), (obs, value)) in prepared.iter().zip(&keys).zip(batch.iter().zip(&values)) {
+            st.close(key, obs.header.episode, p, *value, o);
+        }
+        let generation = st.updates;
+        let deadline = Instant::now() + o.wait_timeout;
+        loop {
+            if st.updates != generation {
+                break; // another world's thread ran the update
+            }
+            if st.all_full(o) {
+                st.update(o);
+                self.updated.notify_all();
+                break;
+            }
+            if !keys.iter().any(|k| st.tracks[k].closed.len() >= o.steps_per_vehicle) {
+                break; // this batch's shares are not full yet
+            }
+            let now = Instant::now();
+            if now >= deadline {
+                tracing::warn!(
+                    waited_s = o.wait_timeout.as_secs_f64(),
+                    "some vehicles sent nothing in time; updating without them"
+                );
+                st.update(o);
+                self.updated.notify_all();
+                break;
+            }
+            st = self
+                .updated
+                .wait_timeout(st, deadline - now)
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .0;
+        }
+        // The actions come from the network as it is now (updated or not).
+        let out = tch::no_grad(|| st.net.forward(&bev, &state));
+        let alpha = floats(&out.dist.alpha);
+        let beta = floats(&out.dist.beta);
+        let mut actions = Vec::with_capacity(2 * batch.len());
+        for (i, obs) in batch.iter().enumerate() {
+            let mut g = SplitMix64::keyed(&[
+                o.seed,
+                hash(obs.header.world.as_str()),
+                hash(obs.header.vehicle.as_str()),
+                obs.header.episode,
+                obs.header.step,
+            ]);
+            for d in 0..2 {
+                let x = g.beta(f64::from(alpha[2 * i + d]), f64::from(beta[2 * i + d]));
+                actions.push(x.clamp(1e-4, 1.0 - 1e-4) as f32);
+            }
+        }
+        let action_t = Tensor::from_slice(&actions).view([batch.len() as i64, 2]);
+        let log_probs = floats(&out.dist.log_prob(&action_t));
+        let values = floats(&out.value);
+        let mut decisions = Vec::with_capacity(batch.len());
+        for (i, (p, key)) in prepared.into_iter().zip(keys).enumerate() {
+            let action = [actions[2 * i], actions[2 * i + 1]];
+            let track = st.tracks.entry(key).or_default();
+            track.open = Some(Open {
+                bev: p.bev,
+                state: p.state,
+                action,
+                log_prob: log_probs[i],
+                value: values[i],
+                episode: batch[i].header.episode,
+            });
+            track.last_seen = Some(Instant::now());
+            decisions.push(controls(action).into());
+        }
+        Ok(decisions)
+    }
+}
+
+/// A tensor's values, flattened, as f32.
+fn floats(t: &Tensor) -> Vec<f32> {
+    let t = t.to_kind(Kind::Float).contiguous().flatten(0, -1);
+    let n = t.numel();
+    let mut out = vec![0f32; n];
+    t.copy_data(&mut out, n);
+    out
+}
+
+fn hash(s: &str) -> u64 {
+    // FNV-1a: stable across runs and platforms (std's hasher is not).
+    let mut h = 0xcbf2_9ce4_8422_2325u64;
+    for b in s.bytes() {
+        h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+/// Stacks prepared observations into the network's inputs.
+fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
+    let s = i64::from(o.bev_size);
+    let n = prepared.len() as i64;
+    let pixels: Vec<u8> = prepared.iter().flat_map(|p| p.bev.iter().copied()).collect();
+    let state: Vec<f32> = prepared.iter().flat_map(|p| p.state).collect();
+    (
+        Tensor::from_slice(&pixels).view([n, 12, s, s]),
+        Tensor::from_slice(&state).view([n, STATE_DIM as i64]),
+    )
+}
+
+impl State {
+    /// Ends the vehicle's open step with what observation `p` says about it.
+    fn close(&mut self, key: &(String, String), episode: u64, p: &Prepared, value: f32, o: &LearnerOptions) {
+        let track = self.tracks.entry(key.clone()).or_default();
+        let Some(open) = track.open.take() else {
+            return;
+        };
+        let mut termination = match p.outcome {
+            Outcome::Terminated(t) => Some(t),
+            Outcome::Truncated => {
+                track.trajectory_return = 0.0;
+                return; // not learnt from
+            }
+            Outcome::Continues if open.episode != episode => {
+                // A new episode without the old one's end: cut, not learnt from.
+                track.trajectory_return = 0.0;
+                return;
+            }
+            Outcome::Continues => None,
+        };
+        let still = p.step.speed_mps.abs() < 0.1 && p.step.hazard_m.is_none();
+        track.still_steps = if still { track.still_steps + 1 } else { 0 };
+        if termination.is_none() && track.still_steps >= o.blocked_steps {
+            termination = Some(Termination::Blocked);
+        }
+        let steer = 2.0 * open.action[1] - 1.0;
+        let reward = o
+            .reward
+            .reward(&StepState {
+                steer,
+                previous_steer: track.previous_steer,
+                terminated: termination,
+                ..p.step
+            })
+            .total;
+        track.previous_steer = steer;
+        track.trajectory_return += reward;
+        if let Some(t) = termination {
+            self.terminations[termination_index(t)] += 1;
+            self.finished_returns.push(f64::from(track.trajectory_return));
+            track.trajectory_return = 0.0;
+            track.still_steps = 0;
+        }
+        track.closed.push(Transition {
+            open,
+            reward,
+            next_value: if termination.is_some() { 0.0 } else { value },
+            chain_end: termination.is_some(),
+            termination,
+        });
+        self.total_steps += 1;
+    }
+
+    fn all_full(&self, o: &LearnerOptions) -> bool {
+        self.tracks.len() >= o.vehicles
+            && self
+                .tracks
+                .values()
+                .all(|t| t.closed.len() >= o.steps_per_vehicle)
+    }
+
+    /// One PPO update over every closed transition.
+    fn update(&mut self, o: &LearnerOptions) {
+        let started = Instant::now();
+        let mut missing = Vec::new();
+        let mut rows: Vec<Transition> = Vec::new();
+        let (mut advantages, mut returns) = (Vec::new(), Vec::new());
+        let (mut prior_mask, mut prior_acc) = (Vec::new(), Vec::new());
+        for ((world, vehicle), track) in &mut self.tracks {
+            if track.closed.len() < o.steps_per_vehicle {
+                missing.push(format!("{world}/{vehicle}"));
+            }
+            let closed = std::mem::take(&mut track.closed);
+            // GAE with the chain cut at terminations.
+            let n = closed.len();
+            let mut adv = vec![0f32; n];
+            let mut running = 0f32;
+            for t in (0..n).rev() {
+                let c = &closed[t];
+                let carry = if c.chain_end || t + 1 == n { 0.0 } else { 1.0 };
+                let delta = c.reward + o.gamma * c.next_value - c.open.value;
+                running = delta + o.gamma * o.lambda * carry * running;
+                adv[t] = running;
+            }
+            // The exploration prior on the steps that led to a termination:
+            // brake after a collision or a red light, accelerate after being
+            // blocked (Roach's priors; the steer prior is uniform).
+            let mut mask = vec![0f32; n];
+            let mut acc = vec![[1f32, 1f32]; n];
+            for t in 0..n {
+                let prior = match closed[t].termination {
+                    Some(Termination::Collision | Termination::RedLight) => [1.0, 2.5],
+                    Some(Termination::Blocked) => [2.5, 1.0],
+                    _ => continue,
+                };
+                for back in (0..=t).rev().take(o.exploration_steps) {
+                    if back < t && closed[back].chain_end {
+                        break;
+                    }
+                    mask[back] = 1.0;
+                    acc[back] = prior;
+                }
+            }
+            for (t, c) in closed.iter().enumerate() {
+                returns.push(adv[t] + c.open.value);
+            }
+            advantages.extend(adv);
+            prior_mask.extend(mask);
+            prior_acc.extend(acc);
+            rows.extend(closed);
+        }
+        let n = rows.len();
+        let rollout_s = self.rollout_started.elapsed().as_secs_f64();
+        let mean_reward = rows.iter().map(|r| f64::from(r.reward)).sum::<f64>() / n.max(1) as f64;
+        let s = i64::from(o.bev_size);
+        let bev = Tensor::from_slice(
+            &rows
+                .iter()
+                .flat_map(|r| r.open.bev.iter().copied())
+                .collect::<Vec<u8>>(),
+        )
+        .view([n as i64, 12, s, s]);
+        let state = Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
+            .view([n as i64, STATE_DIM as i64]);
+        let action = Tensor::from_slice(&rows.iter().flat_map(|r| r.open.action).collect::<Vec<f32>>())
+            .view([n as i64, 2]);
+        let old_log_prob =
+            Tensor::from_slice(&rows.iter().map(|r| r.open.log_prob).collect::<Vec<f32>>());
+        let advantages = Tensor::from_slice(&advantages);
+        let returns = Tensor::from_slice(&returns);
+        let mask = Tensor::from_slice(&prior_mask);
+        let prior_alpha = Tensor::from_slice(
+            &prior_acc.iter().flat_map(|a| [a[0], 1.0]).collect::<Vec<f32>>(),
+        )
+        .view([n as i64, 2]);
+        let prior_beta = Tensor::from_slice(
+            &prior_acc.iter().flat_map(|a| [a[1], 1.0]).collect::<Vec<f32>>(),
+        )
+        .view([n as i64, 2]);
+        let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
+        let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
+        let mut order: Vec<i64> = (0..n as i64).collect();
+        'epochs: for epoch in 0..o.epochs {
+            epochs_run = epoch + 1;
+            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, epoch as u64]);
+            for i in (1..order.len()).rev() {
+                let j = (g.next_u64() % (i as u64 + 1)) as usize;
+                order.swap(i, j);
+            }
+            for chunk in order.chunks(o.minibatch.max(1)) {
+                let idx = Tensor::from_slice(chunk);
+                let out = self
+                    .net
+                    .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
+                let adv = advantages.index_select(0, &idx);
+                let adv = if chunk.len() > 1 {
+                    (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
+                } else {
+                    adv
+                };
+                let a = action.index_select(0, &idx);
+                let loss = ppo_loss(
+                    &out.dist.log_prob(&a),
+                    &old_log_prob.index_select(0, &idx),
+                    &adv,
+                    &out.value,
+                    &returns.index_select(0, &idx),
+                    &out.dist.entropy(),
+                    o.ppo,
+                );
+                let prior = Beta::new(
+                    prior_alpha.index_select(0, &idx),
+                    prior_beta.index_select(0, &idx),
+                );
+                let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
+                let total = &loss.total + o.exploration_weight * explore;
+                self.adam.zero_grad();
+                total.backward();
+                self.adam.step();
+                policy_sum += loss.policy.double_value(&[]);
+                value_sum += loss.value.double_value(&[]);
+                entropy_sum += loss.entropy.double_value(&[]);
+                clip_sum += loss.clip_fraction;
+                approx_kl = loss.approx_kl;
+                minibatches += 1;
+                if approx_kl > 1.5 * o.target_kl {
+                    break 'epochs;
+                }
+            }
+        }
+        self.updates += 1;
+        let m = minibatches.max(1) as f64;
+        let line = UpdateLog {
+            update: self.updates,
+            total_steps: self.total_steps,
+            samples: n,
+            mean_reward,
+            trajectory_returns: std::mem::take(&mut self.finished_returns),
+            terminations: std::mem::take(&mut self.terminations),
+            policy_loss: policy_sum / m,
+            value_loss: value_sum / m,
+            entropy: entropy_sum / m,
+            approx_kl,
+            clip_fraction: clip_sum / m,
+            epochs: epochs_run,
+            rollout_s,
+            update_s: started.elapsed().as_secs_f64(),
+            missing_vehicles: missing,
+        };
+        tracing::info!(
+            update = line.update,
+            steps = line.total_steps,
+            samples = line.samples,
+            mean_reward = format!("{:.3}", line.mean_reward),
+            finished = line.trajectory_returns.len(),
+            kl = format!("{:.4}", line.approx_kl),
+            update_s = format!("{:.1}", line.update_s),
+            "PPO update"
+        );
+        self.log.push(line);
+        if let Some(mut f) = self.on_update.take() {
+            f(&LearnerView {
+                vs: &self.vs,
+                adam: &self.adam,
+                log: &self.log,
+                options: o,
+                config: self.net.config(),
+            });
+            self.on_update = Some(f);
+        }
+        self.rollout_started = Instant::now();
+    }
+}
+
+/// Metadata keys of an expert checkpoint.
+pub const FORMAT_VALUE: &str = "detrive-expert/1";
+const ADAM_T_KEY: &str = "detrive.expert.adam_t";
+const LOG_KEY: &str = "detrive.expert.log";
+const OPTIONS_KEY: &str = "detrive.expert.options";
+const CONFIG_KEY: &str = "detrive.expert.config";
+
+impl LearnerView<'_> {
+    /// Writes the network, the optimiser's moments, the options and the
+    /// log to `path` (atomically).
+    pub fn save(&self, path: &Path) -> Result<(), CheckpointError> {
+        let mut tensors: Vec<(String, Tensor)> = self
+            .vs
+            .variables()
+            .into_iter()
+            .map(|(name, t)| (format!("net/{name}"), t))
+            .collect();
+        tensors.extend(self.adam.state());
+        let json = |r: serde_json::Result<String>| {
+            r.map_err(|e| CheckpointError::Format {
+                path: path.to_owned(),
+                reason: e.to_string(),
+            })
+        };
+        let metadata = [
+            (checkpoint::FORMAT_KEY.to_owned(), FORMAT_VALUE.to_owned()),
+            (ADAM_T_KEY.to_owned(), self.adam.t.to_string()),
+            (LOG_KEY.to_owned(), json(serde_json::to_string(self.log))?),
+            (OPTIONS_KEY.to_owned(), json(serde_json::to_string(self.options))?),
+            (CONFIG_KEY.to_owned(), json(serde_json::to_string(&self.config))?),
+        ]
+        .into_iter()
+        .collect();
+        checkpoint::write_tensors(path, &tensors, metadata)
+    }
+}
+
+/// The options a checkpoint was trained with.
+pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
+    let metadata = checkpoint::read_metadata(path)?;
+    let bad = |reason: String| CheckpointError::Format {
+        path: path.to_owned(),
+        reason,
+    };
+    if metadata.get(checkpoint::FORMAT_KEY).map(String::as_str) != Some(FORMAT_VALUE) {
+        return Err(bad(format!("not an expert checkpoint ({FORMAT_VALUE})")));
+    }
+    let text = metadata
+        .get(OPTIONS_KEY)
+        .ok_or_else(|| bad(format!("no {OPTIONS_KEY}")))?;
+    serde_json::from_str(text).map_err(|e| bad(format!("{OPTIONS_KEY}: {e}")))
+}
+
+/// A [`Policy`] handle on a shared learner, one per world.
+pub struct LearnerPolicy(pub std::sync::Arc<Learner>);
+
+impl Policy for LearnerPolicy {
+    fn name(&self) -> &str {
+        "ppo-learner"
+    }
+
+    fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
+        self.0.act(batch)
+    }
+}
+
+/// The trained expert as a driving policy: the Beta distributions' means
+/// (no sampling), from the ground truth.
+pub struct ExpertPolicy {
+    net: RoachPolicy,
+    _vs: VarStore,
+    options: LearnerOptions,
+}
+
+impl ExpertPolicy {
+    /// Loads an expert checkpoint.
+    pub fn load(path: &Path) -> Result<Self, CheckpointError> {
+        let options = read_options(path)?;
+        let learner = Learner::resume(options.clone(), path)?;
+        let st = learner
+            .state
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        Ok(Self {
+            net: st.net,
+            _vs: st.vs,
+            options,
+        })
+    }
+}
+
+impl Policy for ExpertPolicy {
+    fn name(&self) -> &str {
+        "rl-expert"
+    }
+
+    fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
+        let prepared = batch
+            .iter()
+            .map(|obs| prepare(obs, &self.options).map_err(PolicyError))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (bev, state) = inputs(&prepared, &self.options);
+        let mean = tch::no_grad(|| self.net.forward(&bev, &state).dist.mean());
+        let mean = floats(&mean);
+        Ok(mean
+            .chunks(2)
+            .map(|a| controls([a[0], a[1]]).into())
+            .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn actions_map_to_controls_as_roach() {
+        let c = controls([1.0, 0.5]);
+        assert_eq!((c.throttle, c.brake, c.steer), (1.0, 0.0, 0.0));
+        let c = controls([0.25, 0.0]);
+        assert_eq!((c.throttle, c.brake, c.steer), (0.0, 0.5, -1.0));
+    }
+
+    #[test]
+    fn names_hash_stably() {
+        // FNV-1a of "a" (a published test vector).
+        assert_eq!(hash("a"), 0xaf63_dc4c_8601_ec8c);
+    }
+}
