@@ -156,6 +156,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             "dagger",
             detrive_agent::policy::ModelPolicy::new(model),
             &dir.join("agent.json"),
+            false,
         )?;
         crate::eval_cmd::wait_child(&mut collector, "the collector", &dir.join("collect.log"))?;
         // 2. Half new, half old.

@@ -8,7 +8,9 @@ use std::time::Duration;
 use anyhow::{Context, bail};
 use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
+use detrive_agent::rl::learner::{self, ExpertPolicy};
 use detrive_agent::video::{VideoOptions, VideoWriter};
+use detrive_bridge::Policy;
 use detrive_bridge::ZenohArgs;
 use detrive_bridge::cli::ServeArgs;
 use serde_json::Value;
@@ -60,7 +62,7 @@ pub enum Sim {
 
 impl Sim {
     /// The adapter's Python module and its name in results.
-    fn module(self) -> (&'static str, &'static str) {
+    pub fn module(self) -> (&'static str, &'static str) {
         match self {
             Self::Mujoco => ("detrive_sim.mujoco", "mujoco"),
             Self::Sumo => ("detrive_sim.sumo", "sumo"),
@@ -80,7 +82,10 @@ pub struct EvalArgs {
     /// Only these scenarios (repeatable) instead of the whole suite.
     #[arg(long)]
     scenario: Vec<String>,
-    /// A checkpoint (Detrive or CILRS), or `expert` for the privileged autopilot.
+    /// A checkpoint (Detrive or CILRS), an RL expert's checkpoint
+    /// (`detrive expert train`: it drives from the bird's-eye view, which
+    /// the simulator then publishes), or `expert` for the rule-based
+    /// privileged autopilot.
     #[arg(long)]
     policy: String,
     /// Output directory: results.json, the simulator's summary, logs.
@@ -141,8 +146,9 @@ pub fn free_endpoint() -> anyhow::Result<String> {
 pub fn serve_child_world(
     endpoint: &str,
     world: &str,
-    policy: ModelPolicy,
+    policy: impl Policy,
     report: &Path,
+    ground_truth: bool,
 ) -> anyhow::Result<()> {
     let zenoh = ZenohArgs {
         connect: vec![endpoint.to_owned()],
@@ -165,7 +171,7 @@ pub fn serve_child_world(
         "60",
     ])?
     .serve;
-    let json = crate::serve_report(zenoh, &serve, policy, None)?;
+    let json = crate::serve_report(zenoh, &serve, policy, None, ground_truth)?;
     std::fs::write(report, json).with_context(|| format!("writing {}", report.display()))
 }
 
@@ -195,7 +201,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         .with_context(|| format!("resolving {}", args.out.display()))?;
     let args = EvalArgs { out, ..args };
     let expert = args.policy == "expert";
-    let model = if expert {
+    let rl_expert = !expert && is_rl_expert(Path::new(&args.policy));
+    let model = if expert || rl_expert {
         None
     } else {
         tch::set_num_threads(args.threads);
@@ -233,6 +240,9 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     if let Some(n) = args.max_steps {
         sim.args(["--max-steps", &n.to_string()]);
     }
+    if rl_expert {
+        sim.args(["--privileged", "bev,ego"]);
+    }
     let log = std::fs::File::create(args.out.join("simulator.log"))?;
     sim.stdout(Stdio::null()).stderr(log);
     let mut child = sim
@@ -259,7 +269,25 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         let policy = args
             .video
             .attach(ModelPolicy::new(model), video_dir.as_deref())?;
-        serve_child_world(&endpoint, "eval", policy, &args.out.join("agent.json"))?;
+        serve_child_world(
+            &endpoint,
+            "eval",
+            policy,
+            &args.out.join("agent.json"),
+            false,
+        )?;
+    } else if rl_expert {
+        let path = Path::new(&args.policy);
+        tch::set_num_threads(args.threads);
+        let policy =
+            ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?;
+        serve_child_world(
+            &endpoint,
+            "eval",
+            policy,
+            &args.out.join("agent.json"),
+            true,
+        )?;
     }
     wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;
     let summary: Value = serde_json::from_str(&std::fs::read_to_string(&summary)?)?;
@@ -294,13 +322,20 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "trajectories over the map: {}/plots/<route>.png",
         args.out.display()
     );
-    if let Some(dir) = video_dir.as_deref().filter(|_| !expert) {
+    if let Some(dir) = video_dir.as_deref().filter(|_| !expert && !rl_expert) {
         eprintln!(
             "front camera with the model's waypoints and boxes: {}/<route>-<vehicle>.gif",
             dir.display()
         );
     }
     Ok(results)
+}
+
+/// Whether `path` is a checkpoint of `detrive expert train`.
+fn is_rl_expert(path: &Path) -> bool {
+    checkpoint::read_metadata(path).is_ok_and(|m| {
+        m.get(checkpoint::FORMAT_KEY).map(String::as_str) == Some(learner::FORMAT_VALUE)
+    })
 }
 
 /// Renames `<vehicle>-episode<k>.gif` after the route episode k drove:

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 mod dagger_cmd;
 mod eval_cmd;
+mod expert_cmd;
 mod model_cmd;
 mod train_cmd;
 
@@ -301,6 +302,11 @@ enum Command {
     ///
     /// Example: `detrive dagger --init runs/compact/best.safetensors --data data/mujoco-train --out runs/dagger`
     Dagger(dagger_cmd::DaggerArgs),
+    /// The RL expert (Roach-style PPO on the bird's-eye view): `train`.
+    Expert {
+        #[command(subcommand)]
+        command: expert_cmd::ExpertCommand,
+    },
     /// Train a model by imitation from collected shards.
     ///
     /// Example: `detrive train --config compact --data data/mujoco-train --out runs/compact`
@@ -363,7 +369,7 @@ fn serve_with<P: Policy>(
     policy: P,
     duration_s: Option<f64>,
 ) -> anyhow::Result<()> {
-    let json = serve_report(zenoh, &serve, policy, duration_s)?;
+    let json = serve_report(zenoh, &serve, policy, duration_s, false)?;
     println!("{json}");
     Ok(())
 }
@@ -374,8 +380,16 @@ fn serve_report<P: Policy>(
     serve: &ServeArgs,
     policy: P,
     duration_s: Option<f64>,
+    ground_truth: bool,
 ) -> anyhow::Result<String> {
-    let config = serve.config()?;
+    let mut config = serve.config()?;
+    if ground_truth {
+        // The RL expert reads the bird's-eye view and the ego state.
+        config.ground_truth = vec![
+            detrive_protocol::Privileged::Bev,
+            detrive_protocol::Privileged::Ego,
+        ];
+    }
     let shutdown = async move {
         match duration_s {
             Some(s) => tokio::time::sleep(std::time::Duration::from_secs_f64(s)).await,
@@ -504,6 +518,10 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Dagger(args) => {
             dagger_cmd::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Expert { command } => {
+            expert_cmd::run(command)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Train(args) => {

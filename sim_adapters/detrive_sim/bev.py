@@ -60,11 +60,16 @@ class BevGrid:
         col = self.ego_px[0] - left * self.ppm
         row = self.ego_px[1] - fwd * self.ppm
         r = radius_m * self.ppm
-        k = math.ceil(r)
+        k = math.ceil(r) + 1
         oy, ox = np.mgrid[-k : k + 1, -k : k + 1]
-        keep = oy**2 + ox**2 <= r * r
-        rr = (np.round(row)[:, None] + oy[keep][None, :]).astype(int).ravel()
-        cc = (np.round(col)[:, None] + ox[keep][None, :]).astype(int).ravel()
+        # Pixels whose centres lie within the radius of each point (pixel i
+        # spans [i, i + 1), its centre is i + 0.5): the disk is centred on the
+        # point itself, not on the pixel the point falls in.
+        base_r, base_c = np.floor(row)[:, None], np.floor(col)[:, None]
+        rr = base_r + oy.ravel()[None, :]
+        cc = base_c + ox.ravel()[None, :]
+        inside = (rr + 0.5 - row[:, None]) ** 2 + (cc + 0.5 - col[:, None]) ** 2 <= r * r
+        rr, cc = rr[inside].astype(int), cc[inside].astype(int)
         ok = (rr >= 0) & (rr < self.size) & (cc >= 0) & (cc < self.size)
         plane[rr[ok], cc[ok]] = 255
         return plane

@@ -1,6 +1,8 @@
 """Plots of driven routes: the ego's trajectory over the map, coloured by
 speed, with the planned route and every infraction marked, one PNG per
-route (``run --plots DIR``, which ``detrive eval`` turns on).
+route (``run --plots DIR``, which ``detrive eval`` turns on); and the RL
+expert's training curves (``python -m detrive_sim.plots rewards LOG PNG``,
+which ``detrive expert train`` runs after every update).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import numpy as np
 from . import protocol as p
 from . import scoring
 
-__all__ = ["RoadMap", "Trace", "trajectory_png"]
+__all__ = ["RoadMap", "Trace", "reward_curves_png", "trajectory_png"]
 
 
 @dataclass
@@ -122,3 +124,77 @@ def trajectory_png(
         partial.replace(path)
     finally:
         plt.close(fig)
+
+
+def reward_curves_png(log: list[dict], path: Path) -> None:
+    """The RL expert's training log (``expert_log.json``: one entry per PPO
+    update) as three panels over environment steps: mean reward per step
+    and the returns of the trajectories that ended; terminations by kind;
+    the KL estimate and the entropy."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = [u["total_steps"] for u in log]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    ax = axes[0]
+    ax.plot(steps, [u["mean_reward"] for u in log], "o-", color="tab:blue", label="reward per step")
+    ax.set_ylabel("reward per step")
+    ax.grid(alpha=0.3)
+    twin = ax.twinx()
+    xs = [s for u, s in zip(log, steps, strict=True) for _ in u["trajectory_returns"]]
+    ys = [r for u in log for r in u["trajectory_returns"]]
+    twin.scatter(xs, ys, s=8, color="tab:orange", alpha=0.5, label="trajectory returns")
+    means = [
+        (s, float(np.mean(u["trajectory_returns"])))
+        for u, s in zip(log, steps, strict=True)
+        if u["trajectory_returns"]
+    ]
+    if means:
+        twin.plot(*zip(*means, strict=True), color="tab:orange", label="mean return")
+    twin.set_ylabel("return of an ended trajectory")
+    ax.legend(loc="upper left")
+    twin.legend(loc="lower right")
+    ax.set_title("RL expert training")
+    kinds = ["collision", "red light", "blocked", "other", "completed"]
+    bottom = np.zeros(len(log))
+    for k, name in enumerate(kinds):
+        counts = np.array([u["terminations"][k] for u in log], dtype=float)
+        width = (steps[-1] - steps[0]) / max(len(log) - 1, 1) * 0.8 if len(log) > 1 else 1.0
+        axes[1].bar(steps, counts, width=width, bottom=bottom, label=name)
+        bottom += counts
+    axes[1].set_ylabel("terminations per update")
+    axes[1].legend(fontsize=8, ncol=5)
+    axes[2].plot(steps, [u["approx_kl"] for u in log], "o-", label="KL estimate")
+    axes[2].set_ylabel("KL")
+    twin = axes[2].twinx()
+    twin.plot(steps, [u["entropy"] for u in log], "s-", color="tab:green", label="entropy")
+    twin.set_ylabel("entropy")
+    axes[2].set_xlabel("environment steps (all vehicles)")
+    axes[2].legend(loc="upper left")
+    twin.legend(loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+    import json
+
+    parser = argparse.ArgumentParser(prog="python -m detrive_sim.plots", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    rewards = sub.add_parser("rewards", help="the RL expert's training curves from expert_log.json")
+    rewards.add_argument("log", type=Path)
+    rewards.add_argument("png", type=Path)
+    args = parser.parse_args(argv)
+    log = json.loads(args.log.read_text())
+    if not log:
+        parser.error(f"{args.log}: no updates yet")
+    reward_curves_png(log, args.png)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -103,7 +103,11 @@ impl Adam {
                 let key = format!("{prefix}/{name}");
                 let saved = tensors.get(&key).ok_or_else(|| format!("no {key}"))?;
                 if saved.size() != p.size() {
-                    return Err(format!("{key} has shape {:?}, not {:?}", saved.size(), p.size()));
+                    return Err(format!(
+                        "{key} has shape {:?}, not {:?}",
+                        saved.size(),
+                        p.size()
+                    ));
                 }
                 slot.copy_(saved);
             }
@@ -123,10 +127,15 @@ mod tests {
         let p = Tensor::from_slice(&[1.0f32, -2.0]).set_requires_grad(true);
         let mut adam = Adam::new(vec![("p".into(), p.shallow_clone())], 0.1, None);
         adam.zero_grad();
-        (&p * Tensor::from_slice(&[3.0f32, -0.5])).sum(Kind::Float).backward();
+        (&p * Tensor::from_slice(&[3.0f32, -0.5]))
+            .sum(Kind::Float)
+            .backward();
         adam.step();
         let got: Vec<f32> = Vec::try_from(p.detach()).unwrap();
-        assert!((got[0] - 0.9).abs() < 1e-5 && (got[1] + 1.9).abs() < 1e-5, "{got:?}");
+        assert!(
+            (got[0] - 0.9).abs() < 1e-5 && (got[1] + 1.9).abs() < 1e-5,
+            "{got:?}"
+        );
     }
 
     #[test]
@@ -139,7 +148,10 @@ mod tests {
             a.zero_grad();
             loss(&p1).backward();
             let norm = a.step();
-            assert!(norm > 0.5, "the gradient is large enough to be clipped: {norm}");
+            assert!(
+                norm > 0.5,
+                "the gradient is large enough to be clipped: {norm}"
+            );
         }
         // A second optimiser with the first one's parameters and moments
         // takes exactly the same next step.

@@ -70,6 +70,9 @@ pub struct LearnerOptions {
     pub blocked_steps: u32,
     /// Side of the network's bird's-eye view.
     pub bev_size: u32,
+    /// The initial policy's mean acceleration (see
+    /// [`RoachPolicy::set_initial_action`]).
+    pub initial_acceleration: f64,
     /// The reward's constants.
     #[serde(skip, default)]
     pub reward: RewardConfig,
@@ -102,6 +105,7 @@ impl Default for LearnerOptions {
             exploration_steps: 100,
             blocked_steps: 200,
             bev_size: 96,
+            initial_acceleration: 0.3,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
             wait_timeout: default_wait(),
@@ -283,7 +287,8 @@ impl Learner {
     pub fn new(options: LearnerOptions) -> Self {
         tch::manual_seed(options.seed as i64);
         let vs = VarStore::new(Device::Cpu);
-        let net = RoachPolicy::new(&vs.root(), roach_config(&options));
+        let mut net = RoachPolicy::new(&vs.root(), roach_config(&options));
+        net.set_initial_action(options.initial_acceleration);
         let params = vs.variables().into_iter().collect();
         let adam = Adam::new(params, options.learning_rate, Some(options.max_grad_norm));
         Self {
@@ -406,7 +411,10 @@ impl Learner {
                 self.updated.notify_all();
                 break;
             }
-            if !keys.iter().any(|k| st.tracks[k].closed.len() >= o.steps_per_vehicle) {
+            if !keys
+                .iter()
+                .any(|k| st.tracks[k].closed.len() >= o.steps_per_vehicle)
+            {
                 break; // this batch's shares are not full yet
             }
             let now = Instant::now();
@@ -487,7 +495,10 @@ fn hash(s: &str) -> u64 {
 fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
     let s = i64::from(o.bev_size);
     let n = prepared.len() as i64;
-    let pixels: Vec<u8> = prepared.iter().flat_map(|p| p.bev.iter().copied()).collect();
+    let pixels: Vec<u8> = prepared
+        .iter()
+        .flat_map(|p| p.bev.iter().copied())
+        .collect();
     let state: Vec<f32> = prepared.iter().flat_map(|p| p.state).collect();
     (
         Tensor::from_slice(&pixels).view([n, 12, s, s]),
@@ -497,7 +508,14 @@ fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
 
 impl State {
     /// Ends the vehicle's open step with what observation `p` says about it.
-    fn close(&mut self, key: &(String, String), episode: u64, p: &Prepared, value: f32, o: &LearnerOptions) {
+    fn close(
+        &mut self,
+        key: &(String, String),
+        episode: u64,
+        p: &Prepared,
+        value: f32,
+        o: &LearnerOptions,
+    ) {
         let track = self.tracks.entry(key.clone()).or_default();
         let Some(open) = track.open.take() else {
             return;
@@ -530,11 +548,24 @@ impl State {
                 ..p.step
             })
             .total;
+        tracing::debug!(
+            vehicle = key.1,
+            episode,
+            speed = p.step.speed_mps,
+            hazard_m = ?p.step.hazard_m,
+            lateral_m = p.step.lateral_m,
+            heading_rad = p.step.heading_rad,
+            steer,
+            reward,
+            ?termination,
+            "step"
+        );
         track.previous_steer = steer;
         track.trajectory_return += reward;
         if let Some(t) = termination {
             self.terminations[termination_index(t)] += 1;
-            self.finished_returns.push(f64::from(track.trajectory_return));
+            self.finished_returns
+                .push(f64::from(track.trajectory_return));
             track.trajectory_return = 0.0;
             track.still_steps = 0;
         }
@@ -617,21 +648,33 @@ impl State {
                 .collect::<Vec<u8>>(),
         )
         .view([n as i64, 12, s, s]);
-        let state = Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
-            .view([n as i64, STATE_DIM as i64]);
-        let action = Tensor::from_slice(&rows.iter().flat_map(|r| r.open.action).collect::<Vec<f32>>())
-            .view([n as i64, 2]);
+        let state =
+            Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
+                .view([n as i64, STATE_DIM as i64]);
+        let action = Tensor::from_slice(
+            &rows
+                .iter()
+                .flat_map(|r| r.open.action)
+                .collect::<Vec<f32>>(),
+        )
+        .view([n as i64, 2]);
         let old_log_prob =
             Tensor::from_slice(&rows.iter().map(|r| r.open.log_prob).collect::<Vec<f32>>());
         let advantages = Tensor::from_slice(&advantages);
         let returns = Tensor::from_slice(&returns);
         let mask = Tensor::from_slice(&prior_mask);
         let prior_alpha = Tensor::from_slice(
-            &prior_acc.iter().flat_map(|a| [a[0], 1.0]).collect::<Vec<f32>>(),
+            &prior_acc
+                .iter()
+                .flat_map(|a| [a[0], 1.0])
+                .collect::<Vec<f32>>(),
         )
         .view([n as i64, 2]);
         let prior_beta = Tensor::from_slice(
-            &prior_acc.iter().flat_map(|a| [a[1], 1.0]).collect::<Vec<f32>>(),
+            &prior_acc
+                .iter()
+                .flat_map(|a| [a[1], 1.0])
+                .collect::<Vec<f32>>(),
         )
         .view([n as i64, 2]);
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
@@ -757,8 +800,14 @@ impl LearnerView<'_> {
             (checkpoint::FORMAT_KEY.to_owned(), FORMAT_VALUE.to_owned()),
             (ADAM_T_KEY.to_owned(), self.adam.t.to_string()),
             (LOG_KEY.to_owned(), json(serde_json::to_string(self.log))?),
-            (OPTIONS_KEY.to_owned(), json(serde_json::to_string(self.options))?),
-            (CONFIG_KEY.to_owned(), json(serde_json::to_string(&self.config))?),
+            (
+                OPTIONS_KEY.to_owned(),
+                json(serde_json::to_string(self.options))?,
+            ),
+            (
+                CONFIG_KEY.to_owned(),
+                json(serde_json::to_string(&self.config))?,
+            ),
         ]
         .into_iter()
         .collect();

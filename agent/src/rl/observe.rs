@@ -111,7 +111,10 @@ impl<'a> Bev<'a> {
     }
 
     fn named(&self, name: &str) -> &[u8] {
-        let i = CHANNELS.iter().position(|c| *c == name).expect("a known channel");
+        let i = CHANNELS
+            .iter()
+            .position(|c| *c == name)
+            .expect("a known channel");
         self.plane(self.planes[i])
     }
 
@@ -349,8 +352,16 @@ mod tests {
         // that far plus the band's half width off.
         let v = view(|n, fwd, left| u8::from(band(n, left, 0.0) && fwd > 3.0) * 255);
         let (lateral, _) = Bev::new(&v).unwrap().route_errors().unwrap();
-        assert!((lateral - (3.0 + ROUTE_HALF_WIDTH_M)).abs() < 0.2, "{lateral}");
-        assert!(Bev::new(&view(|_, _, _| 0)).unwrap().route_errors().is_none());
+        assert!(
+            (lateral - (3.0 + ROUTE_HALF_WIDTH_M)).abs() < 0.2,
+            "{lateral}"
+        );
+        assert!(
+            Bev::new(&view(|_, _, _| 0))
+                .unwrap()
+                .route_errors()
+                .is_none()
+        );
     }
 
     #[test]
@@ -364,11 +375,24 @@ mod tests {
                 u8::from(on) * 255
             }
         };
-        let d = Bev::new(&view(car_at(5.0, 0.0))).unwrap().hazard_m().unwrap();
+        let d = Bev::new(&view(car_at(5.0, 0.0)))
+            .unwrap()
+            .hazard_m()
+            .unwrap();
         assert!((d - 4.1).abs() < 0.15, "{d}");
         // Beside the route (another lane) or behind: no hazard.
-        assert!(Bev::new(&view(car_at(5.0, 3.5))).unwrap().hazard_m().is_none());
-        assert!(Bev::new(&view(car_at(-3.0, 0.0))).unwrap().hazard_m().is_none());
+        assert!(
+            Bev::new(&view(car_at(5.0, 3.5)))
+                .unwrap()
+                .hazard_m()
+                .is_none()
+        );
+        assert!(
+            Bev::new(&view(car_at(-3.0, 0.0)))
+                .unwrap()
+                .hazard_m()
+                .is_none()
+        );
         // A red stop line is a hazard, a green one is not.
         let line = |value: u8| {
             move |n: &str, fwd: f32, l: f32| match n {
@@ -392,7 +416,11 @@ mod tests {
         assert_eq!(out.len(), 12 * 10 * 10);
         let plane = |i: usize| &out[i * 100..(i + 1) * 100];
         assert_eq!(plane(7).iter().filter(|&&x| x == 200).count(), 1);
-        assert!((0..12).filter(|&i| i != 7).all(|i| plane(i).iter().all(|&x| x == 0)));
+        assert!(
+            (0..12)
+                .filter(|&i| i != 7)
+                .all(|i| plane(i).iter().all(|&x| x == 0))
+        );
         assert_eq!(
             Bev::new(&v).unwrap().append_input(16, &mut out),
             Err(ObserveError::Size { got: 40, want: 16 })

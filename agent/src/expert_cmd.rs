@@ -1,0 +1,408 @@
+//! `detrive expert train`: the RL expert learns by PPO over the bridge,
+//! from several MuJoCo worlds at once, each its own simulator process that
+//! publishes the bird's-eye view and the ego state; one learner in this
+//! process serves them all.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog, read_options};
+use detrive_bridge::{ServeConfig, ZenohArgs};
+use detrive_protocol::{AgentId, Privileged, WorldId};
+
+use crate::eval_cmd::{Sim, free_endpoint, project_python};
+
+/// `detrive expert ...`.
+#[derive(clap::Subcommand, Debug)]
+pub enum ExpertCommand {
+    /// Train the RL expert (Roach-style PPO on the bird's-eye view).
+    ///
+    /// Starts --worlds simulators (MuJoCo by default, the train split, each
+    /// with its own seed), serves them all from one learner and updates when every
+    /// vehicle has contributed --steps-per-vehicle steps. Writes
+    /// OUT/last.safetensors after every update (network, optimiser moments,
+    /// options and log), OUT/update-<n>.safetensors every
+    /// --snapshot-every updates, OUT/expert_log.json and OUT/rewards.png.
+    /// --resume continues from OUT/last.safetensors with its options.
+    ///
+    /// Example: `detrive expert train --out runs/expert --worlds 2 --minutes 30`
+    Train(TrainArgs),
+}
+
+/// Flags of `detrive expert train`.
+#[derive(clap::Args, Debug)]
+pub struct TrainArgs {
+    /// Output directory.
+    #[arg(long)]
+    out: PathBuf,
+    /// Continue from OUT/last.safetensors (its options; the budget flags
+    /// below still apply).
+    #[arg(long)]
+    resume: bool,
+    /// Simulator processes (worlds) driven at once.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
+    worlds: u32,
+    /// The simulator (both render Roach's bird's-eye view).
+    #[arg(long, value_enum, default_value = "mujoco")]
+    sim: Sim,
+    /// Ego vehicles per world.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=8))]
+    vehicles: u32,
+    /// The split the worlds drive.
+    #[arg(long, default_value = "train")]
+    suite: String,
+    /// Only these scenarios (repeatable) instead of the whole split.
+    #[arg(long)]
+    scenario: Vec<String>,
+    /// End a route after this many steps (60 s at 20 Hz by default: short
+    /// episodes give more starts and more terminations to learn from).
+    #[arg(long, default_value_t = 1200)]
+    max_episode_steps: u64,
+    /// Stop after this many updates.
+    #[arg(long)]
+    updates: Option<u64>,
+    /// Stop after this many minutes of wall time (the update running then
+    /// finishes first).
+    #[arg(long)]
+    minutes: Option<f64>,
+    /// Steps each vehicle contributes to an update.
+    #[arg(long, default_value_t = 512)]
+    steps_per_vehicle: usize,
+    /// Passes over each rollout.
+    #[arg(long, default_value_t = 4)]
+    epochs: usize,
+    /// Minibatch size.
+    #[arg(long, default_value_t = 256)]
+    minibatch: usize,
+    /// Adam's learning rate.
+    #[arg(long, default_value_t = 3e-4)]
+    lr: f64,
+    /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
+    /// 192 px view max-pooled 2x), 192 (Roach's) or 48 (tests).
+    #[arg(long, default_value = "96", value_parser = ["48", "96", "192"])]
+    bev_size: String,
+    /// Seed of the network, the samples, the minibatches and the worlds.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Keep a copy of the checkpoint every N updates.
+    #[arg(long, default_value_t = 10)]
+    snapshot_every: u64,
+    /// libtorch intra-op threads (the simulators need the other cores).
+    #[arg(long, default_value_t = 1)]
+    threads: i32,
+    /// The project's Python (default: .venv/bin/python beside the repository of this binary).
+    #[arg(long)]
+    python: Option<PathBuf>,
+}
+
+/// Runs an `expert` subcommand.
+pub fn run(command: ExpertCommand) -> anyhow::Result<()> {
+    match command {
+        ExpertCommand::Train(args) => train(args),
+    }
+}
+
+fn learner_options(args: &TrainArgs) -> LearnerOptions {
+    LearnerOptions {
+        seed: args.seed,
+        steps_per_vehicle: args.steps_per_vehicle,
+        vehicles: (args.worlds * args.vehicles) as usize,
+        epochs: args.epochs,
+        minibatch: args.minibatch,
+        learning_rate: args.lr,
+        bev_size: args.bev_size.parse().unwrap_or(96),
+        ..LearnerOptions::default()
+    }
+}
+
+/// One simulator process of the training.
+struct World {
+    index: u32,
+    name: String,
+    round: u64,
+}
+
+impl World {
+    /// Starts round `self.round` of this world: the split (or the chosen
+    /// scenarios) with a seed of its own, episode numbers that never repeat.
+    fn start(
+        &self,
+        args: &TrainArgs,
+        root: &Path,
+        python: &Path,
+        endpoint: &str,
+        log: &Path,
+    ) -> anyhow::Result<Child> {
+        let seed = args.seed * 7919 + u64::from(self.index) * 1009 + self.round;
+        let mut sim = Command::new(python);
+        sim.current_dir(root.join("sim_adapters"))
+            .args(["-m", args.sim.module().0, "run", "--world", &self.name])
+            .args(["--listen", endpoint, "--privileged", "bev,ego"])
+            .args(["--vehicles", &args.vehicles.to_string()])
+            .args(["--width", "64", "--height", "64"])
+            .args(["--deadline-ms", "600000", "--wait-agents-s", "120"])
+            .args(["--seed", &seed.to_string()])
+            .args(["--first-episode", &(self.round * 1000).to_string()])
+            .args(["--max-steps", &args.max_episode_steps.to_string()]);
+        if args.scenario.is_empty() {
+            sim.args(["--suite", &args.suite]);
+        }
+        for s in &args.scenario {
+            sim.args(["--scenario", s]);
+        }
+        let log = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(log)
+            .with_context(|| format!("opening {}", log.display()))?;
+        sim.stdout(Stdio::null()).stderr(log);
+        sim.spawn()
+            .with_context(|| format!("starting {}", python.display()))
+    }
+}
+
+fn stop_child(child: &mut Child) {
+    if child.try_wait().ok().flatten().is_none() {
+        let _ = child.kill();
+    }
+    let _ = child.wait();
+}
+
+/// The progress line of an update.
+fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String {
+    let returns = &line.trajectory_returns;
+    let mean_return = if returns.is_empty() {
+        "-".to_owned()
+    } else {
+        format!("{:.1}", returns.iter().sum::<f64>() / returns.len() as f64)
+    };
+    let [collision, red, blocked, other, completed] = line.terminations;
+    let elapsed = started.elapsed().as_secs_f64();
+    let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
+    format!(
+        "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other}, completed {completed}), KL {:.4}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
+        line.update,
+        line.total_steps,
+        line.samples as f64 / (line.rollout_s + line.update_s).max(1e-9),
+        line.mean_reward,
+        returns.len(),
+        line.approx_kl,
+        line.epochs,
+        line.rollout_s,
+        line.update_s,
+        elapsed / 60.0,
+    )
+}
+
+struct Budget {
+    updates: Option<u64>,
+    deadline: Option<Instant>,
+}
+
+impl Budget {
+    fn spent(&self, updates: u64) -> bool {
+        self.updates.is_some_and(|n| updates >= n)
+            || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+}
+
+fn train(args: TrainArgs) -> anyhow::Result<()> {
+    if args.updates.is_none() && args.minutes.is_none() {
+        bail!("give a budget: --updates N and/or --minutes M");
+    }
+    let (root, python) = project_python(args.python.clone())?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let out = args.out.canonicalize()?;
+    tch::set_num_threads(args.threads);
+    let last = out.join("last.safetensors");
+    let learner = if args.resume {
+        let options =
+            read_options(&last).with_context(|| format!("--resume: {}", last.display()))?;
+        let learner = Learner::resume(options, &last)
+            .with_context(|| format!("--resume: {}", last.display()))?;
+        eprintln!(
+            "resuming after update {} from {}",
+            learner.updates(),
+            last.display()
+        );
+        learner
+    } else {
+        if last.exists() {
+            bail!(
+                "{} exists: pass --resume to continue it, or choose another --out",
+                last.display()
+            );
+        }
+        Learner::new(learner_options(&args))
+    };
+    let learner = Arc::new(learner);
+    let started = Instant::now();
+    let start_updates = learner.updates();
+    let budget = Arc::new(Budget {
+        updates: args.updates.map(|n| n + start_updates),
+        deadline: args
+            .minutes
+            .map(|m| started + Duration::from_secs_f64(m * 60.0)),
+    });
+    let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
+    let stopping = Arc::new(AtomicBool::new(false));
+    {
+        let (out, python, root) = (out.clone(), python.clone(), root.clone());
+        let (budget, stopping) = (budget.clone(), stopping.clone());
+        let snapshot_every = args.snapshot_every.max(1);
+        learner.on_update(move |view| {
+            let Some(line) = view.log.last() else { return };
+            eprintln!("{}", progress_line(line, &budget, started));
+            if let Err(e) = view.save(&out.join("last.safetensors")) {
+                eprintln!("error: writing the checkpoint: {e}");
+            }
+            if line.update % snapshot_every == 0 {
+                let snapshot = out.join(format!("update-{}.safetensors", line.update));
+                if let Err(e) = view.save(&snapshot) {
+                    eprintln!("error: writing {}: {e}", snapshot.display());
+                }
+            }
+            let log_path = out.join("expert_log.json");
+            match serde_json::to_string_pretty(view.log) {
+                Ok(json) => {
+                    if let Err(e) = std::fs::write(&log_path, json) {
+                        eprintln!("error: writing {}: {e}", log_path.display());
+                    }
+                }
+                Err(e) => eprintln!("error: the log: {e}"),
+            }
+            plot_rewards(&python, &root, &log_path, &out.join("rewards.png"));
+            if budget.spent(line.update) {
+                stopping.store(true, Ordering::SeqCst);
+                let _ = stop_tx.send(true);
+            }
+        });
+    }
+    let runtime = Arc::new(
+        tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .thread_name("detrive-io")
+            .enable_all()
+            .build()?,
+    );
+    eprintln!(
+        "training the RL expert: {} worlds x {} vehicles of the {} split, {} steps per vehicle per update; logs: {}/world-<k>.log",
+        args.worlds,
+        args.vehicles,
+        if args.scenario.is_empty() {
+            args.suite.as_str()
+        } else {
+            "chosen scenarios of the"
+        },
+        args.steps_per_vehicle,
+        out.display()
+    );
+    let args = Arc::new(args);
+    let mut threads = Vec::new();
+    for index in 0..args.worlds {
+        let (args, learner, runtime) = (args.clone(), learner.clone(), runtime.clone());
+        let (root, python, out) = (root.clone(), python.clone(), out.clone());
+        let (stopping, stop_rx) = (stopping.clone(), stop_rx.clone());
+        threads.push(
+            std::thread::Builder::new()
+                .name(format!("world-{index}"))
+                .spawn(move || -> anyhow::Result<()> {
+                    let mut world = World {
+                        index,
+                        name: format!("rl{index}"),
+                        round: 0,
+                    };
+                    let log = out.join(format!("world-{index}.log"));
+                    while !stopping.load(Ordering::SeqCst) {
+                        let endpoint = free_endpoint()?;
+                        let mut child = world.start(&args, &root, &python, &endpoint, &log)?;
+                        let mut config = ServeConfig::new(
+                            AgentId::new(format!("rl-learner-{index}"))?,
+                            WorldId::new(world.name.clone())?,
+                        );
+                        config.ground_truth = vec![Privileged::Bev, Privileged::Ego];
+                        config.events = true;
+                        config.exit_with_world = true;
+                        config.discovery_timeout = Duration::from_secs(120);
+                        config.report_interval = None;
+                        let zenoh = ZenohArgs {
+                            connect: vec![endpoint.clone()],
+                            ..ZenohArgs::default()
+                        };
+                        let mut rx = stop_rx.clone();
+                        let shutdown = async move {
+                            let _ = rx.wait_for(|stop| *stop).await;
+                        };
+                        let served = runtime.block_on(zenoh.with_session(async |session| {
+                            detrive_bridge::serve(
+                                session,
+                                config,
+                                LearnerPolicy(learner.clone()),
+                                shutdown,
+                            )
+                            .await
+                        }));
+                        stop_child(&mut child);
+                        if let Err(e) = served {
+                            if stopping.load(Ordering::SeqCst) {
+                                break;
+                            }
+                            bail!("world {index}: {e}; see {}", log.display());
+                        }
+                        world.round += 1;
+                    }
+                    Ok(())
+                })?,
+        );
+    }
+    let mut failure = None;
+    for t in threads {
+        match t.join() {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => {
+                // One world failing stops the others: a run is all or nothing.
+                stopping.store(true, Ordering::SeqCst);
+                failure.get_or_insert(e);
+            }
+            Err(_) => {
+                failure.get_or_insert(anyhow::anyhow!("a world's thread panicked"));
+            }
+        }
+    }
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let log = learner.log();
+    eprintln!(
+        "done: {} updates, {} steps in {:.1} min; checkpoint {}, curves {}",
+        log.last().map_or(0, |l| l.update),
+        log.last().map_or(0, |l| l.total_steps),
+        started.elapsed().as_secs_f64() / 60.0,
+        out.join("last.safetensors").display(),
+        out.join("rewards.png").display()
+    );
+    Ok(())
+}
+
+/// Draws the reward curves with the project's Python (matplotlib); a
+/// failure is reported, never fatal.
+fn plot_rewards(python: &Path, root: &Path, log: &Path, png: &Path) {
+    let status = Command::new(python)
+        .current_dir(root.join("sim_adapters"))
+        .args(["-m", "detrive_sim.plots", "rewards"])
+        .arg(log)
+        .arg(png)
+        .stdout(Stdio::null())
+        .stderr(Stdio::inherit())
+        .status();
+    match status {
+        Ok(s) if s.success() => {}
+        Ok(s) => eprintln!("warning: plotting {} failed ({s})", png.display()),
+        Err(e) => eprintln!("warning: plotting {}: {e}", png.display()),
+    }
+}
