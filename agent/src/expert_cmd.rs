@@ -221,8 +221,19 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
     tch::set_num_threads(args.threads);
     let last = out.join("last.safetensors");
     let learner = if args.resume {
-        let options =
+        let mut options =
             read_options(&last).with_context(|| format!("--resume: {}", last.display()))?;
+        // The vehicles follow this run's --worlds and --vehicles; everything
+        // else is the checkpoint's.
+        let asked = learner_options(&args);
+        options.vehicles = asked.vehicles;
+        let ignored = differing(&options, &asked);
+        if !ignored.is_empty() {
+            eprintln!(
+                "note: --resume trains with the checkpoint's options; ignoring {}",
+                ignored.join(", ")
+            );
+        }
         let learner = Learner::resume(options, &last)
             .with_context(|| format!("--resume: {}", last.display()))?;
         eprintln!(
@@ -387,6 +398,22 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
         out.join("rewards.png").display()
     );
     Ok(())
+}
+
+/// The options whose values differ, as `name (checkpoint: x, asked: y)`.
+fn differing(saved: &LearnerOptions, asked: &LearnerOptions) -> Vec<String> {
+    let (Ok(serde_json::Value::Object(a)), Ok(serde_json::Value::Object(b))) =
+        (serde_json::to_value(saved), serde_json::to_value(asked))
+    else {
+        return Vec::new();
+    };
+    a.iter()
+        .filter(|(k, v)| b.get(*k) != Some(v))
+        .map(|(k, v)| {
+            let asked = b.get(k).map_or("-".to_owned(), ToString::to_string);
+            format!("{k} (checkpoint: {v}, asked: {asked})")
+        })
+        .collect()
 }
 
 /// Draws the reward curves with the project's Python (matplotlib); a

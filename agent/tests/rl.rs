@@ -54,3 +54,245 @@ fn the_same_seed_builds_the_same_network() {
     let (x, y) = (net_a.forward(&bev, &state), net_b.forward(&bev, &state));
     assert!(x.value.equal(&y.value) && x.dist.alpha.equal(&y.dist.alpha));
 }
+
+mod learner {
+    //! The shared learner fed synthetic observations (a straight route band
+    //! in a 48 x 48 view, the ego driving along it).
+
+    use std::borrow::Cow;
+    use std::path::PathBuf;
+    use std::sync::{Arc, Mutex as StdMutex};
+    use std::time::Duration;
+
+    use detrive_agent::model::checkpoint;
+    use detrive_agent::rl::learner::{Learner, LearnerOptions};
+    use detrive_agent::rl::observe::CHANNELS;
+    use detrive_bridge::policy::GroundTruth;
+    use detrive_bridge::{Decision, Observation};
+    use detrive_protocol::{
+        BirdsEyeView, CollisionTarget, Controls, EgoState, Event, EventKind, Header, NavCommand,
+        Pose3, Route, Speed, VehicleId, WorldId,
+    };
+
+    use super::GENERATOR;
+
+    const SIDE: u32 = 48;
+
+    fn options() -> LearnerOptions {
+        LearnerOptions {
+            seed: 3,
+            steps_per_vehicle: 4,
+            vehicles: 2,
+            epochs: 2,
+            minibatch: 4,
+            bev_size: SIDE,
+            wait_timeout: Duration::from_millis(200),
+            ..LearnerOptions::default()
+        }
+    }
+
+    fn observation(vehicle: &str, step: u64, events: Vec<EventKind>) -> Observation {
+        let header = Header {
+            world: WorldId::new("w").unwrap(),
+            vehicle: VehicleId::new(vehicle).unwrap(),
+            episode: 0,
+            step,
+            sim_time_s: step as f64 * 0.05,
+            wall_time_ns: 0,
+        };
+        let ppm = 4.0;
+        let ego_px = [24.0f32, 40.0];
+        let mut data = Vec::new();
+        for name in CHANNELS {
+            for r in 0..SIDE {
+                for c in 0..SIDE {
+                    let left = (ego_px[0] - c as f32 - 0.5) / ppm;
+                    let on = name == "route" && left.abs() <= 1.2;
+                    data.push(u8::from(on) * 255);
+                }
+            }
+        }
+        let bev = BirdsEyeView {
+            header: header.clone(),
+            width: SIDE,
+            height: SIDE,
+            pixels_per_m: ppm,
+            ego_px,
+            channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
+            data: Cow::Owned(data),
+        };
+        let speed = 0.5 * step as f32;
+        let ego = EgoState {
+            header: header.clone(),
+            world_from_ego: Pose3::IDENTITY,
+            velocity_in_ego_mps: [speed, 0.0, 0.0],
+            acceleration_in_ego_mps2: [0.0; 3],
+            yaw_rate_rps: 0.0,
+            applied: Controls {
+                steer: 0.0,
+                throttle: 0.5,
+                brake: 0.0,
+            },
+        };
+        Observation {
+            cameras: Vec::new(),
+            speed: Speed {
+                header: header.clone(),
+                speed_mps: speed,
+            },
+            route: Route {
+                header: header.clone(),
+                command: NavCommand::FollowLane,
+                target_in_ego_m: [10.0, 0.0],
+                gnss: None,
+            },
+            ground_truth: GroundTruth {
+                bev: Some(bev),
+                ego: Some(ego),
+                events: events
+                    .into_iter()
+                    .map(|kind| Event {
+                        header: header.clone(),
+                        kind,
+                    })
+                    .collect(),
+                episodes: Vec::new(),
+            },
+            header,
+        }
+    }
+
+    /// Steps 0..n of vehicles a and b, one batch per step; a collision
+    /// reported with b's step 3 observation.
+    fn drive(learner: &Learner, steps: std::ops::Range<u64>) -> Vec<Vec<Decision>> {
+        steps
+            .map(|step| {
+                let hit = if step == 3 {
+                    vec![EventKind::Collision {
+                        target: CollisionTarget::Static,
+                        other_id: None,
+                        impulse_ns: 50.0,
+                    }]
+                } else {
+                    Vec::new()
+                };
+                let batch = [
+                    observation("a", step, Vec::new()),
+                    observation("b", step, hit),
+                ];
+                learner.act(&batch).unwrap()
+            })
+            .collect()
+    }
+
+    fn temp(name: &str) -> PathBuf {
+        std::env::temp_dir().join(format!(
+            "detrive-rl-{}-{name}.safetensors",
+            std::process::id()
+        ))
+    }
+
+    fn saving(learner: &Learner, path: PathBuf) {
+        let path = Arc::new(StdMutex::new(path));
+        learner.on_update(move |view| {
+            view.save(&path.lock().unwrap()).unwrap();
+        });
+    }
+
+    #[test]
+    fn an_update_comes_when_every_share_is_full_and_counts_the_collision() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let learner = Learner::new(options());
+        // Step k's observation closes step k - 1: after step 4, each vehicle
+        // has its 4 transitions.
+        drive(&learner, 0..4);
+        assert_eq!(learner.updates(), 0);
+        let decisions = drive(&learner, 4..5);
+        assert_eq!(learner.updates(), 1);
+        assert_eq!(decisions[0].len(), 2);
+        for d in decisions.iter().flatten() {
+            let c = d.controls;
+            assert!((-1.0..=1.0).contains(&c.steer) && c.throttle * c.brake == 0.0);
+        }
+        let log = learner.log();
+        let line = &log[0];
+        assert_eq!(line.samples, 8);
+        assert_eq!(line.terminations, [1, 0, 0, 0, 0], "b's collision");
+        assert_eq!(line.trajectory_returns.len(), 1);
+        assert!(line.missing_vehicles.is_empty());
+        assert!(line.policy_loss.is_finite() && line.value_loss.is_finite());
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_actions_and_the_same_network() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let run = |name| {
+            let learner = Learner::new(options());
+            let path = temp(name);
+            saving(&learner, path.clone());
+            let decisions = drive(&learner, 0..5);
+            let (tensors, _) = checkpoint::read_tensors(&path).unwrap();
+            let _ = std::fs::remove_file(&path);
+            (decisions, tensors)
+        };
+        let (da, ta) = run("seed-a");
+        let (db, tb) = run("seed-b");
+        assert_eq!(da, db);
+        assert_eq!(ta.len(), tb.len());
+        for (name, t) in &ta {
+            assert!(t.equal(&tb[name]), "{name} differs");
+        }
+        // Another seed samples other actions.
+        let other = Learner::new(LearnerOptions {
+            seed: 4,
+            ..options()
+        });
+        assert_ne!(drive(&other, 0..1), da[..1].to_vec());
+    }
+
+    #[test]
+    fn a_vehicles_sample_does_not_depend_on_its_batch() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let together = Learner::new(options())
+            .act(&[
+                observation("a", 0, Vec::new()),
+                observation("b", 0, Vec::new()),
+            ])
+            .unwrap();
+        let apart = Learner::new(options());
+        let b = apart.act(&[observation("b", 0, Vec::new())]).unwrap();
+        let a = apart.act(&[observation("a", 0, Vec::new())]).unwrap();
+        for (x, y) in [(&together[0], &a[0]), (&together[1], &b[0])] {
+            let (x, y) = (x.controls, y.controls);
+            assert!((x.steer - y.steer).abs() < 1e-4, "{x:?} vs {y:?}");
+            assert!((x.throttle - y.throttle).abs() < 1e-4 && (x.brake - y.brake).abs() < 1e-4);
+        }
+        assert_ne!(together[0].controls, together[1].controls);
+    }
+
+    #[test]
+    fn a_resumed_learner_continues_from_its_checkpoint() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let path = temp("resume");
+        let first = Learner::new(options());
+        saving(&first, path.clone());
+        drive(&first, 0..5);
+        let resumed = Learner::resume(options(), &path).unwrap();
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(resumed.updates(), 1);
+        assert_eq!(resumed.log().len(), 1);
+        // The same network and the same keyed samples: the same next actions.
+        let next = drive(&first, 5..6);
+        assert_eq!(drive(&resumed, 5..6), next);
+        // A fresh learner of the same seed, which has not learnt, acts otherwise.
+        assert_ne!(drive(&Learner::new(options()), 5..6), next);
+    }
+}

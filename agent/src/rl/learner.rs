@@ -105,7 +105,7 @@ impl Default for LearnerOptions {
             exploration_steps: 100,
             blocked_steps: 200,
             bev_size: 96,
-            initial_acceleration: 0.3,
+            initial_acceleration: 0.5,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
             wait_timeout: default_wait(),
@@ -171,6 +171,7 @@ struct Open {
     log_prob: f32,
     value: f32,
     episode: u64,
+    step: u64,
 }
 
 /// A finished step.
@@ -398,7 +399,7 @@ impl Learner {
         let values = tch::no_grad(|| st.net.forward(&bev, &state).value);
         let values = floats(&values);
         for ((p, key), (obs, value)) in prepared.iter().zip(&keys).zip(batch.iter().zip(&values)) {
-            st.close(key, obs.header.episode, p, *value, o);
+            st.close(key, (obs.header.episode, obs.header.step), p, *value, o);
         }
         let generation = st.updates;
         let deadline = Instant::now() + o.wait_timeout;
@@ -465,6 +466,7 @@ impl Learner {
                 log_prob: log_probs[i],
                 value: values[i],
                 episode: batch[i].header.episode,
+                step: batch[i].header.step,
             });
             track.last_seen = Some(Instant::now());
             decisions.push(controls(action).into());
@@ -511,7 +513,7 @@ impl State {
     fn close(
         &mut self,
         key: &(String, String),
-        episode: u64,
+        (episode, step): (u64, u64),
         p: &Prepared,
         value: f32,
         o: &LearnerOptions,
@@ -526,8 +528,9 @@ impl State {
                 track.trajectory_return = 0.0;
                 return; // not learnt from
             }
-            Outcome::Continues if open.episode != episode => {
-                // A new episode without the old one's end: cut, not learnt from.
+            Outcome::Continues if (open.episode, open.step + 1) != (episode, step) => {
+                // A new episode without the old one's end, or a step that
+                // fell back: cut, not learnt from.
                 track.trajectory_return = 0.0;
                 return;
             }

@@ -138,19 +138,19 @@ impl RoachPolicy {
 
     /// Starts the policy near a chosen action: the heads' weights shrunk
     /// 100x and their biases set so that the initial distributions have
-    /// mean acceleration `acceleration` (in [-0.45, 0.45]) and steer 0, each
-    /// with concentration alpha + beta = 4. Roach starts from random heads,
-    /// whose mean acceleration of about 0 alternates throttle and brake so
-    /// that the car hardly moves: affordable over its 10 M steps, not over
-    /// an hour on a CPU.
+    /// mean acceleration `acceleration` (clamped to [-0.6, 0.6]) with
+    /// concentration alpha + beta = 6, and mean steer 0 with concentration
+    /// 4. Roach starts from random heads, whose mean acceleration of about
+    /// 0 alternates throttle and brake so that the car hardly moves:
+    /// affordable over its 10 M steps, not over an hour on a CPU.
     pub fn set_initial_action(&mut self, acceleration: f64) {
-        let mean = (acceleration.clamp(-0.45, 0.45) + 1.0) / 2.0;
+        let mean = (acceleration.clamp(-0.6, 0.6) + 1.0) / 2.0;
         // softplus(x) = c - 1  <=>  x = ln(e^(c - 1) - 1)
         let inverse = |c: f64| ((c - 1.0).exp() - 1.0).ln();
         let _guard = tch::no_grad_guard();
         for (head, concentrations) in [
-            (&mut self.alpha, [4.0 * mean, 2.0]),
-            (&mut self.beta, [4.0 * (1.0 - mean), 2.0]),
+            (&mut self.alpha, [6.0 * mean, 2.0]),
+            (&mut self.beta, [6.0 * (1.0 - mean), 2.0]),
         ] {
             let _ = head.ws.g_mul_scalar_(0.01);
             if let Some(bs) = &mut head.bs {
@@ -257,12 +257,12 @@ mod tests {
     fn the_initial_action_is_where_it_was_set() {
         let vs = VarStore::new(Device::Cpu);
         let mut net = RoachPolicy::new(&vs.root(), RoachConfig::cpu());
-        net.set_initial_action(0.3);
+        net.set_initial_action(0.5);
         let (bev, state) = inputs(RoachConfig::cpu(), 4);
         let mean = tch::no_grad(|| net.forward(&bev, &state).dist.mean());
         let mean: Vec<f32> = Vec::try_from(mean.flatten(0, -1)).unwrap();
         for m in mean.chunks(2) {
-            assert!((2.0 * m[0] - 1.0 - 0.3).abs() < 0.05, "{m:?}");
+            assert!((2.0 * m[0] - 1.0 - 0.5).abs() < 0.05, "{m:?}");
             assert!((2.0 * m[1] - 1.0).abs() < 0.05, "{m:?}");
         }
     }

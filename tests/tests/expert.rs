@@ -1,0 +1,175 @@
+//! `detrive expert train` end to end with a real MuJoCo world over Zenoh:
+//! the same seed gives the same training, a resumed run continues from its
+//! checkpoint, and `detrive eval` drives the trained expert.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, anyhow, ensure};
+use detrive_tests::{completed, detrive};
+use serde_json::Value;
+
+/// A tiny run: one world, a curve, updates of 48 steps at 48 px.
+const TRAIN: &[&str] = &[
+    "expert",
+    "train",
+    "--worlds",
+    "1",
+    "--scenario",
+    "curve-0",
+    "--max-episode-steps",
+    "150",
+    "--steps-per-vehicle",
+    "48",
+    "--minibatch",
+    "16",
+    "--epochs",
+    "2",
+    "--bev-size",
+    "48",
+];
+
+fn out_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("detrive-expert-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn train(out: &Path, extra: &[&str]) -> Result<String> {
+    let mut args = TRAIN.to_vec();
+    let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
+    args.extend(["--out", out_s]);
+    args.extend(extra);
+    let mut cmd = detrive(&args).map_err(|e| anyhow!(e))?;
+    let output = cmd.output()?;
+    ensure!(
+        output.status.success(),
+        "expert train failed:\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    Ok(String::from_utf8_lossy(&output.stderr).into_owned())
+}
+
+fn log(out: &Path) -> Result<Vec<Value>> {
+    let text = std::fs::read_to_string(out.join("expert_log.json"))?;
+    Ok(serde_json::from_str(&text)?)
+}
+
+/// The tensor bytes of a safetensors file (after its JSON header, whose
+/// metadata holds wall times).
+fn tensor_bytes(path: &Path) -> Result<Vec<u8>> {
+    let bytes = std::fs::read(path)?;
+    ensure!(bytes.len() > 8, "{} is too short", path.display());
+    let header = u64::from_le_bytes(bytes[..8].try_into()?) as usize;
+    Ok(bytes[8 + header..].to_vec())
+}
+
+/// The fields of a log line that do not depend on wall time.
+fn learnt(line: &Value) -> Value {
+    let mut line = line.clone();
+    if let Some(map) = line.as_object_mut() {
+        map.remove("rollout_s");
+        map.remove("update_s");
+    }
+    line
+}
+
+#[test]
+fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<()> {
+    let (a, b) = (out_dir("a"), out_dir("b"));
+    let progress = train(&a, &["--updates", "2", "--seed", "5"])?;
+    ensure!(
+        progress.contains("update 2/2") && a.join("rewards.png").is_file(),
+        "no progress line or no curves:\n{progress}"
+    );
+    train(&b, &["--updates", "2", "--seed", "5"])?;
+    let (log_a, log_b) = (log(&a)?, log(&b)?);
+    assert_eq!(log_a.len(), 2);
+    for (x, y) in log_a.iter().zip(&log_b) {
+        assert_eq!(learnt(x), learnt(y), "the same seed trained otherwise");
+    }
+    assert_eq!(log_a[1]["total_steps"], 96);
+    let (ta, tb) = (
+        tensor_bytes(&a.join("last.safetensors"))?,
+        tensor_bytes(&b.join("last.safetensors"))?,
+    );
+    ensure!(ta == tb, "the same seed gave other weights");
+
+    // Another seed learns something else.
+    let c = out_dir("c");
+    train(&c, &["--updates", "1", "--seed", "6"])?;
+    ensure!(
+        learnt(&log(&c)?[0]) != learnt(&log_a[0]),
+        "seed 6 trained like seed 5"
+    );
+
+    // Without --resume an existing run is refused; with it, it goes on.
+    let refused = train(&a, &["--updates", "1", "--seed", "5"]);
+    let message = format!("{:?}", refused.err());
+    ensure!(message.contains("--resume"), "not refused: {message}");
+    let resumed = train(&a, &["--updates", "1", "--resume", "--seed", "5"])?;
+    ensure!(
+        resumed.contains("resuming after update 2"),
+        "no resume line:\n{resumed}"
+    );
+    let log_r = log(&a)?;
+    assert_eq!(log_r.len(), 3);
+    assert_eq!(learnt(&log_r[1]), learnt(&log_a[1]), "history kept");
+    assert_eq!(log_r[2]["update"], 3);
+    assert_eq!(log_r[2]["total_steps"], 144, "the step count continues");
+    ensure!(
+        tensor_bytes(&a.join("last.safetensors"))? != ta,
+        "the resumed run did not change the weights"
+    );
+
+    // The trained expert drives a route of the validation split over the
+    // bridge from the bird's-eye view.
+    let eval_out = out_dir("eval");
+    let checkpoint = a.join("last.safetensors");
+    let mut eval = detrive(&[
+        "eval",
+        "--policy",
+        checkpoint.to_str().unwrap_or_default(),
+        "--scenario",
+        "val-straight-0",
+        "--max-steps",
+        "60",
+        "--out",
+        eval_out.to_str().unwrap_or_default(),
+    ])
+    .map_err(|e| anyhow!(e))?;
+    completed(&mut eval).map_err(|e| anyhow!(e))?;
+    let results: Value =
+        serde_json::from_str(&std::fs::read_to_string(eval_out.join("results.json"))?)?;
+    assert_eq!(results["steps"], 60, "{results:#}");
+    assert_eq!(results["fallbacks"], 0, "{results:#}");
+    assert_eq!(results["routes"].as_array().map(Vec::len), Some(1));
+    for dir in [a, b, c, eval_out] {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    Ok(())
+}
+
+#[test]
+fn bad_invocations_say_what_is_wrong() -> Result<()> {
+    let out = out_dir("bad");
+    let out_s = out.to_str().unwrap_or_default();
+    let run = |args: &[&str]| -> Result<String> {
+        let output = detrive(args).map_err(|e| anyhow!(e))?.output()?;
+        ensure!(!output.status.success(), "{args:?} succeeded");
+        Ok(String::from_utf8_lossy(&output.stderr).into_owned())
+    };
+    let no_budget = run(&["expert", "train", "--out", out_s])?;
+    ensure!(no_budget.contains("--updates"), "{no_budget}");
+    let nothing = run(&[
+        "expert",
+        "train",
+        "--out",
+        out_s,
+        "--updates",
+        "1",
+        "--resume",
+    ])?;
+    ensure!(nothing.contains("last.safetensors"), "{nothing}");
+    let _ = std::fs::remove_dir_all(out);
+    Ok(())
+}
