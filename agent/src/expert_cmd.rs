@@ -10,7 +10,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
-use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog, read_options};
+use detrive_agent::rl::learner::{
+    ExpertPolicy, Learner, LearnerOptions, LearnerPolicy, UpdateLog, read_options,
+};
 use detrive_bridge::{ServeConfig, ZenohArgs};
 use detrive_protocol::{AgentId, Privileged, WorldId};
 
@@ -31,6 +33,43 @@ pub enum ExpertCommand {
     ///
     /// Example: `detrive expert train --out runs/expert --worlds 2 --minutes 30`
     Train(TrainArgs),
+    /// Collect imitation data with a trained RL expert as the teacher.
+    ///
+    /// Starts the MuJoCo collector (`detrive_sim.mujoco.collect --student
+    /// --teacher agent`), which publishes the bird's-eye view and ego state,
+    /// and drives it with the expert of --checkpoint from this process. Each
+    /// recorded state is labelled with the expert's applied controls and its
+    /// own logged future positions (4 waypoints, 0.5 s apart); shards in the
+    /// layout `detrive train` reads, one per scenario, in --out.
+    ///
+    /// Example: `detrive expert collect --checkpoint runs/expert/last.safetensors --out data/rl-train`
+    Collect(CollectArgs),
+}
+
+/// Flags of `detrive expert collect`.
+#[derive(clap::Args, Debug)]
+pub struct CollectArgs {
+    /// The RL expert (a checkpoint of `detrive expert train`).
+    #[arg(long)]
+    checkpoint: PathBuf,
+    /// Directory of shards.
+    #[arg(long)]
+    out: PathBuf,
+    /// The split to drive.
+    #[arg(long, default_value = "train")]
+    suite: String,
+    /// Only these scenarios (repeatable) instead of the whole split.
+    #[arg(long)]
+    scenario: Vec<String>,
+    /// Record every N-th control step.
+    #[arg(long, default_value_t = 2)]
+    every: u32,
+    /// End a route after N steps.
+    #[arg(long, default_value_t = 1500)]
+    max_steps: u32,
+    /// The project's Python (default: .venv/bin/python beside the repository of this binary).
+    #[arg(long)]
+    python: Option<PathBuf>,
 }
 
 /// Flags of `detrive expert train`.
@@ -62,6 +101,11 @@ pub struct TrainArgs {
     /// episodes give more starts and more terminations to learn from).
     #[arg(long, default_value_t = 1200)]
     max_episode_steps: u64,
+    /// End a route when the car is this far from it (the leaderboard: 30
+    /// m). As in Roach, a collision or a red light ends it too: the
+    /// trajectory is over, and driving on from there teaches nothing.
+    #[arg(long, default_value_t = 3.5)]
+    deviation_m: f64,
     /// Stop after this many updates.
     #[arg(long)]
     updates: Option<u64>,
@@ -103,7 +147,67 @@ pub struct TrainArgs {
 pub fn run(command: ExpertCommand) -> anyhow::Result<()> {
     match command {
         ExpertCommand::Train(args) => train(args),
+        ExpertCommand::Collect(args) => collect(args),
     }
+}
+
+fn collect(args: CollectArgs) -> anyhow::Result<()> {
+    let (root, python) = project_python(args.python.clone())?;
+    let policy = ExpertPolicy::load(&args.checkpoint)
+        .with_context(|| format!("--checkpoint {}", args.checkpoint.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    // The collector runs in sim_adapters/: hand it an absolute path.
+    let out = args.out.canonicalize()?;
+    let endpoint = free_endpoint()?;
+    let log_path = out.join("collect.log");
+    let log = std::fs::File::create(&log_path)?;
+    let mut collector = Command::new(&python);
+    collector
+        .current_dir(root.join("sim_adapters"))
+        .args([
+            "-m",
+            "detrive_sim.mujoco.collect",
+            "--student",
+            "--teacher",
+            "agent",
+        ])
+        .args(["--world", "rl-collect", "--listen", &endpoint])
+        .args(["--every", &args.every.to_string()])
+        .args(["--max-steps", &args.max_steps.to_string()])
+        .arg("--out")
+        .arg(&out);
+    if args.scenario.is_empty() {
+        collector.args(["--suite", &args.suite]);
+    }
+    for s in &args.scenario {
+        collector.args(["--scenario", s]);
+    }
+    let mut child = collector
+        .stdout(Stdio::null())
+        .stderr(log)
+        .spawn()
+        .context("starting the collector")?;
+    eprintln!(
+        "collecting with {} as the teacher; collector log: {}",
+        args.checkpoint.display(),
+        log_path.display()
+    );
+    tch::set_num_threads(1);
+    crate::eval_cmd::serve_child_world(
+        &endpoint,
+        "rl-collect",
+        policy,
+        &out.join("agent.json"),
+        true,
+    )?;
+    crate::eval_cmd::wait_child(&mut child, "the collector", &log_path)?;
+    eprintln!(
+        "shards in {} (outcomes: {})",
+        out.display(),
+        out.join("student_outcomes.json").display()
+    );
+    Ok(())
 }
 
 fn learner_options(args: &TrainArgs) -> LearnerOptions {
@@ -147,7 +251,9 @@ impl World {
             .args(["--deadline-ms", "600000", "--wait-agents-s", "120"])
             .args(["--seed", &seed.to_string()])
             .args(["--first-episode", &(self.round * 1000).to_string()])
-            .args(["--max-steps", &args.max_episode_steps.to_string()]);
+            .args(["--max-steps", &args.max_episode_steps.to_string()])
+            .args(["--deviation-m", &args.deviation_m.to_string()])
+            .arg("--end-on-infraction");
         if args.scenario.is_empty() {
             sim.args(["--suite", &args.suite]);
         }

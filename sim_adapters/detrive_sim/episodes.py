@@ -16,7 +16,7 @@ import math
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -68,6 +68,13 @@ class RunOptions:
     """Real-time mode only: no faster than 20 Hz in wall time."""
     plots: str | None = None
     """Directory of trajectory plots (one PNG per route), or none."""
+    deviation_m: float | None = None
+    """End a route this far from it (default: the leaderboard's 30 m)."""
+    blocked_s: float | None = None
+    """End a route after standing still this long (default: the leaderboard's 180 s)."""
+    end_on_infraction: bool = False
+    """A collision or a red light ends the route (RL training, as in Roach;
+    the leaderboard drives on)."""
 
 
 @dataclass
@@ -141,6 +148,11 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
     ids = [p.VehicleId(e.name) for e in world.egos]
     privileged = world.privileged(opts.privileged) if opts.privileged else None
     fmt, intr, mount = world.camera_spec()
+    for ego in world.egos:
+        changes = {"deviation_m": opts.deviation_m, "blocked_s": opts.blocked_s}
+        changes = {k: v for k, v in changes.items() if v is not None}
+        if changes:
+            ego.monitor.limits = replace(ego.monitor.limits, **changes)
     events: list[list[p.EventKind]] = [[] for _ in world.egos]
     driven = [0.0 for _ in world.egos]
     last_xy = [world.ego_pose(i)[0] for i in range(len(world.egos))]
@@ -201,6 +213,13 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
         step_events = world.step()
         step += 1
         for i, kinds in step_events.items():
+            monitor = world.egos[i].monitor
+            if (
+                opts.end_on_infraction
+                and monitor.ended is None
+                and any(isinstance(k, p.Collision | p.RedLight) for k in kinds)
+            ):
+                monitor.ended = p.EndReason.ABORTED
             xy = world.ego_pose(i)[0]
             if world.egos[i].monitor.ended is None or kinds:
                 driven[i] += float(np.linalg.norm(xy - last_xy[i]))
@@ -319,6 +338,22 @@ def add_run_args(run: argparse.ArgumentParser, *, world: str) -> None:
     )
     run.add_argument("--wait-agents-s", type=float, default=60.0, help="how long to wait for agents' claims")
     run.add_argument("--max-steps", type=int, help="end each episode after N steps")
+    run.add_argument(
+        "--deviation-m",
+        type=float,
+        help="end a route this far from it (default: the leaderboard's 30 m; RL training uses less)",
+    )
+    run.add_argument(
+        "--blocked-s",
+        type=float,
+        help="end a route after standing still this long (default: the leaderboard's 180 s)",
+    )
+    run.add_argument(
+        "--end-on-infraction",
+        action="store_true",
+        help="a collision or a red light ends the route (RL training, as in Roach; "
+        "the leaderboard drives on and counts them)",
+    )
     run.add_argument("--first-episode", type=int, default=0, help="episode number of the first scenario")
     run.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
     run.add_argument(
@@ -360,6 +395,9 @@ def serve_scenarios(
         max_steps=args.max_steps,
         pace=args.pace,
         plots=args.plots,
+        deviation_m=args.deviation_m,
+        blocked_s=args.blocked_s,
+        end_on_infraction=args.end_on_infraction,
     )
     mode: p.StepMode = (
         p.Lockstep(args.deadline_ms, p.Fallback[args.fallback.upper()])

@@ -190,6 +190,29 @@ def test_driving_off_the_road_is_outside_lanes_then_one_static_collision() -> No
     assert world.speed(0) < 0.5
 
 
+def test_rl_training_ends_a_route_at_a_small_deviation_or_at_the_first_collision() -> None:
+    def off_road(world: World) -> World:
+        # Steer off the road into the building beside it (as above), by run_episode.
+        world.expert_controls = lambda i: p.Controls(0.35 if world.step_index < 60 else 0.0, 0.5, 0.0)
+        return world
+
+    def scenario() -> Scenario:
+        return Scenario("t-rl", "straight", (EgoRoute(("a", "b"), lane=1),), seed=2)
+
+    leaderboard = off_road(World(scenario()))
+    full = run_episode(None, leaderboard, 0, RunOptions(driver="expert", max_steps=1500))
+    assert leaderboard.egos[0].monitor.ended is None, "the leaderboard drives on after the crash"
+    near = off_road(World(scenario()))
+    early = run_episode(None, near, 0, RunOptions(driver="expert", max_steps=1500, deviation_m=3.0))
+    assert near.egos[0].monitor.ended == p.EndReason.ROUTE_DEVIATION
+    assert early.steps < full.steps
+    crash = off_road(World(scenario()))
+    ended = run_episode(None, crash, 0, RunOptions(driver="expert", max_steps=1500, end_on_infraction=True))
+    assert crash.egos[0].monitor.ended == p.EndReason.ABORTED
+    assert any("Collision" in e for e in ended.events["ego0"]), ended.events
+    assert early.steps < ended.steps < full.steps
+
+
 def test_taking_the_wrong_turn_is_a_route_deviation() -> None:
     world = World(
         Scenario("t-dev", "intersection", (EgoRoute(("s", "x", "n")),), seed=3, lights_offset_s=12.0)

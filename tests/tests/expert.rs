@@ -1,6 +1,7 @@
 //! `detrive expert train` end to end with a real MuJoCo world over Zenoh:
 //! the same seed gives the same training, a resumed run continues from its
-//! checkpoint, and `detrive eval` drives the trained expert.
+//! checkpoint, `detrive eval` drives the trained expert and `detrive expert
+//! collect` records imitation data with it as the teacher.
 
 use std::path::{Path, PathBuf};
 
@@ -143,7 +144,35 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     assert_eq!(results["steps"], 60, "{results:#}");
     assert_eq!(results["fallbacks"], 0, "{results:#}");
     assert_eq!(results["routes"].as_array().map(Vec::len), Some(1));
-    for dir in [a, b, c, eval_out] {
+
+    // As the collector's teacher: its controls and its logged future label
+    // every other step that has 2 s of future (80 steps, poses 0 to 80:
+    // steps 0, 2, ..., 40 have 40 steps after them).
+    let data = out_dir("data");
+    let mut collect = detrive(&[
+        "expert",
+        "collect",
+        "--checkpoint",
+        checkpoint.to_str().unwrap_or_default(),
+        "--scenario",
+        "curve-0",
+        "--max-steps",
+        "80",
+        "--out",
+        data.to_str().unwrap_or_default(),
+    ])
+    .map_err(|e| anyhow!(e))?;
+    completed(&mut collect).map_err(|e| anyhow!(e))?;
+    let shard = std::fs::read(data.join("curve-0.safetensors"))?;
+    let header_len = u64::from_le_bytes(shard[..8].try_into()?) as usize;
+    let header: Value = serde_json::from_slice(&shard[8..8 + header_len])?;
+    assert_eq!(header["waypoints"]["shape"], serde_json::json!([21, 4, 2]));
+    assert_eq!(header["controls"]["shape"], serde_json::json!([21, 3]));
+    let teacher = header["__metadata__"]["detrive.dataset"]
+        .as_str()
+        .unwrap_or_default();
+    ensure!(teacher.contains("rl-expert"), "{teacher}");
+    for dir in [a, b, c, eval_out, data] {
         let _ = std::fs::remove_dir_all(dir);
     }
     Ok(())

@@ -107,6 +107,30 @@ def _boxes(world: World, header: p.Header) -> np.ndarray:
     return detection_targets(groundtruth.objects(world, 0, header), world.width, world.height)
 
 
+def logged_future_labels(
+    samples: list[Sample], poses: list[tuple[float, float, float]], skip: set[int]
+) -> list[Sample]:
+    """Labels the samples that have none with the driver's own logged future
+    positions (``poses[k]``: x, y, yaw at step k) in the sample's ego frame;
+    drops those whose future is too short or passes a step of ``skip``."""
+    kept = []
+    for s in samples:
+        if s.waypoints is None:
+            horizon = range(s.step, s.step + LABEL_STEPS[-1] + 1)
+            if s.step + LABEL_STEPS[-1] >= len(poses) or any(k in skip for k in horizon):
+                continue
+            x0, y0, yaw0 = s.pose
+            c, sn = math.cos(yaw0), math.sin(yaw0)
+            wps = []
+            for k in LABEL_STEPS:
+                x, y, _ = poses[s.step + k]
+                dx, dy = x - x0, y - y0
+                wps.append(reference_from_ego(c * dx + sn * dy, -sn * dx + c * dy))
+            s.waypoints = np.array(wps, np.float32)
+        kept.append(s)
+    return kept
+
+
 def collect_scenario(
     sc: suites.Scenario,
     *,
@@ -164,21 +188,7 @@ def collect_scenario(
     steps = world.step_index
     world.close()
     # Clean stretches: the expert's own logged future, in the sample's ego frame.
-    kept = []
-    for s in samples:
-        if s.waypoints is None:
-            horizon = range(s.step, s.step + LABEL_STEPS[-1] + 1)
-            if s.step + LABEL_STEPS[-1] >= len(poses) or any(k in noisy_steps for k in horizon):
-                continue  # the future is too short or was perturbed: no clean label
-            x0, y0, yaw0 = s.pose
-            c, sn = math.cos(yaw0), math.sin(yaw0)
-            wps = []
-            for k in LABEL_STEPS:
-                x, y, _ = poses[s.step + k]
-                dx, dy = x - x0, y - y0
-                wps.append(reference_from_ego(c * dx + sn * dy, -sn * dx + c * dy))
-            s.waypoints = np.array(wps, np.float32)
-        kept.append(s)
+    kept = logged_future_labels(samples, poses, noisy_steps)
     return kept, steps
 
 
@@ -191,11 +201,19 @@ def collect_student(
     every: int,
     factor: int,
     max_steps: int,
+    teacher: bool = False,
 ) -> tuple[list[Sample], dict]:
     """DAgger: the student (an agent over Zenoh) drives; every recorded state is
     labelled by the expert's rollout from that state. Returns the samples and
-    the episode's outcome."""
+    the episode's outcome.
+
+    ``teacher``: the agent over Zenoh is the teacher instead (the RL expert,
+    which reads the bird's-eye view and ego state published for it): its
+    applied controls and its own logged future positions are the labels."""
     world = World(sc)
+    source = world.privileged(("bev", "ego")) if teacher else None
+    poses: list[tuple[float, float, float]] = []
+    fell_back: set[int] = set()
     fmt, intr, mount = world.camera_spec()
     vid = p.VehicleId("ego0")
     wid = p.WorldId(world_id)
@@ -212,10 +230,29 @@ def collect_student(
             speed=p.Speed(header, world.speed(0)),
             route=p.Route(header, command, target, None),
         )
-        if step % every == 0:
+        xy, yaw = world.ego_pose(0)
+        poses.append((float(xy[0]), float(xy[1]), yaw))
+        if source is not None:
+            source.record()
+            for message in source.messages(0, header):
+                sim.publish_privileged(message)
+        if step % every == 0 and source is not None:
+            # Labelled once the teacher's future is known.
+            samples.append(
+                Sample(
+                    downsample(pixels, factor),
+                    world.speed(0),
+                    int(command),
+                    reference_from_ego(*target),
+                    (0.0, 0.0, 0.0),
+                    step,
+                    poses[-1],
+                    _boxes(world, header),
+                )
+            )
+        elif step % every == 0:
             decision = expert_mod.decide_for(world, 0)
             labels = expert_mod.waypoint_labels(world, 0)
-            xy, yaw = world.ego_pose(0)
             samples.append(
                 Sample(
                     downsample(pixels, factor),
@@ -230,6 +267,11 @@ def collect_student(
                 )
             )
         applied = sim.collect()[vid]
+        if applied.action is None:
+            fell_back.add(step)
+        if source is not None and samples and samples[-1].step == step:
+            c = applied.controls
+            samples[-1].controls = (c.steer, c.throttle, c.brake)
         world.apply(0, applied.controls)
         events = world.step()[0]
         collisions += sum(isinstance(e, p.Collision) for e in events)
@@ -240,7 +282,12 @@ def collect_student(
         "collisions": collisions,
         "end": (world.egos[0].monitor.ended or p.EndReason.ABORTED).name.lower(),
     }
+    xy, yaw = world.ego_pose(0)
+    poses.append((float(xy[0]), float(xy[1]), yaw))
     world.close()
+    if source is not None:
+        # A step that fell back was not the teacher's: no label through it.
+        samples = logged_future_labels(samples, poses, fell_back)
     return samples, outcome
 
 
@@ -283,6 +330,14 @@ def main(argv: list[str] | None = None) -> int:
         "--student",
         action="store_true",
         help="DAgger: an agent over Zenoh drives (connect it to --listen), the expert labels every state",
+    )
+    ap.add_argument(
+        "--teacher",
+        choices=["autopilot", "agent"],
+        default="autopilot",
+        help="with --student: who labels the states. autopilot: the rule-based expert's rollout "
+        "(DAgger); agent: the agent over Zenoh is the teacher (the RL expert: it gets the "
+        "bird's-eye view and ego state), its controls and its logged future are the labels",
     )
     ap.add_argument("--world", default="dagger", help="with --student: the world id the agent serves")
     ap.add_argument("--max-steps", type=int, default=1500, help="with --student: end a route after N steps")
@@ -355,11 +410,24 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
                 return 1
             for i, sc in enumerate(scenarios):
                 samples, outcome = collect_student(
-                    sim, sc, i, world_id=args.world, every=args.every, factor=factor, max_steps=args.max_steps
+                    sim,
+                    sc,
+                    i,
+                    world_id=args.world,
+                    every=args.every,
+                    factor=factor,
+                    max_steps=args.max_steps,
+                    teacher=args.teacher == "agent",
                 )
                 outcomes.append(outcome)
                 if samples:
-                    meta = {"scenario": sc.name, "seed": sc.seed, "every": args.every, "student": True}
+                    meta = {
+                        "scenario": sc.name,
+                        "seed": sc.seed,
+                        "every": args.every,
+                        "student": args.teacher == "autopilot",
+                        "teacher": "rl-expert" if args.teacher == "agent" else "autopilot",
+                    }
                     write_shard(args.out / f"{sc.name}.safetensors", samples, meta)
                 total += len(samples)
                 log.info(
