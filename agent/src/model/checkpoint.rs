@@ -212,21 +212,28 @@ pub fn write_tensors(
     std::fs::rename(&partial, path).map_err(io)
 }
 
+fn read_file(path: &Path) -> Result<Vec<u8>, CheckpointError> {
+    std::fs::read(path).map_err(|source| CheckpointError::Io {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+fn format_error(path: &Path) -> impl Fn(safetensors::SafeTensorError) -> CheckpointError + '_ {
+    move |e| CheckpointError::Format {
+        path: path.to_owned(),
+        reason: format!("{e:?}"),
+    }
+}
+
 /// Every tensor of a safetensors file (on the CPU) and its metadata.
 pub fn read_tensors(
     path: &Path,
 ) -> Result<(HashMap<String, Tensor>, HashMap<String, String>), CheckpointError> {
-    let buffer = std::fs::read(path).map_err(|source| CheckpointError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
-    let format = |e: safetensors::SafeTensorError| CheckpointError::Format {
-        path: path.to_owned(),
-        reason: format!("{e:?}"),
-    };
-    let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format)?;
+    let buffer = read_file(path)?;
+    let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format_error(path))?;
     let metadata = metadata.metadata().clone().unwrap_or_default();
-    let file = SafeTensors::deserialize(&buffer).map_err(format)?;
+    let file = SafeTensors::deserialize(&buffer).map_err(format_error(path))?;
     let mut tensors = HashMap::new();
     for (name, view) in file.tensors() {
         let kind = kind_of(view.dtype()).ok_or_else(|| CheckpointError::Format {
@@ -241,15 +248,8 @@ pub fn read_tensors(
 
 /// The metadata of a checkpoint (config and extras), without its tensors.
 pub fn read_metadata(path: &Path) -> Result<HashMap<String, String>, CheckpointError> {
-    let buffer = std::fs::read(path).map_err(|source| CheckpointError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
-    let (_, metadata) =
-        SafeTensors::read_metadata(&buffer).map_err(|e| CheckpointError::Format {
-            path: path.to_owned(),
-            reason: format!("{e:?}"),
-        })?;
+    let buffer = read_file(path)?;
+    let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format_error(path))?;
     Ok(metadata.metadata().clone().unwrap_or_default())
 }
 
@@ -260,14 +260,8 @@ pub fn load(
     device: Device,
     config: Option<ModelConfig>,
 ) -> Result<Model, CheckpointError> {
-    let buffer = std::fs::read(path).map_err(|source| CheckpointError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
-    let format = |e: safetensors::SafeTensorError| CheckpointError::Format {
-        path: path.to_owned(),
-        reason: format!("{e:?}"),
-    };
+    let buffer = read_file(path)?;
+    let format = &format_error(path);
     let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format)?;
     let config = match config {
         Some(config) => config,

@@ -236,34 +236,27 @@ def collect_student(
             source.record()
             for message in source.messages(0, header):
                 sim.publish_privileged(message)
-        if step % every == 0 and source is not None:
-            # Labelled once the teacher's future is known.
+        if step % every == 0:
+            if source is None:
+                decision = expert_mod.decide_for(world, 0)
+                c = decision.controls
+                controls = (c.steer, c.throttle, c.brake)
+                labels = expert_mod.waypoint_labels(world, 0)
+                waypoints = np.array([reference_from_ego(f, lft) for f, lft in labels], np.float32)
+            else:
+                # The teacher's: its applied controls below, its logged future at the end.
+                controls, waypoints = (0.0, 0.0, 0.0), None
             samples.append(
                 Sample(
                     downsample(pixels, factor),
                     world.speed(0),
                     int(command),
                     reference_from_ego(*target),
-                    (0.0, 0.0, 0.0),
+                    controls,
                     step,
                     poses[-1],
                     _boxes(world, header),
-                )
-            )
-        elif step % every == 0:
-            decision = expert_mod.decide_for(world, 0)
-            labels = expert_mod.waypoint_labels(world, 0)
-            samples.append(
-                Sample(
-                    downsample(pixels, factor),
-                    world.speed(0),
-                    int(command),
-                    reference_from_ego(*target),
-                    (decision.controls.steer, decision.controls.throttle, decision.controls.brake),
-                    step,
-                    (float(xy[0]), float(xy[1]), yaw),
-                    _boxes(world, header),
-                    np.array([reference_from_ego(f, lft) for f, lft in labels], np.float32),
+                    waypoints,
                 )
             )
         applied = sim.collect()[vid]
