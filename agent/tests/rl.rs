@@ -1,6 +1,7 @@
 //! Determinism of the RL expert's random parts for a seed: sampling from the
 //! Beta head and building the network. libtorch's generator is global to
 //! the process, so these live in a test binary of their own and take turns.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::Mutex;
 
@@ -104,7 +105,7 @@ mod learner {
         let ego_px = [24.0f32, 40.0];
         let mut data = Vec::new();
         for name in CHANNELS {
-            for r in 0..SIDE {
+            for _ in 0..SIDE {
                 for c in 0..SIDE {
                     let left = (ego_px[0] - c as f32 - 0.5) / ppm;
                     let on = name == "route" && left.abs() <= 1.2;

@@ -226,10 +226,11 @@ fn format_error(path: &Path) -> impl Fn(safetensors::SafeTensorError) -> Checkpo
     }
 }
 
+/// A safetensors file's tensors by name, and its metadata.
+pub type TensorFile = (HashMap<String, Tensor>, HashMap<String, String>);
+
 /// Every tensor of a safetensors file (on the CPU) and its metadata.
-pub fn read_tensors(
-    path: &Path,
-) -> Result<(HashMap<String, Tensor>, HashMap<String, String>), CheckpointError> {
+pub fn read_tensors(path: &Path) -> Result<TensorFile, CheckpointError> {
     let buffer = read_file(path)?;
     let (_, metadata) = SafeTensors::read_metadata(&buffer).map_err(format_error(path))?;
     let metadata = metadata.metadata().clone().unwrap_or_default();

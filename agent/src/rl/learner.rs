@@ -240,6 +240,9 @@ fn termination_index(t: Termination) -> usize {
     }
 }
 
+/// The function [`Learner::on_update`] sets.
+type UpdateHook = Box<dyn FnMut(&LearnerView<'_>) + Send>;
+
 struct State {
     net: RoachPolicy,
     vs: VarStore,
@@ -252,7 +255,7 @@ struct State {
     terminations: [u32; 5],
     log: Vec<UpdateLog>,
     /// Called after each update with the new log line (checkpoints, plots).
-    on_update: Option<Box<dyn FnMut(&LearnerView<'_>) + Send>>,
+    on_update: Option<UpdateHook>,
 }
 
 /// The learner as its update callback sees it.

@@ -34,6 +34,12 @@ pub const CHANNELS: [&str; 12] = [
     "traffic_lights",
 ];
 
+// Indices into CHANNELS of the planes the reward reads.
+const ROUTE: usize = 1;
+const VEHICLES_NOW: usize = 3;
+const PEDESTRIANS_NOW: usize = 7;
+const LIGHTS: usize = 11;
+
 /// Half the width of the adapters' route band, m.
 pub const ROUTE_HALF_WIDTH_M: f32 = 1.2;
 /// A stop line at or above this intensity is red (red 255, yellow 170, green 80).
@@ -110,12 +116,9 @@ impl<'a> Bev<'a> {
         &self.view.data[index * n..(index + 1) * n]
     }
 
-    fn named(&self, name: &str) -> &[u8] {
-        let i = CHANNELS
-            .iter()
-            .position(|c| *c == name)
-            .expect("a known channel");
-        self.plane(self.planes[i])
+    /// The plane of `CHANNELS[channel]`.
+    fn channel(&self, channel: usize) -> &[u8] {
+        self.plane(self.planes[channel])
     }
 
     /// Appends the network's input, the 12 planes in [`CHANNELS`] order at
@@ -123,7 +126,7 @@ impl<'a> Bev<'a> {
     /// thin line or a pedestrian never vanishes.
     pub fn append_input(&self, size: u32, out: &mut Vec<u8>) -> Result<(), ObserveError> {
         let side = self.side as u32;
-        if size == 0 || side % size != 0 {
+        if size == 0 || !side.is_multiple_of(size) {
             return Err(ObserveError::Size {
                 got: side,
                 want: size,
@@ -160,7 +163,7 @@ impl<'a> Bev<'a> {
     /// The ego's lateral error (m, left positive) and heading error (rad)
     /// against the route band; `None` when no route is in view.
     pub fn route_errors(&self) -> Option<(f32, f32)> {
-        let route = self.named("route");
+        let route = self.channel(ROUTE);
         // Centre of the band in two strips across the ego's axis.
         let (mut near, mut far) = ((0.0f32, 0u32), (0.0f32, 0u32));
         let mut nearest = f32::INFINITY;
@@ -197,10 +200,10 @@ impl<'a> Bev<'a> {
     /// Distance (m) to the nearest vehicle, pedestrian or red stop line on
     /// the route band ahead of the ego; `None` when there is none.
     pub fn hazard_m(&self) -> Option<f32> {
-        let route = self.named("route");
-        let vehicles = self.named("vehicles_t0");
-        let people = self.named("pedestrians_t0");
-        let lights = self.named("traffic_lights");
+        let route = self.channel(ROUTE);
+        let vehicles = self.channel(VEHICLES_NOW);
+        let people = self.channel(PEDESTRIANS_NOW);
+        let lights = self.channel(LIGHTS);
         let mut nearest: Option<f32> = None;
         for i in 0..route.len() {
             if route[i] == 0 || (vehicles[i] == 0 && people[i] == 0 && lights[i] < RED) {
@@ -428,6 +431,14 @@ mod tests {
     }
 
     #[test]
+    fn the_reward_planes_are_the_named_channels() {
+        assert_eq!(CHANNELS[ROUTE], "route");
+        assert_eq!(CHANNELS[VEHICLES_NOW], "vehicles_t0");
+        assert_eq!(CHANNELS[PEDESTRIANS_NOW], "pedestrians_t0");
+        assert_eq!(CHANNELS[LIGHTS], "traffic_lights");
+    }
+
+    #[test]
     fn views_without_the_channels_or_with_bad_sizes_are_refused() {
         let mut v = view(|_, _, _| 0);
         v.channels[1] = "path".into();
@@ -457,7 +468,10 @@ mod tests {
             completed_m: 1.0,
             total_m: 2.0,
         });
-        assert_eq!(outcome(&[progress.clone()], &[]), Outcome::Continues);
+        assert_eq!(
+            outcome(std::slice::from_ref(&progress), &[]),
+            Outcome::Continues
+        );
         let hit = event(EventKind::Collision {
             target: CollisionTarget::Vehicle,
             other_id: Some(3),
