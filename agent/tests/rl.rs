@@ -256,6 +256,26 @@ mod learner {
     }
 
     #[test]
+    fn a_step_that_fell_back_is_not_learnt_from() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let learner = Learner::new(LearnerOptions {
+            vehicles: 1,
+            ..options()
+        });
+        // Step 3's action never came (the simulator fell back): 2 -> 4 is
+        // not a transition of the policy's, so the 4th one is 5 -> 6.
+        for step in [0, 1, 2, 4, 5] {
+            learner.act(&[observation("a", step, Vec::new())]).unwrap();
+        }
+        assert_eq!(learner.updates(), 0);
+        learner.act(&[observation("a", 6, Vec::new())]).unwrap();
+        assert_eq!(learner.updates(), 1);
+        assert_eq!(learner.log()[0].samples, 4);
+    }
+
+    #[test]
     fn a_vehicles_sample_does_not_depend_on_its_batch() {
         let _turn = GENERATOR
             .lock()
