@@ -202,15 +202,21 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     let args = EvalArgs { out, ..args };
     let expert = args.policy == "expert";
     let rl_expert = !expert && is_rl_expert(Path::new(&args.policy));
+    // Loaded before the simulator starts: a bad checkpoint leaves nothing running.
+    tch::set_num_threads(args.threads);
+    let path = Path::new(&args.policy);
     let model = if expert || rl_expert {
         None
     } else {
-        tch::set_num_threads(args.threads);
-        let path = Path::new(&args.policy);
         Some(
             checkpoint::load(path, args.device.device()?, None)
                 .with_context(|| format!("--policy {}", path.display()))?,
         )
+    };
+    let rl_policy = if rl_expert {
+        Some(ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?)
+    } else {
+        None
     };
     let endpoint = free_endpoint()?;
     let started = std::time::Instant::now();
@@ -276,11 +282,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             &args.out.join("agent.json"),
             false,
         )?;
-    } else if rl_expert {
-        let path = Path::new(&args.policy);
-        tch::set_num_threads(args.threads);
-        let policy =
-            ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?;
+    } else if let Some(policy) = rl_policy {
         serve_child_world(
             &endpoint,
             "eval",
