@@ -8,7 +8,7 @@ use std::time::Duration;
 use anyhow::{Context, bail};
 use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
-use detrive_agent::rl::learner::{self, ExpertPolicy};
+use detrive_agent::rl::expert::{self, ExpertPolicy};
 use detrive_agent::video::{VideoOptions, VideoWriter};
 use detrive_bridge::Policy;
 use detrive_bridge::ZenohArgs;
@@ -336,7 +336,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
 /// Whether `path` is a checkpoint of `detrive expert train`.
 fn is_rl_expert(path: &Path) -> bool {
     checkpoint::read_metadata(path).is_ok_and(|m| {
-        m.get(checkpoint::FORMAT_KEY).map(String::as_str) == Some(learner::FORMAT_VALUE)
+        m.get(checkpoint::FORMAT_KEY).map(String::as_str) == Some(expert::FORMAT_VALUE)
     })
 }
 

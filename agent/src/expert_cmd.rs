@@ -10,9 +10,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
-use detrive_agent::rl::learner::{
-    ExpertPolicy, Learner, LearnerOptions, LearnerPolicy, UpdateLog, read_options,
-};
+use detrive_agent::rl::expert::{ExpertPolicy, read_options};
+use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog};
 use detrive_bridge::{ServeConfig, ZenohArgs};
 use detrive_protocol::{AgentId, Privileged, WorldId};
 

@@ -29,6 +29,7 @@ use tch::{Device, Kind, Tensor};
 
 use super::adam::Adam;
 use super::beta::Beta;
+use super::expert::{ADAM_T_KEY, LOG_KEY};
 use super::net::{RoachConfig, RoachPolicy};
 use super::observe::{Bev, Outcome, STATE_DIM, outcome, state_vector};
 use super::ppo::{PpoCoefficients, exploration_loss, ppo_loss};
@@ -126,7 +127,7 @@ pub fn controls(action: [f32; 2]) -> Controls {
 }
 
 /// One observation turned into the network's inputs and the reward's.
-struct Prepared {
+pub(super) struct Prepared {
     bev: Vec<u8>,
     state: [f32; STATE_DIM],
     step: StepState,
@@ -134,7 +135,7 @@ struct Prepared {
 }
 
 /// Reads one observation; `None` names what is missing.
-fn prepare(obs: &Observation, options: &LearnerOptions) -> Result<Prepared, String> {
+pub(super) fn prepare(obs: &Observation, options: &LearnerOptions) -> Result<Prepared, String> {
     let gt = &obs.ground_truth;
     let view = gt
         .bev
@@ -360,6 +361,15 @@ impl Learner {
             .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
+    /// The network and its variables, for driving without learning.
+    pub(super) fn into_network(self) -> (RoachPolicy, VarStore) {
+        let st = self
+            .state
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        (st.net, st.vs)
+    }
+
     /// Sets the function called after every update.
     pub fn on_update(&self, f: impl FnMut(&LearnerView<'_>) + Send + 'static) {
         self.lock().on_update = Some(Box::new(f));
@@ -479,7 +489,7 @@ impl Learner {
 }
 
 /// A tensor's values, flattened, as f32.
-fn floats(t: &Tensor) -> Vec<f32> {
+pub(super) fn floats(t: &Tensor) -> Vec<f32> {
     let t = t.to_kind(Kind::Float).contiguous().flatten(0, -1);
     let n = t.numel();
     let mut out = vec![0f32; n];
@@ -497,7 +507,7 @@ fn hash(s: &str) -> u64 {
 }
 
 /// Stacks prepared observations into the network's inputs.
-fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
+pub(super) fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
     let s = i64::from(o.bev_size);
     let n = prepared.len() as i64;
     let pixels: Vec<u8> = prepared
@@ -778,65 +788,6 @@ impl State {
     }
 }
 
-/// Metadata keys of an expert checkpoint.
-pub const FORMAT_VALUE: &str = "detrive-expert/1";
-const ADAM_T_KEY: &str = "detrive.expert.adam_t";
-const LOG_KEY: &str = "detrive.expert.log";
-const OPTIONS_KEY: &str = "detrive.expert.options";
-const CONFIG_KEY: &str = "detrive.expert.config";
-
-impl LearnerView<'_> {
-    /// Writes the network, the optimiser's moments, the options and the
-    /// log to `path` (atomically).
-    pub fn save(&self, path: &Path) -> Result<(), CheckpointError> {
-        let mut tensors: Vec<(String, Tensor)> = self
-            .vs
-            .variables()
-            .into_iter()
-            .map(|(name, t)| (format!("net/{name}"), t))
-            .collect();
-        tensors.extend(self.adam.state());
-        let json = |r: serde_json::Result<String>| {
-            r.map_err(|e| CheckpointError::Format {
-                path: path.to_owned(),
-                reason: e.to_string(),
-            })
-        };
-        let metadata = [
-            (checkpoint::FORMAT_KEY.to_owned(), FORMAT_VALUE.to_owned()),
-            (ADAM_T_KEY.to_owned(), self.adam.t.to_string()),
-            (LOG_KEY.to_owned(), json(serde_json::to_string(self.log))?),
-            (
-                OPTIONS_KEY.to_owned(),
-                json(serde_json::to_string(self.options))?,
-            ),
-            (
-                CONFIG_KEY.to_owned(),
-                json(serde_json::to_string(&self.config))?,
-            ),
-        ]
-        .into_iter()
-        .collect();
-        checkpoint::write_tensors(path, &tensors, metadata)
-    }
-}
-
-/// The options a checkpoint was trained with.
-pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
-    let metadata = checkpoint::read_metadata(path)?;
-    let bad = |reason: String| CheckpointError::Format {
-        path: path.to_owned(),
-        reason,
-    };
-    if metadata.get(checkpoint::FORMAT_KEY).map(String::as_str) != Some(FORMAT_VALUE) {
-        return Err(bad(format!("not an expert checkpoint ({FORMAT_VALUE})")));
-    }
-    let text = metadata
-        .get(OPTIONS_KEY)
-        .ok_or_else(|| bad(format!("no {OPTIONS_KEY}")))?;
-    serde_json::from_str(text).map_err(|e| bad(format!("{OPTIONS_KEY}: {e}")))
-}
-
 /// A [`Policy`] handle on a shared learner, one per world.
 pub struct LearnerPolicy(pub std::sync::Arc<Learner>);
 
@@ -847,51 +798,6 @@ impl Policy for LearnerPolicy {
 
     fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
         self.0.act(batch)
-    }
-}
-
-/// The trained expert as a driving policy: the Beta distributions' means
-/// (no sampling), from the ground truth.
-pub struct ExpertPolicy {
-    net: RoachPolicy,
-    _vs: VarStore,
-    options: LearnerOptions,
-}
-
-impl ExpertPolicy {
-    /// Loads an expert checkpoint.
-    pub fn load(path: &Path) -> Result<Self, CheckpointError> {
-        let options = read_options(path)?;
-        let learner = Learner::resume(options.clone(), path)?;
-        let st = learner
-            .state
-            .into_inner()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        Ok(Self {
-            net: st.net,
-            _vs: st.vs,
-            options,
-        })
-    }
-}
-
-impl Policy for ExpertPolicy {
-    fn name(&self) -> &str {
-        "rl-expert"
-    }
-
-    fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
-        let prepared = batch
-            .iter()
-            .map(|obs| prepare(obs, &self.options).map_err(PolicyError))
-            .collect::<Result<Vec<_>, _>>()?;
-        let (bev, state) = inputs(&prepared, &self.options);
-        let mean = tch::no_grad(|| self.net.forward(&bev, &state).dist.mean());
-        let mean = floats(&mean);
-        Ok(mean
-            .chunks(2)
-            .map(|a| controls([a[0], a[1]]).into())
-            .collect())
     }
 }
 

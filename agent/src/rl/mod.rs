@@ -17,6 +17,7 @@
 
 pub mod adam;
 pub mod beta;
+pub mod expert;
 pub mod learner;
 pub mod net;
 pub mod observe;

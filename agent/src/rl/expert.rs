@@ -1,0 +1,112 @@
+//! The RL expert's checkpoint format (network, Adam's moments, options and
+//! log in one safetensors file) and the trained expert as a driving policy.
+
+use std::path::Path;
+
+use detrive_bridge::{Decision, Observation, Policy, PolicyError};
+use tch::Tensor;
+use tch::nn::VarStore;
+
+use super::learner::{Learner, LearnerOptions, LearnerView, controls, floats, inputs, prepare};
+use super::net::RoachPolicy;
+use crate::model::checkpoint::{self, CheckpointError};
+
+/// Metadata keys of an expert checkpoint.
+pub const FORMAT_VALUE: &str = "detrive-expert/1";
+pub(super) const ADAM_T_KEY: &str = "detrive.expert.adam_t";
+pub(super) const LOG_KEY: &str = "detrive.expert.log";
+const OPTIONS_KEY: &str = "detrive.expert.options";
+const CONFIG_KEY: &str = "detrive.expert.config";
+
+impl LearnerView<'_> {
+    /// Writes the network, the optimiser's moments, the options and the
+    /// log to `path` (atomically).
+    pub fn save(&self, path: &Path) -> Result<(), CheckpointError> {
+        let mut tensors: Vec<(String, Tensor)> = self
+            .vs
+            .variables()
+            .into_iter()
+            .map(|(name, t)| (format!("net/{name}"), t))
+            .collect();
+        tensors.extend(self.adam.state());
+        let json = |r: serde_json::Result<String>| {
+            r.map_err(|e| CheckpointError::Format {
+                path: path.to_owned(),
+                reason: e.to_string(),
+            })
+        };
+        let metadata = [
+            (checkpoint::FORMAT_KEY.to_owned(), FORMAT_VALUE.to_owned()),
+            (ADAM_T_KEY.to_owned(), self.adam.t.to_string()),
+            (LOG_KEY.to_owned(), json(serde_json::to_string(self.log))?),
+            (
+                OPTIONS_KEY.to_owned(),
+                json(serde_json::to_string(self.options))?,
+            ),
+            (
+                CONFIG_KEY.to_owned(),
+                json(serde_json::to_string(&self.config))?,
+            ),
+        ]
+        .into_iter()
+        .collect();
+        checkpoint::write_tensors(path, &tensors, metadata)
+    }
+}
+
+/// The options a checkpoint was trained with.
+pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
+    let metadata = checkpoint::read_metadata(path)?;
+    let bad = |reason: String| CheckpointError::Format {
+        path: path.to_owned(),
+        reason,
+    };
+    if metadata.get(checkpoint::FORMAT_KEY).map(String::as_str) != Some(FORMAT_VALUE) {
+        return Err(bad(format!("not an expert checkpoint ({FORMAT_VALUE})")));
+    }
+    let text = metadata
+        .get(OPTIONS_KEY)
+        .ok_or_else(|| bad(format!("no {OPTIONS_KEY}")))?;
+    serde_json::from_str(text).map_err(|e| bad(format!("{OPTIONS_KEY}: {e}")))
+}
+
+/// The trained expert as a driving policy: the Beta distributions' means
+/// (no sampling), from the ground truth.
+pub struct ExpertPolicy {
+    net: RoachPolicy,
+    _vs: VarStore,
+    options: LearnerOptions,
+}
+
+impl ExpertPolicy {
+    /// Loads an expert checkpoint.
+    pub fn load(path: &Path) -> Result<Self, CheckpointError> {
+        let options = read_options(path)?;
+        let (net, vs) = Learner::resume(options.clone(), path)?.into_network();
+        Ok(Self {
+            net,
+            _vs: vs,
+            options,
+        })
+    }
+}
+
+impl Policy for ExpertPolicy {
+    fn name(&self) -> &str {
+        "rl-expert"
+    }
+
+    fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
+        let prepared = batch
+            .iter()
+            .map(|obs| prepare(obs, &self.options).map_err(PolicyError))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (bev, state) = inputs(&prepared, &self.options);
+        let mean = tch::no_grad(|| self.net.forward(&bev, &state).dist.mean());
+        let mean = floats(&mean);
+        Ok(mean
+            .chunks(2)
+            .map(|a| controls([a[0], a[1]]).into())
+            .collect())
+    }
+}
