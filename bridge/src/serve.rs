@@ -127,26 +127,31 @@ fn decode_part(key: &Key, payload: &[u8]) -> Option<Result<Part, codec::CodecErr
     })
 }
 
-/// An event or episode message, for the vehicle's next observation.
-enum Happening {
+/// A decoded sample of one of the vehicle's keys.
+enum Incoming {
+    /// A part of an observation.
+    Part(Part),
+    /// An event, for the vehicle's next observation.
     Event(Event),
+    /// An episode start or end, for the vehicle's next observation.
     Episode(Episode),
 }
 
-impl Happening {
+impl Incoming {
     fn header(&self) -> &detrive_protocol::Header {
         match self {
+            Self::Part(p) => p.header(),
             Self::Event(e) => &e.header,
             Self::Episode(e) => &e.header,
         }
     }
 }
 
-fn decode_happening(key: &Key, payload: &[u8]) -> Option<Result<Happening, codec::CodecError>> {
+fn decode_incoming(key: &Key, payload: &[u8]) -> Option<Result<Incoming, codec::CodecError>> {
     Some(match key {
-        Key::Events { .. } => codec::decode::<Event>(payload).map(Happening::Event),
-        Key::Episode { .. } => codec::decode::<Episode>(payload).map(Happening::Episode),
-        _ => return None,
+        Key::Events { .. } => codec::decode::<Event>(payload).map(Incoming::Event),
+        Key::Episode { .. } => codec::decode::<Episode>(payload).map(Incoming::Episode),
+        _ => return decode_part(key, payload).map(|part| part.map(Incoming::Part)),
     })
 }
 
@@ -160,18 +165,11 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
     }
     let now = Instant::now();
     let payload = sample.payload().to_bytes();
-    let decoded = match decode_part(&key, &payload) {
-        Some(part) => part.map(Ok),
-        None => match decode_happening(&key, &payload) {
-            Some(happening) => happening.map(Err),
-            None => return,
-        },
+    let Some(decoded) = decode_incoming(&key, &payload) else {
+        return;
     };
     let result = decoded.map_err(|e| e.to_string()).and_then(|item| {
-        let h = match &item {
-            Ok(part) => part.header(),
-            Err(happening) => happening.header(),
-        };
+        let h = item.header();
         if h.world != shared.world || h.vehicle != *vehicle {
             Err(format!(
                 "header names world {:?} vehicle {:?}, the key names {:?} {:?}",
@@ -188,13 +186,13 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
         return;
     };
     match result {
-        Ok(Ok(part)) => {
+        Ok(Incoming::Part(part)) => {
             if slot.assembler.push(part, now) {
                 wake.ring();
             }
         }
-        Ok(Err(Happening::Event(event))) => slot.assembler.push_event(event),
-        Ok(Err(Happening::Episode(episode))) => slot.assembler.push_episode(episode),
+        Ok(Incoming::Event(event)) => slot.assembler.push_event(event),
+        Ok(Incoming::Episode(episode)) => slot.assembler.push_episode(episode),
         Err(reason) => {
             slot.metrics.decode_errors += 1;
             drop(slot);
