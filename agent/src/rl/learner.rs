@@ -409,8 +409,8 @@ impl Learner {
             .collect();
         let mut st = self.lock();
         let (bev, state) = inputs(&prepared, o);
-        let values = tch::no_grad(|| st.net.forward(&bev, &state).value);
-        let values = floats(&values);
+        let before = tch::no_grad(|| st.net.forward(&bev, &state));
+        let values = floats(&before.value);
         for ((p, key), (obs, value)) in prepared.iter().zip(&keys).zip(batch.iter().zip(&values)) {
             st.close(key, (obs.header.episode, obs.header.step), p, *value, o);
         }
@@ -447,8 +447,13 @@ impl Learner {
                 .unwrap_or_else(std::sync::PoisonError::into_inner)
                 .0;
         }
-        // The actions come from the network as it is now (updated or not).
-        let out = tch::no_grad(|| st.net.forward(&bev, &state));
+        // The actions come from the network as it is now: a second forward
+        // pass only when an update changed it.
+        let out = if st.updates == generation {
+            before
+        } else {
+            tch::no_grad(|| st.net.forward(&bev, &state))
+        };
         let alpha = floats(&out.dist.alpha);
         let beta = floats(&out.dist.beta);
         let mut actions = Vec::with_capacity(2 * batch.len());
