@@ -7,8 +7,9 @@ use detrive_bridge::{Decision, Observation, Policy, PolicyError};
 use tch::Tensor;
 use tch::nn::VarStore;
 
-use super::learner::{Learner, LearnerOptions, LearnerView, controls, floats, inputs, prepare};
+use super::learner::{Learner, LearnerOptions, LearnerView, controls, floats};
 use super::net::RoachPolicy;
+use super::observe::{inputs, prepare};
 use crate::model::checkpoint::{self, CheckpointError};
 
 /// Metadata keys of an expert checkpoint.
@@ -99,9 +100,11 @@ impl Policy for ExpertPolicy {
     fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
         let prepared = batch
             .iter()
-            .map(|obs| prepare(obs, &self.options).map_err(PolicyError))
+            .map(|obs| {
+                prepare(obs, self.options.bev_size, self.options.reward.v_max).map_err(PolicyError)
+            })
             .collect::<Result<Vec<_>, _>>()?;
-        let (bev, state) = inputs(&prepared, &self.options);
+        let (bev, state) = inputs(&prepared, self.options.bev_size);
         let mean = tch::no_grad(|| self.net.forward(&bev, &state).dist.mean());
         let mean = floats(&mean);
         Ok(mean

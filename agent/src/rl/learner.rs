@@ -31,7 +31,7 @@ use super::adam::Adam;
 use super::beta::Beta;
 use super::expert::{ADAM_T_KEY, LOG_KEY};
 use super::net::{RoachConfig, RoachPolicy};
-use super::observe::{Bev, Outcome, STATE_DIM, outcome, state_vector};
+use super::observe::{Outcome, Prepared, STATE_DIM, inputs, prepare};
 use super::ppo::{PpoCoefficients, exploration_loss, ppo_loss};
 use super::reward::{RewardConfig, StepState, Termination};
 use super::rng::SplitMix64;
@@ -124,44 +124,6 @@ pub fn controls(action: [f32; 2]) -> Controls {
         throttle: acc.clamp(0.0, 1.0),
         brake: (-acc).clamp(0.0, 1.0),
     }
-}
-
-/// One observation turned into the network's inputs and the reward's.
-pub(super) struct Prepared {
-    bev: Vec<u8>,
-    state: [f32; STATE_DIM],
-    step: StepState,
-    outcome: Outcome,
-}
-
-/// Reads one observation; `None` names what is missing.
-pub(super) fn prepare(obs: &Observation, options: &LearnerOptions) -> Result<Prepared, String> {
-    let gt = &obs.ground_truth;
-    let view = gt
-        .bev
-        .as_ref()
-        .ok_or("no bird's-eye view (serve with ground truth bev)")?;
-    let ego = gt
-        .ego
-        .as_ref()
-        .ok_or("no ego state (serve with ground truth ego)")?;
-    let bev = Bev::new(view).map_err(|e| e.to_string())?;
-    let mut pixels = Vec::with_capacity(12 * (options.bev_size as usize).pow(2));
-    bev.append_input(options.bev_size, &mut pixels)
-        .map_err(|e| e.to_string())?;
-    let (lateral_m, heading_rad) = bev.route_errors().unwrap_or((5.0, 0.0));
-    Ok(Prepared {
-        bev: pixels,
-        state: state_vector(ego, options.reward.v_max),
-        step: StepState {
-            speed_mps: ego.velocity_in_ego_mps[0],
-            hazard_m: bev.hazard_m(),
-            lateral_m,
-            heading_rad,
-            ..StepState::default()
-        },
-        outcome: outcome(&gt.events, &gt.episodes),
-    })
 }
 
 /// The action taken at a step, waiting for the next observation's reward.
@@ -393,7 +355,7 @@ impl Learner {
         let prepared = batch
             .iter()
             .map(|obs| {
-                prepare(obs, o).map_err(|why| {
+                prepare(obs, o.bev_size, o.reward.v_max).map_err(|why| {
                     PolicyError(format!("vehicle {}: {why}", obs.header.vehicle.as_str()))
                 })
             })
@@ -408,7 +370,7 @@ impl Learner {
             })
             .collect();
         let mut st = self.lock();
-        let (bev, state) = inputs(&prepared, o);
+        let (bev, state) = inputs(&prepared, o.bev_size);
         let before = tch::no_grad(|| st.net.forward(&bev, &state));
         let values = floats(&before.value);
         for ((p, key), (obs, value)) in prepared.iter().zip(&keys).zip(batch.iter().zip(&values)) {
@@ -509,21 +471,6 @@ fn hash(s: &str) -> u64 {
         h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
     }
     h
-}
-
-/// Stacks prepared observations into the network's inputs.
-pub(super) fn inputs(prepared: &[Prepared], o: &LearnerOptions) -> (Tensor, Tensor) {
-    let s = i64::from(o.bev_size);
-    let n = prepared.len() as i64;
-    let pixels: Vec<u8> = prepared
-        .iter()
-        .flat_map(|p| p.bev.iter().copied())
-        .collect();
-    let state: Vec<f32> = prepared.iter().flat_map(|p| p.state).collect();
-    (
-        Tensor::from_slice(&pixels).view([n, 12, s, s]),
-        Tensor::from_slice(&state).view([n, STATE_DIM as i64]),
-    )
 }
 
 impl State {

@@ -15,7 +15,10 @@ use detrive_protocol::{
     BirdsEyeView, EgoState, EndReason, Episode, EpisodePhase, Event, EventKind,
 };
 
-use super::reward::Termination;
+use detrive_bridge::Observation;
+use tch::Tensor;
+
+use super::reward::{StepState, Termination};
 
 /// The channel names the expert reads, in the order the network sees them
 /// (the adapters' `detrive_sim.bev.BEV_CHANNELS`).
@@ -283,6 +286,63 @@ pub fn outcome(events: &[Event], episodes: &[Episode]) -> Outcome {
         out = Outcome::Terminated(Termination::Collision);
     }
     out
+}
+
+/// One observation turned into the network's inputs and the reward's.
+pub struct Prepared {
+    /// The view at the network's size, [`CHANNELS`] order.
+    pub bev: Vec<u8>,
+    /// The ego state vector.
+    pub state: [f32; STATE_DIM],
+    /// The reward's inputs of this state (steering and termination unset).
+    pub step: StepState,
+    /// How the step that led here ended.
+    pub outcome: Outcome,
+}
+
+/// Reads one observation; the error names what is missing.
+pub fn prepare(obs: &Observation, bev_size: u32, v_max: f32) -> Result<Prepared, String> {
+    let gt = &obs.ground_truth;
+    let view = gt
+        .bev
+        .as_ref()
+        .ok_or("no bird's-eye view (serve with ground truth bev)")?;
+    let ego = gt
+        .ego
+        .as_ref()
+        .ok_or("no ego state (serve with ground truth ego)")?;
+    let bev = Bev::new(view).map_err(|e| e.to_string())?;
+    let mut pixels = Vec::with_capacity(12 * (bev_size as usize).pow(2));
+    bev.append_input(bev_size, &mut pixels)
+        .map_err(|e| e.to_string())?;
+    let (lateral_m, heading_rad) = bev.route_errors().unwrap_or((5.0, 0.0));
+    Ok(Prepared {
+        bev: pixels,
+        state: state_vector(ego, v_max),
+        step: StepState {
+            speed_mps: ego.velocity_in_ego_mps[0],
+            hazard_m: bev.hazard_m(),
+            lateral_m,
+            heading_rad,
+            ..StepState::default()
+        },
+        outcome: outcome(&gt.events, &gt.episodes),
+    })
+}
+
+/// Stacks prepared observations into the network's inputs.
+pub fn inputs(prepared: &[Prepared], bev_size: u32) -> (Tensor, Tensor) {
+    let s = i64::from(bev_size);
+    let n = prepared.len() as i64;
+    let pixels: Vec<u8> = prepared
+        .iter()
+        .flat_map(|p| p.bev.iter().copied())
+        .collect();
+    let state: Vec<f32> = prepared.iter().flat_map(|p| p.state).collect();
+    (
+        Tensor::from_slice(&pixels).view([n, 12, s, s]),
+        Tensor::from_slice(&state).view([n, STATE_DIM as i64]),
+    )
 }
 
 #[cfg(test)]
