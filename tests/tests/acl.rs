@@ -106,6 +106,8 @@ fn count(counts: &BTreeMap<String, u64>, what: &str) -> u64 {
 /// What one run saw.
 struct Run {
     summary: Value,
+    /// The agents' and the simulator's standard error.
+    logs: String,
     forged: u64,
     agent_a: BTreeMap<String, u64>,
     evaluator: BTreeMap<String, u64>,
@@ -220,12 +222,13 @@ fn run(ids: &Ids, lab: &Path, router_config: &Path) -> Result<Run> {
         for session in [snoop, judge, b, stranger, insider] {
             let _ = session.close().await;
         }
-        let summary = outcome?;
+        let Driven { summary, logs } = outcome?;
         let forged = forged.load(Ordering::Relaxed);
         let agent_a = lock(&agent_a_saw).clone();
         let evaluator = lock(&evaluator_saw).clone();
         Ok::<_, anyhow::Error>(Run {
             summary,
+            logs,
             forged,
             agent_a,
             evaluator,
@@ -235,8 +238,14 @@ fn run(ids: &Ids, lab: &Path, router_config: &Path) -> Result<Run> {
     result
 }
 
-/// The simulator and the two agents, to the end of the run; the simulator's summary.
-fn drive(lab: &Path, endpoint: &str) -> Result<Value> {
+/// What the simulator reported at the end of a drive, and everyone's logs.
+struct Driven {
+    summary: Value,
+    logs: String,
+}
+
+/// The simulator and the two agents, to the end of the run.
+fn drive(lab: &Path, endpoint: &str) -> Result<Driven> {
     let config = lab.join("simulator.json5");
     let zenoh = client_flags(&config, endpoint);
     let steps = STEPS.to_string();
@@ -284,15 +293,21 @@ fn drive(lab: &Path, endpoint: &str) -> Result<Value> {
     let sim_out = sim
         .finish(Duration::from_secs(180))
         .map_err(|e| anyhow!(e))?;
+    let mut logs = String::new();
     for agent in agents {
         let out = agent
             .finish(Duration::from_secs(30))
             .map_err(|e| anyhow!(e))?;
         ensure!(out.success, "an agent failed:\n{}", out.stderr);
+        logs.push_str(&out.stderr);
     }
     // The simulator exits non-zero on a mismatch; the summary says which.
-    serde_json::from_str(&sim_out.stdout)
-        .with_context(|| format!("simulator summary; stderr:\n{}", sim_out.stderr))
+    let summary = serde_json::from_str(&sim_out.stdout)
+        .with_context(|| format!("simulator summary; stderr:\n{}", sim_out.stderr))?;
+    Ok(Driven {
+        summary,
+        logs: format!("{logs}--- simulator:\n{}", sim_out.stderr),
+    })
 }
 
 fn num(summary: &Value, key: &str) -> u64 {
@@ -355,7 +370,8 @@ fn only_the_roster_drives_and_agents_see_only_their_own_vehicles() -> Result<()>
     );
     ensure!(
         applied(s) == 4 * STEPS && num(s, "fallbacks") == 0,
-        "not every step was driven by its agent: {s:#}"
+        "not every step was driven by its agent: {s:#}\n{}",
+        guarded.logs
     );
     let a = &guarded.agent_a;
     ensure!(
