@@ -95,7 +95,7 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
         goals.append(
             _goal(
                 name,
-                "not measured (the Rust side is built without Zenoh's shared memory; README, Performance)",
+                "not measured (bench_bridge ran with --shm off)",
                 None,
                 {},
             )
@@ -105,8 +105,8 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
             _goal(
                 name,
                 f"p50 {b['bridge_shm_p50_ms']:.3f} ms vs raw {b['raw_shm_p50_ms']:.3f} ms: "
-                f"{b['ratio_shm_p50']:.2f}x (p99 {b['ratio_shm_p99']:.2f}x); shared memory makes the "
-                f"bridge step {b['bridge_p50_ms'] / b['bridge_shm_p50_ms']:.2f}x faster",
+                f"{b['ratio_shm_p50']:.2f}x (p99 {b['ratio_shm_p99']:.2f}x); the bridge step on / off "
+                f"shared memory: {b['bridge_shm_p50_ms'] / b['bridge_p50_ms']:.2f}x the time",
                 b["ratio_shm_p50"] <= 1.2,
                 {},
             )

@@ -16,10 +16,9 @@ gives the median of the repeats and their spread. Figures, not gates.
 Both runs are made with Zenoh's shared memory off and on (``--shm``): on,
 payloads over 3 KiB travel through a shared-memory pool between the two
 processes instead of the loopback socket (Zenoh's transport optimisation;
-both sides must have it: the Python wheel does; ``detrive`` does only when
-built with zenoh's ``shared-memory`` feature, which this project leaves out
-for now, see the README's Performance section, so ``--shm on`` measures
-something only with such a build).
+both sides must have it: the Python wheel does, and ``detrive`` is built
+with zenoh's ``shared-memory`` feature; a build without it falls back to the
+socket, and ``--shm on`` then measures the socket again).
 
     python -m detrive_sim.bench_bridge --detrive ../target/release/detrive
 """
@@ -306,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--shm",
         choices=["off", "on", "both"],
-        default="off",
+        default="both",
         help="Zenoh shared memory for the raw and bridge runs (default: %(default)s; see above)",
     )
     ap.add_argument(
