@@ -123,8 +123,15 @@ def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int, config: P
 
 def run_bridge(
     detrive: str, width: int, height: int, steps: int, warmup: int, config: Path
-) -> dict[str, float]:
+) -> tuple[dict[str, float], dict[str, float]]:
+    """The round trip's percentiles, and the median of where it goes:
+    ``publish_ms`` (this process: encode the three messages and put them),
+    ``agent_ms`` (the agent: first part received to action put, its
+    ``end_to_end``) and ``assembly_ms`` (first part to last part, in there);
+    the rest of the round trip is Zenoh's transport both ways and the
+    action's delivery to the simulator."""
     port = _free_port()
+    metrics = Path(tempfile.mkdtemp()) / "agent.json"
     session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
     world = p.WorldId("bench")
     fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
@@ -149,6 +156,8 @@ def run_bridge(
             "--exit-with-world",
             "--report-every-s",
             "0",
+            "--metrics-json",
+            str(metrics),
             "--zenoh-config",
             str(config),
             "--connect",
@@ -169,21 +178,33 @@ def run_bridge(
         ) as sim:
             if not sim.wait_for_claims(30):
                 raise RuntimeError("detrive serve did not claim the vehicle")
+            publish_ms = []
             for step in range(warmup + steps):
                 h = p.Header(world, spec.vehicle, 0, step, step * 0.05, time.time_ns())
+                t0 = time.perf_counter()
                 sim.publish_step(
                     header=h,
                     cameras=[_frame(width, height, h, pixels)],
                     speed=p.Speed(h, 3.0),
                     route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
                 )
+                if step >= warmup:
+                    publish_ms.append((time.perf_counter() - t0) * 1e3)
                 if sim.collect()[spec.vehicle].action is None:
                     raise RuntimeError(f"step {step} got no action")
             samples = list(sim.counters()[spec.vehicle].round_trip_ms)[warmup:]
-        return percentiles(samples)
     finally:
         session.close()
         agent.wait(30)
+    vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
+    metrics.unlink()
+    metrics.parent.rmdir()
+    parts = {
+        "publish_ms": statistics.median(publish_ms),
+        "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
+        "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
+    }
+    return percentiles(samples), parts
 
 
 def run_fleet(
@@ -335,6 +356,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
     runs: dict[str, list[dict[str, float]]] = {}
+    parts: dict[str, list[dict[str, float]]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for shm in modes:
             config = shm_config(Path(tmp), shm)
@@ -343,9 +365,11 @@ def main(argv: list[str] | None = None) -> int:
                 runs.setdefault(f"raw{suffix}", []).append(
                     run_raw(args.detrive, protocol_bytes, args.steps, args.warmup, config)
                 )
-                runs.setdefault(f"bridge{suffix}", []).append(
-                    run_bridge(args.detrive, args.width, args.height, args.steps, args.warmup, config)
+                trip, where = run_bridge(
+                    args.detrive, args.width, args.height, args.steps, args.warmup, config
                 )
+                runs.setdefault(f"bridge{suffix}", []).append(trip)
+                parts.setdefault(f"bridge{suffix}", []).append(where)
     summary: dict[str, object] = {
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
@@ -356,6 +380,8 @@ def main(argv: list[str] | None = None) -> int:
             values = [r[q] for r in rs]
             summary[f"{name}_{q}"] = statistics.median(values)
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
+    for name, ps in parts.items():
+        summary[f"{name}_parts_p50_ms"] = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
     for suffix in ("", "_shm"):
         if f"raw{suffix}" not in runs:
             continue
@@ -372,6 +398,14 @@ def main(argv: list[str] | None = None) -> int:
             lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
             cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
         print(f"{name:11} {cells[0]:>22} {cells[1]:>22}")
+    for name in parts:
+        where = summary[f"{name}_parts_p50_ms"]
+        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - where["agent_ms"]  # type: ignore[index,operator]
+        print(
+            f"{name}, median: simulator encodes and puts {where['publish_ms']:.3f} ms; "  # type: ignore[index]
+            f"agent, first part to action put {where['agent_ms']:.3f} ms "  # type: ignore[index]
+            f"(assembly {where['assembly_ms']:.3f}); transport and delivery {rest:.3f} ms"  # type: ignore[index]
+        )
     for suffix, label in (("", "shared memory off"), ("_shm", "shared memory on")):
         if f"ratio{suffix}_p50" in summary:
             print(
