@@ -127,9 +127,11 @@ def run_bridge(
     """The round trip's percentiles, and the median of where it goes:
     ``publish_ms`` (this process: encode the three messages and put them),
     ``agent_ms`` (the agent: first part received to action put, its
-    ``end_to_end``) and ``assembly_ms`` (first part to last part, in there);
-    the rest of the round trip is Zenoh's transport both ways and the
-    action's delivery to the simulator."""
+    ``end_to_end``) and ``assembly_ms`` (first part to last part, in there).
+    The first parts arrive while the frame is still being encoded, so only
+    the agent's last part to action put (``agent_ms - assembly_ms``) adds
+    to the publishing; the rest of the round trip is the frame's transport,
+    the action's way back and its delivery to the simulator."""
     port = _free_port()
     metrics = Path(tempfile.mkdtemp()) / "agent.json"
     session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
@@ -400,11 +402,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:11} {cells[0]:>22} {cells[1]:>22}")
     for name in parts:
         where = summary[f"{name}_parts_p50_ms"]
-        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - where["agent_ms"]  # type: ignore[index,operator]
+        after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]
+        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - after_last  # type: ignore[operator]
         print(
             f"{name}, median: simulator encodes and puts {where['publish_ms']:.3f} ms; "  # type: ignore[index]
-            f"agent, first part to action put {where['agent_ms']:.3f} ms "  # type: ignore[index]
-            f"(assembly {where['assembly_ms']:.3f}); transport and delivery {rest:.3f} ms"  # type: ignore[index]
+            f"agent, last part to action put {after_last:.3f} ms "
+            f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
+            f"the rest (transport, delivery) {rest:.3f} ms"
         )
     for suffix, label in (("", "shared memory off"), ("_shm", "shared memory on")):
         if f"ratio{suffix}_p50" in summary:
