@@ -276,6 +276,54 @@ mod learner {
     }
 
     #[test]
+    fn vehicles_of_one_world_fill_their_shares_at_different_steps_without_waiting() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        // Two vehicles of one world (one simulator), b's step 2 fell
+        // back: a's share is full two steps before b's. a must not wait for b
+        // (its simulator is b's too): the batch goes on, and the update
+        // comes with b's share, nobody missing. A zero wait would update
+        // without b at once if a waited.
+        let learner = Learner::new(LearnerOptions {
+            wait_timeout: Duration::ZERO,
+            ..options()
+        });
+        for step in 0..7 {
+            let mut batch = vec![observation("a", step, Vec::new())];
+            if step != 2 {
+                batch.push(observation("b", step, Vec::new()));
+            }
+            learner.act(&batch).unwrap();
+            assert_eq!(learner.updates(), u64::from(step == 6), "after step {step}");
+        }
+        // The same when the batcher serves them one at a time.
+        let learner = Learner::new(LearnerOptions {
+            wait_timeout: Duration::ZERO,
+            ..options()
+        });
+        for step in 0..7 {
+            learner.act(&[observation("a", step, Vec::new())]).unwrap();
+            if step != 2 {
+                learner.act(&[observation("b", step, Vec::new())]).unwrap();
+            }
+            assert_eq!(
+                learner.updates(),
+                u64::from(step == 6),
+                "one by one, step {step}"
+            );
+        }
+        let line = &learner.log()[0];
+        assert!(
+            line.missing_vehicles.is_empty(),
+            "{:?}",
+            line.missing_vehicles
+        );
+        // a's 6 transitions (two past its share) and b's 4 (1 -> 3 is not one).
+        assert_eq!(line.samples, 10);
+    }
+
+    #[test]
     fn a_vehicles_sample_does_not_depend_on_its_batch() {
         let _turn = GENERATOR
             .lock()

@@ -1,4 +1,5 @@
-//! `detrive expert train` end to end with a real MuJoCo world over Zenoh:
+//! `detrive expert train` end to end with a real MuJoCo world over Zenoh
+//! (and a SUMO world with two egos):
 //! the same seed gives the same training, a resumed run continues from its
 //! checkpoint, `detrive eval` drives the trained expert and `detrive expert
 //! collect` records imitation data with it as the teacher.
@@ -175,6 +176,59 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     for dir in [a, b, c, eval_out, data] {
         let _ = std::fs::remove_dir_all(dir);
     }
+    Ok(())
+}
+
+/// SUMO, two egos in one world: the learner serves them one batch each
+/// (the batcher does not wait for both). A vehicle whose share is full
+/// must not wait for its world-mate, which shares its simulator: it did,
+/// each update stalled for the 60 s timeout and went on without the other.
+#[test]
+fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out() -> Result<()> {
+    let run = |name: &str| -> Result<(Vec<Value>, Vec<u8>)> {
+        let out = out_dir(name);
+        let mut cmd = detrive(&[
+            "expert",
+            "train",
+            "--sim",
+            "sumo",
+            "--worlds",
+            "1",
+            "--vehicles",
+            "2",
+            "--scenario",
+            "sumo-train-grid3-0",
+            "--max-episode-steps",
+            "150",
+            "--steps-per-vehicle",
+            "48",
+            "--minibatch",
+            "16",
+            "--epochs",
+            "2",
+            "--bev-size",
+            "48",
+            "--updates",
+            "2",
+            "--seed",
+            "5",
+            "--out",
+        ])
+        .map_err(|e| anyhow!(e))?;
+        completed(cmd.arg(&out)).map_err(|e| anyhow!(e))?;
+        Ok((log(&out)?, tensor_bytes(&out.join("last.safetensors"))?))
+    };
+    let (log_a, weights_a) = run("sumo-a")?;
+    assert_eq!(log_a.len(), 2);
+    for line in &log_a {
+        assert_eq!(line["missing_vehicles"], serde_json::json!([]), "{line}");
+        assert_eq!(line["samples"], 96, "both egos' shares: {line}");
+    }
+    let (log_b, weights_b) = run("sumo-b")?;
+    for (x, y) in log_a.iter().zip(&log_b) {
+        assert_eq!(learnt(x), learnt(y), "the same seed trained otherwise");
+    }
+    ensure!(weights_a == weights_b, "the same seed gave other weights");
     Ok(())
 }
 

@@ -3,10 +3,12 @@
 //! all of them share one network, one rollout buffer and one optimiser.
 //!
 //! Rollouts are synchronous, as in a vectorised environment: every vehicle
-//! contributes `steps_per_vehicle` transitions to an update. A vehicle whose
-//! share is full waits (its simulator waits with it, in lockstep) until the
-//! last one fills its share and runs the update; then all go on with the
-//! new network. A vehicle that sends nothing for `wait_timeout` does not
+//! contributes at least `steps_per_vehicle` transitions to an update. A
+//! world whose vehicles' shares are all full waits (its simulator waits
+//! with it, in lockstep) until the last one fills its share and runs the
+//! update; then all go on with the new network. A full vehicle whose
+//! world-mate is not full goes on (they share the simulator), and its extra
+//! transitions are learnt too. A vehicle that sends nothing for `wait_timeout` does not
 //! hold the others up: the update runs without it (logged).
 //!
 //! Determinism: a vehicle's action sample depends only on the seed, its
@@ -387,11 +389,13 @@ impl Learner {
                 self.updated.notify_all();
                 break;
             }
-            if !keys
-                .iter()
-                .any(|k| st.tracks[k].closed.len() >= o.steps_per_vehicle)
-            {
-                break; // this batch's shares are not full yet
+            // Wait only when every vehicle of this batch's world is full:
+            // they share its simulator, so one that still needs steps would
+            // wait with the full ones (until the timeout), whether the
+            // batcher served them together or one by one. The full ones'
+            // extra steps are learnt too.
+            if !st.world_full(&keys, o) {
+                break; // a share of this world is not full yet
             }
             let now = Instant::now();
             if now >= deadline {
@@ -545,6 +549,14 @@ impl State {
             termination,
         });
         self.total_steps += 1;
+    }
+
+    /// Whether every vehicle seen in the worlds of `keys` has its share.
+    fn world_full(&self, keys: &[(String, String)], o: &LearnerOptions) -> bool {
+        self.tracks
+            .iter()
+            .filter(|((world, _), _)| keys.iter().any(|(w, _)| w == world))
+            .all(|(_, t)| t.closed.len() >= o.steps_per_vehicle)
     }
 
     fn all_full(&self, o: &LearnerOptions) -> bool {
