@@ -11,13 +11,10 @@ use detrive_tests::{completed, detrive};
 use serde_json::Value;
 
 /// A tiny run: one world, a curve, updates of 48 steps at 48 px.
-const TRAIN: &[&str] = &[
-    "expert",
-    "train",
-    "--worlds",
-    "1",
-    "--scenario",
-    "curve-0",
+const TRAIN: &[&str] = &["expert", "train", "--worlds", "1", "--scenario", "curve-0"];
+
+/// Tiny updates: 48 steps a vehicle, 48 px, short episodes.
+const TINY: &[&str] = &[
     "--max-episode-steps",
     "150",
     "--steps-per-vehicle",
@@ -37,7 +34,7 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn train(out: &Path, extra: &[&str]) -> Result<String> {
-    let mut args = TRAIN.to_vec();
+    let mut args = [TRAIN, TINY].concat();
     let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
     args.extend(["--out", out_s]);
     args.extend(extra);
@@ -187,7 +184,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
 fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out() -> Result<()> {
     let run = |name: &str| -> Result<(Vec<Value>, Vec<u8>)> {
         let out = out_dir(name);
-        let mut cmd = detrive(&[
+        let sumo = [
             "expert",
             "train",
             "--sim",
@@ -198,23 +195,9 @@ fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out()
             "2",
             "--scenario",
             "sumo-train-grid3-0",
-            "--max-episode-steps",
-            "150",
-            "--steps-per-vehicle",
-            "48",
-            "--minibatch",
-            "16",
-            "--epochs",
-            "2",
-            "--bev-size",
-            "48",
-            "--updates",
-            "2",
-            "--seed",
-            "5",
-            "--out",
-        ])
-        .map_err(|e| anyhow!(e))?;
+        ];
+        let budget = ["--updates", "2", "--seed", "5", "--out"];
+        let mut cmd = detrive(&[&sumo[..], TINY, &budget].concat()).map_err(|e| anyhow!(e))?;
         completed(cmd.arg(&out)).map_err(|e| anyhow!(e))?;
         Ok((log(&out)?, tensor_bytes(&out.join("last.safetensors"))?))
     };
