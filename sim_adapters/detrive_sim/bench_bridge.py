@@ -124,6 +124,14 @@ def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int, config: P
 def run_bridge(
     detrive: str, width: int, height: int, steps: int, warmup: int, config: Path
 ) -> tuple[dict[str, float], dict[str, float]]:
+    """See :func:`_run_bridge`; the agent's metrics go to a temporary file."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return _run_bridge(detrive, width, height, steps, warmup, config, Path(tmp) / "agent.json")
+
+
+def _run_bridge(
+    detrive: str, width: int, height: int, steps: int, warmup: int, config: Path, metrics: Path
+) -> tuple[dict[str, float], dict[str, float]]:
     """The round trip's percentiles, and the median of where it goes:
     ``publish_ms`` (this process: encode the three messages and put them),
     ``agent_ms`` (the agent: first part received to action put, its
@@ -133,7 +141,6 @@ def run_bridge(
     to the publishing; the rest of the round trip is the frame's transport,
     the action's way back and its delivery to the simulator."""
     port = _free_port()
-    metrics = Path(tempfile.mkdtemp()) / "agent.json"
     session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
     world = p.WorldId("bench")
     fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
@@ -199,8 +206,6 @@ def run_bridge(
         session.close()
         agent.wait(30)
     vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
-    metrics.unlink()
-    metrics.parent.rmdir()
     parts = {
         "publish_ms": statistics.median(publish_ms),
         "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],

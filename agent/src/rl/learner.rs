@@ -7,9 +7,10 @@
 //! world whose vehicles' shares are all full waits (its simulator waits
 //! with it, in lockstep) until the last one fills its share and runs the
 //! update; then all go on with the new network. A full vehicle whose
-//! world-mate is not full goes on (they share the simulator), and its extra
-//! transitions are learnt too. A vehicle that sends nothing for `wait_timeout` does not
-//! hold the others up: the update runs without it (logged).
+//! world-mate is not full goes on (they share the simulator), and its
+//! extra transitions are learnt too. A vehicle that sends nothing for
+//! `wait_timeout` does not hold the others up: the update runs without it
+//! (logged).
 //!
 //! Determinism: a vehicle's action sample depends only on the seed, its
 //! world, its id, the episode and the step (see [`super::rng`]); an update
