@@ -93,10 +93,21 @@ mod learner {
     }
 
     fn observation(vehicle: &str, step: u64, events: Vec<EventKind>) -> Observation {
+        observation_at(vehicle, 0, step, 0.5 * step as f32, events)
+    }
+
+    /// An observation of episode `episode` at `speed` m/s.
+    fn observation_at(
+        vehicle: &str,
+        episode: u64,
+        step: u64,
+        speed: f32,
+        events: Vec<EventKind>,
+    ) -> Observation {
         let header = Header {
             world: WorldId::new("w").unwrap(),
             vehicle: VehicleId::new(vehicle).unwrap(),
-            episode: 0,
+            episode,
             step,
             sim_time_s: step as f64 * 0.05,
             wall_time_ns: 0,
@@ -122,7 +133,6 @@ mod learner {
             channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
             data: Cow::Owned(data),
         };
-        let speed = 0.5 * step as f32;
         let ego = EgoState {
             header: header.clone(),
             world_from_ego: Pose3::IDENTITY,
@@ -321,6 +331,53 @@ mod learner {
         );
         // a's 6 transitions (two past its share) and b's 4 (1 -> 3 is not one).
         assert_eq!(line.samples, 10);
+    }
+
+    #[test]
+    fn a_termination_reported_with_the_next_episode_is_scored_with_the_last_step_of_its_own() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        // The collision of step 2 arrives with episode 1's first
+        // observation (the simulator restarted the route). Its reward, and
+        // so the trajectory's return, must not depend on where or how fast
+        // the new episode starts: at 0 m/s or at 9 m/s, the same return.
+        let hit = || {
+            vec![EventKind::Collision {
+                target: CollisionTarget::Vehicle,
+                other_id: None,
+                impulse_ns: 50.0,
+            }]
+        };
+        let returns = |restart_speed: f32| {
+            let learner = Learner::new(LearnerOptions {
+                vehicles: 1,
+                ..options()
+            });
+            for step in 0..3 {
+                learner
+                    .act(&[observation_at("a", 0, step, 4.0, Vec::new())])
+                    .unwrap();
+            }
+            learner
+                .act(&[observation_at("a", 1, 0, restart_speed, hit())])
+                .unwrap();
+            for step in 1..3 {
+                learner
+                    .act(&[observation_at("a", 1, step, 4.0, Vec::new())])
+                    .unwrap();
+            }
+            let log = learner.log();
+            assert_eq!(log.len(), 1, "an update after 4 transitions");
+            assert_eq!(log[0].terminations, [1, 0, 0, 0, 0], "the collision");
+            log[0].trajectory_returns.clone()
+        };
+        let (standing, moving) = (returns(0.0), returns(9.0));
+        assert_eq!(standing.len(), 1);
+        assert!(
+            (standing[0] - moving[0]).abs() < 1e-6,
+            "{standing:?} vs {moving:?}"
+        );
     }
 
     #[test]

@@ -133,6 +133,10 @@ pub fn controls(action: [f32; 2]) -> Controls {
 struct Open {
     bev: Vec<u8>,
     state: [f32; STATE_DIM],
+    /// The reward's state terms at this step: a termination reported with
+    /// the next episode's first observation is scored with these (the new
+    /// episode's speed and position say nothing of how this one ended).
+    terms: StepState,
     action: [f32; 2],
     log_prob: f32,
     value: f32,
@@ -447,6 +451,7 @@ impl Learner {
             track.open = Some(Open {
                 bev: p.bev,
                 state: p.state,
+                terms: p.step,
                 action,
                 log_prob: log_probs[i],
                 value: values[i],
@@ -506,7 +511,12 @@ impl State {
             }
             Outcome::Continues => None,
         };
-        let still = p.step.speed_mps.abs() < 0.1 && p.step.hazard_m.is_none();
+        let terms = if open.episode == episode {
+            p.step
+        } else {
+            open.terms
+        };
+        let still = terms.speed_mps.abs() < 0.1 && terms.hazard_m.is_none();
         track.still_steps = if still { track.still_steps + 1 } else { 0 };
         if termination.is_none() && track.still_steps >= o.blocked_steps {
             termination = Some(Termination::Blocked);
@@ -518,16 +528,16 @@ impl State {
                 steer,
                 previous_steer: track.previous_steer,
                 terminated: termination,
-                ..p.step
+                ..terms
             })
             .total;
         tracing::debug!(
             vehicle = key.1,
             episode,
-            speed = p.step.speed_mps,
-            hazard_m = ?p.step.hazard_m,
-            lateral_m = p.step.lateral_m,
-            heading_rad = p.step.heading_rad,
+            speed = terms.speed_mps,
+            hazard_m = ?terms.hazard_m,
+            lateral_m = terms.lateral_m,
+            heading_rad = terms.heading_rad,
             steer,
             reward,
             ?termination,
