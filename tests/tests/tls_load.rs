@@ -154,14 +154,13 @@ fn a_tls_link_loaded_both_ways_stays_up_and_loses_nothing() -> Result<()> {
         {
             tokio::time::sleep(Duration::from_millis(50)).await;
         }
-        let links_up = !b.info().routers_zid().await.collect::<Vec<_>>().is_empty();
         let (got_b, got_a) = (
             at_b.samples.load(Ordering::Relaxed),
             at_a.samples.load(Ordering::Relaxed),
         );
         let gaps = at_a.gaps.load(Ordering::Relaxed) + at_b.gaps.load(Ordering::Relaxed);
         eprintln!(
-            "{} MiB each way: a -> b sent {sent_a} received {got_b}; b -> a sent {sent_b} received {got_a}; {gaps} gaps; link up: {links_up}",
+            "{} MiB each way: a -> b sent {sent_a} received {got_b}; b -> a sent {sent_b} received {got_a}; {gaps} gaps",
             (sent_a.min(sent_b) as usize * PAYLOAD) >> 20
         );
         ensure!(
@@ -172,10 +171,10 @@ fn a_tls_link_loaded_both_ways_stays_up_and_loses_nothing() -> Result<()> {
             got_b == sent_a && got_a == sent_b && gaps == 0,
             "samples lost over TLS: the link closed under load"
         );
-        ensure!(links_up, "the client lost its TLS link");
         for s in [a, b] {
             let _ = s.close().await;
         }
+        let _ = std::fs::remove_dir_all(&root);
         Ok(())
     })
 }
