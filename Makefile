@@ -42,9 +42,11 @@ $(STAMPS)/apt: Makefile
 $(STAMPS)/venv: sim_adapters/requirements.txt sim_adapters/pyproject.toml
 	@mkdir -p $(STAMPS)
 	@[ -x $(PY) ] || { echo "setup: creating $(VENV)"; $(PYTHON) -m venv $(VENV); }
-	@echo "setup: installing Python packages (torch is ~4.7 GB the first time; pip caches it)"
-	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -r sim_adapters/requirements.txt
+	@# No pip cache: the wheels (torch's are ~4.7 GB) would sit on disk twice,
+	@# and a rerun reuses the installed .venv/ anyway.
+	@echo "setup: installing Python packages (torch is ~4.7 GB the first time)"
+	$(PY) -m pip install -q --no-cache-dir --upgrade pip
+	$(PY) -m pip install -q --no-cache-dir -r sim_adapters/requirements.txt
 	$(PY) -m pip install -q --no-deps --no-build-isolation -e sim_adapters
 	@# tch links the wheel's libtorch through this link (see .cargo/config.toml).
 	ln -sfn "$$($(PY) -c 'import torch, os; print(os.path.dirname(torch.__file__))')" $(VENV)/libtorch
