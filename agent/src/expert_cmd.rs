@@ -105,6 +105,13 @@ pub struct TrainArgs {
     /// trajectory is over, and driving on from there teaches nothing.
     #[arg(long, default_value_t = 3.5)]
     deviation_m: f64,
+    /// Where a world starts each route: `anywhere` (a point drawn from the
+    /// world's seed, up to 60 m before the route's end, as Roach spawns
+    /// anywhere: the junctions deep into a route get driven too) or
+    /// `route-start`. Default: anywhere with MuJoCo; SUMO's worlds can only
+    /// start at the start.
+    #[arg(long, value_enum)]
+    start: Option<Start>,
     /// Stop after this many updates.
     #[arg(long)]
     updates: Option<u64>,
@@ -222,6 +229,28 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
     }
 }
 
+/// Where the training worlds start their routes (`--start`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Start {
+    /// A seeded point anywhere along the route.
+    Anywhere,
+    /// The route's own start, as evaluation does.
+    RouteStart,
+}
+
+impl TrainArgs {
+    /// `--start`, defaulted for the simulator; an error where the simulator cannot.
+    fn start(&self) -> anyhow::Result<Start> {
+        match (self.sim, self.start) {
+            (Sim::Sumo, Some(Start::Anywhere)) => {
+                bail!("--start anywhere is MuJoCo only: SUMO's worlds start at the route's start")
+            }
+            (Sim::Sumo, _) => Ok(Start::RouteStart),
+            (Sim::Mujoco, start) => Ok(start.unwrap_or(Start::Anywhere)),
+        }
+    }
+}
+
 /// One simulator process of the training.
 struct World {
     index: u32,
@@ -253,6 +282,9 @@ impl World {
             .args(["--max-steps", &args.max_episode_steps.to_string()])
             .args(["--deviation-m", &args.deviation_m.to_string()])
             .arg("--end-on-infraction");
+        if args.start()? == Start::Anywhere {
+            sim.arg("--random-start");
+        }
         if args.scenario.is_empty() {
             sim.args(["--suite", &args.suite]);
         }
@@ -319,6 +351,7 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
     if args.updates.is_none() && args.minutes.is_none() {
         bail!("give a budget: --updates N and/or --minutes M");
     }
+    args.start()?; // refused before anything starts
     let (root, python) = project_python(args.python.clone())?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;

@@ -143,6 +143,27 @@ def test_the_expert_stops_for_the_same_pedestrian() -> None:
     assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
 
 
+def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
+    town = suites.scenario("town-cross-0")  # a long route with four junctions
+    assert World(town).egos[0].monitor.index == World(town, random_start=False).egos[0].monitor.index
+
+    def starts(sc: Scenario, vehicles: int = 1) -> list[float]:
+        world = World(sc, vehicles=vehicles, random_start=True)
+        return [float(e.route.s[e.monitor.index]) for e in world.egos]
+
+    spec = town.routes[0]
+    drawn = [starts(suites.with_seed(town, seed))[0] for seed in range(8)]
+    length = World(town).egos[0].route.length_m
+    assert drawn == [starts(suites.with_seed(town, seed))[0] for seed in range(8)]  # seeded
+    assert len(set(drawn)) == 8
+    assert all(spec.start_m - 1.0 <= s <= length - 60.0 + 1.0 for s in drawn), (drawn, length)
+    assert max(drawn) > length / 2  # deep into the route, past junctions the route start never reaches
+    # Two egos on the one route: one draw for the route, the queue 14 m apart, room ahead of the first.
+    front, behind = starts(suites.with_seed(town, 3), vehicles=2)
+    assert front - behind == pytest.approx(14.0, abs=1.0)
+    assert front <= length - 60.0 + 1.0
+
+
 def test_crossing_a_stop_line_on_red_is_exactly_one_red_light() -> None:
     world = World(Scenario("t-red", "intersection", (EgoRoute(("s", "x", "n")),), seed=1))
     world.lights.state = lambda light, t: p.TrafficLightState.RED  # forced: every light red

@@ -236,6 +236,19 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
         "--resume",
     ])?;
     ensure!(nothing.contains("last.safetensors"), "{nothing}");
+    let sumo_anywhere = run(&[
+        "expert",
+        "train",
+        "--out",
+        out_s,
+        "--updates",
+        "1",
+        "--sim",
+        "sumo",
+        "--start",
+        "anywhere",
+    ])?;
+    ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");
     let _ = std::fs::remove_dir_all(out);
     Ok(())
 }

@@ -59,7 +59,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         return 2
 
     def make(sc: suites.Scenario) -> World:
-        return World(sc, vehicles=args.vehicles, width=args.width, height=args.height)
+        return World(
+            sc, vehicles=args.vehicles, width=args.width, height=args.height, random_start=args.random_start
+        )
 
     def describe(sc: suites.Scenario) -> str:
         return f"{sc.name} ({sc.layout}, seed {sc.seed}, {sc.weather})"
@@ -141,6 +143,12 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--weather", choices=list(scene_mod.WEATHERS), default="noon", help="with --layout")
     run.add_argument("--seed", type=int, help="override every scenario's seed")
     run.add_argument("--limit", type=int, help="only the first N scenarios")
+    run.add_argument(
+        "--random-start",
+        action="store_true",
+        help="start each route at a point drawn from the scenario's seed, anywhere up to "
+        "60 m before its end (RL training, as Roach spawns anywhere; the suites start at the start)",
+    )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)
     lst = sub.add_parser("list", help="scenarios, layouts, weathers")

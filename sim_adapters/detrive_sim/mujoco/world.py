@@ -34,6 +34,8 @@ CONTROL_DT_S = 0.05
 PHYSICS_STEPS = 10
 CACHE = Path(os.environ.get("DETRIVE_CACHE", Path.home() / ".cache" / "detrive"))
 CAMERA_FOVY_DEG = 60.0
+RANDOM_START_ROOM_M = 60.0
+"""A random start (RL training) leaves at least this much of the route ahead."""
 
 
 @dataclass
@@ -91,21 +93,30 @@ class World:
         width: int = 256,
         height: int = 256,
         limits: Limits | None = None,
+        random_start: bool = False,
     ) -> None:
         self.scenario = sc
         self.layout = layout_mod.load(sc.layout)
         self.rng = np.random.default_rng(sc.seed)
         self.width, self.height = width, height
         routes, starts = [], []
+        n = len(sc.routes)
+        shifts: list[float] = []
         for i in range(vehicles):
-            spec = sc.routes[i % len(sc.routes)]
+            spec = sc.routes[i % n]
             route = plan(
                 self.layout,
                 list(spec.nodes),
                 lane=spec.lane,
                 changes=[{"at_m": a, "to": t} for a, t in spec.changes],
             )
-            start_m = spec.start_m + 14.0 * (vehicles // len(sc.routes) - 1 - i // len(sc.routes))
+            ahead_m = 14.0 * (vehicles // n - 1 - i // n)  # egos of one route start one behind the other
+            if i < n:  # the first ego of each route is the one furthest ahead
+                room = route.length_m - RANDOM_START_ROOM_M - spec.start_m - ahead_m
+                # A generator of its own: the scenario's draws the traffic.
+                rng = np.random.default_rng([sc.seed, 7, i])
+                shifts.append(float(rng.uniform(0.0, max(0.0, room))) if random_start else 0.0)
+            start_m = spec.start_m + shifts[i % n] + ahead_m
             k = int(np.searchsorted(route.s, start_m))
             routes.append(route)
             starts.append((k, *route.points[k], route.heading(k)))
