@@ -144,7 +144,7 @@ def test_the_expert_stops_for_the_same_pedestrian() -> None:
 
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
-    town = suites.scenario("town-cross-0")  # a long route with four junctions
+    town = suites.scenario("town-cross-0")  # a long route through five junctions
     assert World(town).egos[0].monitor.index == World(town, random_start=False).egos[0].monitor.index
 
     def starts(sc: Scenario, vehicles: int = 1) -> list[float]:

@@ -83,7 +83,9 @@ def set_actuators(data: mujoco.MjData, ego: Ego, controls: p.Controls) -> None:
 
 class World:
     """A scenario's world. ``vehicles`` egos; more than the scenario's routes
-    start one behind the other on them."""
+    start one behind the other on them. ``random_start`` (RL training) moves
+    each route's start to a point drawn from the scenario's seed, at least
+    ``RANDOM_START_ROOM_M`` before its end."""
 
     def __init__(
         self,
