@@ -226,28 +226,11 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     };
     let no_budget = run(&["expert", "train", "--out", out_s])?;
     ensure!(no_budget.contains("--updates"), "{no_budget}");
-    let nothing = run(&[
-        "expert",
-        "train",
-        "--out",
-        out_s,
-        "--updates",
-        "1",
-        "--resume",
-    ])?;
+    let one_update = ["expert", "train", "--out", out_s, "--updates", "1"];
+    let nothing = run(&[&one_update[..], &["--resume"]].concat())?;
     ensure!(nothing.contains("last.safetensors"), "{nothing}");
-    let sumo_anywhere = run(&[
-        "expert",
-        "train",
-        "--out",
-        out_s,
-        "--updates",
-        "1",
-        "--sim",
-        "sumo",
-        "--start",
-        "anywhere",
-    ])?;
+    let sumo_anywhere =
+        run(&[&one_update[..], &["--sim", "sumo", "--start", "anywhere"]].concat())?;
     ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");
     let _ = std::fs::remove_dir_all(out);
     Ok(())
