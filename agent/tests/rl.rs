@@ -295,10 +295,13 @@ mod learner {
         // (its simulator is b's too): the batch goes on, and the update
         // comes with b's share, nobody missing. A zero wait would update
         // without b at once if a waited.
-        let learner = Learner::new(LearnerOptions {
-            wait_timeout: Duration::ZERO,
-            ..options()
-        });
+        let zero_wait = || {
+            Learner::new(LearnerOptions {
+                wait_timeout: Duration::ZERO,
+                ..options()
+            })
+        };
+        let learner = zero_wait();
         for step in 0..7 {
             let mut batch = vec![observation("a", step, Vec::new())];
             if step != 2 {
@@ -308,10 +311,7 @@ mod learner {
             assert_eq!(learner.updates(), u64::from(step == 6), "after step {step}");
         }
         // The same when the batcher serves them one at a time.
-        let learner = Learner::new(LearnerOptions {
-            wait_timeout: Duration::ZERO,
-            ..options()
-        });
+        let learner = zero_wait();
         for step in 0..7 {
             learner.act(&[observation("a", step, Vec::new())]).unwrap();
             if step != 2 {

@@ -199,7 +199,9 @@ fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out()
         let budget = ["--updates", "2", "--seed", "5", "--out"];
         let mut cmd = detrive(&[&sumo[..], TINY, &budget].concat()).map_err(|e| anyhow!(e))?;
         completed(cmd.arg(&out)).map_err(|e| anyhow!(e))?;
-        Ok((log(&out)?, tensor_bytes(&out.join("last.safetensors"))?))
+        let run = (log(&out)?, tensor_bytes(&out.join("last.safetensors"))?);
+        let _ = std::fs::remove_dir_all(&out);
+        Ok(run)
     };
     let (log_a, weights_a) = run("sumo-a")?;
     assert_eq!(log_a.len(), 2);
