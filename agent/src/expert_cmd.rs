@@ -321,12 +321,13 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let elapsed = started.elapsed().as_secs_f64();
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
     format!(
-        "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other}, completed {completed}), KL {:.4}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
+        "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other} (off the route {}), completed {completed}), KL {:.4}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
         line.update,
         line.total_steps,
         line.samples as f64 / (line.rollout_s + line.update_s).max(1e-9),
         line.mean_reward,
         returns.len(),
+        line.deviations,
         line.approx_kl,
         line.epochs,
         line.rollout_s,

@@ -157,15 +157,25 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     ax.legend(loc="upper left")
     twin.legend(loc="lower right")
     ax.set_title("RL expert training")
-    kinds = ["collision", "red light", "blocked", "other", "completed"]
+    # "other" counts leaving the route and timeouts; "deviations" (absent
+    # from older logs) the first of them.
+    off_route = [u.get("deviations", 0) for u in log]
+    kinds = {
+        "collision": [u["terminations"][0] for u in log],
+        "red light": [u["terminations"][1] for u in log],
+        "blocked": [u["terminations"][2] for u in log],
+        "off the route": off_route,
+        "other": [u["terminations"][3] - d for u, d in zip(log, off_route, strict=True)],
+        "completed": [u["terminations"][4] for u in log],
+    }
     bottom = np.zeros(len(log))
-    for k, name in enumerate(kinds):
-        counts = np.array([u["terminations"][k] for u in log], dtype=float)
-        width = (steps[-1] - steps[0]) / max(len(log) - 1, 1) * 0.8 if len(log) > 1 else 1.0
+    width = (steps[-1] - steps[0]) / max(len(log) - 1, 1) * 0.8 if len(log) > 1 else 1.0
+    for name, values in kinds.items():
+        counts = np.array(values, dtype=float)
         axes[1].bar(steps, counts, width=width, bottom=bottom, label=name)
         bottom += counts
     axes[1].set_ylabel("terminations per update")
-    axes[1].legend(fontsize=8, ncol=5)
+    axes[1].legend(fontsize=8, ncol=6)
     axes[2].plot(steps, [u["approx_kl"] for u in log], "o-", label="KL estimate")
     axes[2].set_ylabel("KL")
     twin = axes[2].twinx()

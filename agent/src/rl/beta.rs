@@ -53,14 +53,19 @@ impl Beta {
 
     /// KL(self || other), summed over the last dimension.
     pub fn kl(&self, other: &Beta) -> Tensor {
+        self.kl_per_dim(other)
+            .sum_dim_intlist(-1, false, Kind::Float)
+    }
+
+    /// KL(self || other) of each action dimension (the shape of `alpha`).
+    pub fn kl_per_dim(&self, other: &Beta) -> Tensor {
         let (a1, b1) = (&self.alpha, &self.beta);
         let (a2, b2) = (&other.alpha, &other.beta);
         let ab1 = a1 + b1;
-        let per_dim = ln_beta_fn(a2, b2) - ln_beta_fn(a1, b1)
+        ln_beta_fn(a2, b2) - ln_beta_fn(a1, b1)
             + (a1 - a2) * a1.digamma()
             + (b1 - b2) * b1.digamma()
-            + (a2 - a1 + b2 - b1) * ab1.digamma();
-        per_dim.sum_dim_intlist(-1, false, Kind::Float)
+            + (a2 - a1 + b2 - b1) * ab1.digamma()
     }
 
     /// The mean a / (a + b): the deterministic action.

@@ -178,8 +178,13 @@ pub struct UpdateLog {
     pub mean_reward: f64,
     /// Returns of the trajectories that ended during this rollout.
     pub trajectory_returns: Vec<f64>,
-    /// Terminations by kind: collision, red light, blocked, other, completed.
+    /// Terminations by kind: collision, red light, blocked, other (leaving
+    /// the route or running out of time), completed.
     pub terminations: [u32; 5],
+    /// Of the `other` terminations, those that left the route (0 in logs
+    /// written before it was counted).
+    #[serde(default)]
+    pub deviations: u32,
     /// Policy, value and entropy terms, averaged over the minibatches run.
     pub policy_loss: f64,
     /// Value loss.
@@ -205,9 +210,46 @@ fn termination_index(t: Termination) -> usize {
         Termination::Collision => 0,
         Termination::RedLight => 1,
         Termination::Blocked => 2,
-        Termination::Other => 3,
+        Termination::Deviation | Termination::Other => 3,
         Termination::Completed => 4,
     }
+}
+
+/// Roach's exploration prior of a termination, per action dimension
+/// (acceleration, steer): the Beta parameters the steps before it are
+/// pulled towards, `None` for a dimension it says nothing of. Brake before
+/// a collision or a red light, accelerate before being blocked, steer
+/// anywhere (uniform) before leaving the route.
+fn exploration_prior(t: Termination) -> [Option<[f32; 2]>; 2] {
+    match t {
+        Termination::Collision | Termination::RedLight => [Some([1.0, 2.5]), None],
+        Termination::Blocked => [Some([2.5, 1.0]), None],
+        Termination::Deviation => [None, Some([1.0, 1.0])],
+        Termination::Other | Termination::Completed => [None, None],
+    }
+}
+
+/// The exploration prior of each of one vehicle's steps, given each step's
+/// termination and whether it ends a chain: the last `steps` steps up to a
+/// termination, not reaching back past an earlier chain end, take its
+/// prior.
+fn exploration_marks(
+    ends: &[(Option<Termination>, bool)],
+    steps: usize,
+) -> Vec<[Option<[f32; 2]>; 2]> {
+    let mut marks = vec![[None, None]; ends.len()];
+    for (t, (termination, _)) in ends.iter().enumerate() {
+        let Some(prior) = termination.map(exploration_prior) else {
+            continue;
+        };
+        for back in (0..=t).rev().take(steps) {
+            if back < t && ends[back].1 {
+                break;
+            }
+            marks[back] = prior;
+        }
+    }
+    marks
 }
 
 /// The function [`Learner::on_update`] sets.
@@ -223,6 +265,7 @@ struct State {
     rollout_started: Instant,
     finished_returns: Vec<f64>,
     terminations: [u32; 5],
+    deviations: u32,
     log: Vec<UpdateLog>,
     /// Called after each update with the new log line (checkpoints, plots).
     on_update: Option<UpdateHook>,
@@ -276,6 +319,7 @@ impl Learner {
                 rollout_started: Instant::now(),
                 finished_returns: Vec::new(),
                 terminations: [0; 5],
+                deviations: 0,
                 log: Vec::new(),
                 on_update: None,
             }),
@@ -547,6 +591,7 @@ impl State {
         track.trajectory_return += reward;
         if let Some(t) = termination {
             self.terminations[termination_index(t)] += 1;
+            self.deviations += u32::from(t == Termination::Deviation);
             self.finished_returns
                 .push(f64::from(track.trajectory_return));
             track.trajectory_return = 0.0;
@@ -584,7 +629,7 @@ impl State {
         let mut missing = Vec::new();
         let mut rows: Vec<Transition> = Vec::new();
         let (mut advantages, mut returns) = (Vec::new(), Vec::new());
-        let (mut prior_mask, mut prior_acc) = (Vec::new(), Vec::new());
+        let mut priors: Vec<[Option<[f32; 2]>; 2]> = Vec::new();
         for ((world, vehicle), track) in &mut self.tracks {
             if track.closed.len() < o.steps_per_vehicle {
                 missing.push(format!("{world}/{vehicle}"));
@@ -601,31 +646,16 @@ impl State {
                 running = delta + o.gamma * o.lambda * carry * running;
                 adv[t] = running;
             }
-            // The exploration prior on the steps that led to a termination:
-            // brake after a collision or a red light, accelerate after being
-            // blocked (Roach's priors; the steer prior is uniform).
-            let mut mask = vec![0f32; n];
-            let mut acc = vec![[1f32, 1f32]; n];
-            for t in 0..n {
-                let prior = match closed[t].termination {
-                    Some(Termination::Collision | Termination::RedLight) => [1.0, 2.5],
-                    Some(Termination::Blocked) => [2.5, 1.0],
-                    _ => continue,
-                };
-                for back in (0..=t).rev().take(o.exploration_steps) {
-                    if back < t && closed[back].chain_end {
-                        break;
-                    }
-                    mask[back] = 1.0;
-                    acc[back] = prior;
-                }
-            }
+            let ends: Vec<_> = closed
+                .iter()
+                .map(|c| (c.termination, c.chain_end))
+                .collect();
+            let marks = exploration_marks(&ends, o.exploration_steps);
             for (t, c) in closed.iter().enumerate() {
                 returns.push(adv[t] + c.open.value);
             }
             advantages.extend(adv);
-            prior_mask.extend(mask);
-            prior_acc.extend(acc);
+            priors.extend(marks);
             rows.extend(closed);
         }
         let n = rows.len();
@@ -653,21 +683,13 @@ impl State {
             Tensor::from_slice(&rows.iter().map(|r| r.open.log_prob).collect::<Vec<f32>>());
         let advantages = Tensor::from_slice(&advantages);
         let returns = Tensor::from_slice(&returns);
-        let mask = Tensor::from_slice(&prior_mask);
-        let prior_alpha = Tensor::from_slice(
-            &prior_acc
-                .iter()
-                .flat_map(|a| [a[0], 1.0])
-                .collect::<Vec<f32>>(),
-        )
-        .view([n as i64, 2]);
-        let prior_beta = Tensor::from_slice(
-            &prior_acc
-                .iter()
-                .flat_map(|a| [a[1], 1.0])
-                .collect::<Vec<f32>>(),
-        )
-        .view([n as i64, 2]);
+        let prior_tensor = |part: fn(&Option<[f32; 2]>) -> f32| {
+            Tensor::from_slice(&priors.iter().flatten().map(part).collect::<Vec<f32>>())
+                .view([n as i64, 2])
+        };
+        let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
+        let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
+        let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
         let mut order: Vec<i64> = (0..n as i64).collect();
@@ -728,6 +750,7 @@ impl State {
             mean_reward,
             trajectory_returns: std::mem::take(&mut self.finished_returns),
             terminations: std::mem::take(&mut self.terminations),
+            deviations: std::mem::take(&mut self.deviations),
             policy_loss: policy_sum / m,
             value_loss: value_sum / m,
             entropy: entropy_sum / m,
@@ -786,6 +809,40 @@ mod tests {
         assert_eq!((c.throttle, c.brake, c.steer), (1.0, 0.0, 0.0));
         let c = controls([0.25, 0.0]);
         assert_eq!((c.throttle, c.brake, c.steer), (0.0, 0.5, -1.0));
+    }
+
+    #[test]
+    fn the_steps_before_a_termination_take_its_prior_per_dimension() {
+        use Termination::{Collision, Deviation, Other};
+        const BRAKE: Option<[f32; 2]> = Some([1.0, 2.5]);
+        const ANY_STEER: Option<[f32; 2]> = Some([1.0, 1.0]);
+        // Steps 0-2 end in a collision (a chain end), 3-6 leave the route,
+        // 7 times out, 8-9 go on.
+        let mut ends = vec![(None, false); 10];
+        ends[2] = (Some(Collision), true);
+        ends[6] = (Some(Deviation), true);
+        ends[7] = (Some(Other), true);
+        let marks = exploration_marks(&ends, 5);
+        let want = [
+            [BRAKE, None],
+            [BRAKE, None],
+            [BRAKE, None],
+            // The deviation's window of 5 stops at the collision's end.
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            // A timeout suggests nothing; nor do steps with no end ahead.
+            [None, None],
+            [None, None],
+            [None, None],
+        ];
+        assert_eq!(marks, want);
+        // A chain cut without a termination (a step that fell back) stops
+        // the window too.
+        let ends = [(None, false), (None, true), (None, false), (Some(Deviation), true)];
+        let marks = exploration_marks(&ends, 10);
+        assert_eq!(marks, [[None, None], [None, None], [None, ANY_STEER], [None, ANY_STEER]]);
     }
 
     #[test]

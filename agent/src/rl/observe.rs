@@ -266,9 +266,8 @@ pub fn outcome(events: &[Event], episodes: &[Episode]) -> Outcome {
             out = match reason {
                 EndReason::RouteCompleted => Outcome::Terminated(Termination::Completed),
                 EndReason::AgentBlocked => Outcome::Terminated(Termination::Blocked),
-                EndReason::RouteDeviation | EndReason::RouteTimeout => {
-                    Outcome::Terminated(Termination::Other)
-                }
+                EndReason::RouteDeviation => Outcome::Terminated(Termination::Deviation),
+                EndReason::RouteTimeout => Outcome::Terminated(Termination::Other),
                 EndReason::Aborted | EndReason::SimulatorShutdown => Outcome::Truncated,
             };
         }
@@ -556,6 +555,10 @@ mod tests {
         );
         assert_eq!(
             outcome(&[], &[end(EndReason::RouteDeviation)]),
+            Outcome::Terminated(Termination::Deviation)
+        );
+        assert_eq!(
+            outcome(&[], &[end(EndReason::RouteTimeout)]),
             Outcome::Terminated(Termination::Other)
         );
         assert_eq!(

@@ -124,14 +124,15 @@ pub fn ppo_loss(
     }
 }
 
-/// The exploration prior's term: the mean KL(policy || prior) over the
-/// samples `mask` marks (1.0: within the last steps before a termination,
-/// where Roach pulls the policy towards a prior, for example one that
-/// brakes less after a timeout or steers less after leaving the lane);
-/// zero when none is marked.
+/// The exploration prior's term: the KL(policy || prior) of the action
+/// dimensions `mask` marks ([n, 2], 1.0 where Roach pulls that dimension
+/// towards its prior within the last steps before a termination: braking
+/// before a collision, accelerating before being blocked, uniform steering
+/// before leaving the route), summed over the dimensions and averaged over
+/// the samples with any mark; zero when none is marked.
 pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
-    let kl = policy.kl(prior);
-    let marked = mask.sum(Kind::Float).clamp_min(1.0);
+    let kl = policy.kl_per_dim(prior);
+    let marked = mask.amax(-1, false).sum(Kind::Float).clamp_min(1.0);
     (kl * mask).sum(Kind::Float) / marked
 }
 
@@ -240,20 +241,28 @@ mod tests {
     }
 
     #[test]
-    fn the_exploration_term_averages_the_marked_samples_only() {
-        let policy = Beta::new(
-            Tensor::from_slice(&[2.0_f32, 1.0, 2.0, 1.0]).view([2, 2]),
-            Tensor::from_slice(&[2.0_f32, 1.0, 2.0, 1.0]).view([2, 2]),
-        );
+    fn the_exploration_term_averages_the_marked_dimensions_of_marked_samples() {
+        // Row 0: acceleration Beta(2, 2), steer uniform; row 1 the other way.
+        let p = Tensor::from_slice(&[2.0_f32, 1.0, 1.0, 2.0]).view([2, 2]);
+        let policy = Beta::new(p.shallow_clone(), p);
         let prior = Beta::new(
             Tensor::ones([2, 2], (Kind::Float, tch::Device::Cpu)),
             Tensor::ones([2, 2], (Kind::Float, tch::Device::Cpu)),
         );
-        // Each row: KL(Beta(2,2) || U) + KL(U || U) = ln 6 - 5/3.
-        let want = 6_f32.ln() - 5.0 / 3.0;
-        let one = exploration_loss(&policy, &prior, &Tensor::from_slice(&[1.0_f32, 0.0]));
-        assert!(close(one.double_value(&[]) as f32, want));
-        let none = exploration_loss(&policy, &prior, &Tensor::from_slice(&[0.0_f32, 0.0]));
-        assert!(close(none.double_value(&[]) as f32, 0.0));
+        // KL(Beta(2,2) || U) = ln 6 - 5/3; KL(U || U) = 0.
+        let k = 6_f32.ln() - 5.0 / 3.0;
+        let at = |mask: [f32; 4]| {
+            let mask = Tensor::from_slice(&mask).view([2, 2]);
+            exploration_loss(&policy, &prior, &mask).double_value(&[]) as f32
+        };
+        // Both dimensions of row 0: its acceleration's KL, over one sample.
+        assert!(close(at([1.0, 1.0, 0.0, 0.0]), k));
+        // The steer of row 1 only.
+        assert!(close(at([0.0, 0.0, 0.0, 1.0]), k));
+        // The acceleration of both rows: k and 0 over two samples.
+        assert!(close(at([1.0, 0.0, 1.0, 0.0]), k / 2.0));
+        // The steer of row 0 (uniform already) and the acceleration of row 1.
+        assert!(close(at([0.0, 1.0, 1.0, 0.0]), 0.0));
+        assert!(close(at([0.0; 4]), 0.0));
     }
 }

@@ -27,7 +27,9 @@ pub enum Termination {
     RedLight,
     /// Standing still with nothing ahead for too long.
     Blocked,
-    /// Leaving the route or running out of time.
+    /// Leaving the route (further from it than the world allows).
+    Deviation,
+    /// Running out of time.
     Other,
     /// Reaching the end of the route: the episode ends without a penalty.
     Completed,
@@ -110,7 +112,7 @@ impl RewardConfig {
         };
         let terminal = match s.terminated {
             None | Some(Termination::Completed) => 0.0,
-            Some(Termination::Other | Termination::Blocked) => -1.0,
+            Some(Termination::Deviation | Termination::Other | Termination::Blocked) => -1.0,
             Some(Termination::Collision | Termination::RedLight) => -1.0 - s.speed_mps.abs(),
         };
         Reward {
@@ -189,6 +191,7 @@ mod tests {
         assert!(close(at(5.0, Termination::Collision), -6.0));
         assert!(close(at(2.0, Termination::RedLight), -3.0));
         assert!(close(at(5.0, Termination::Other), -1.0));
+        assert!(close(at(5.0, Termination::Deviation), -1.0));
         assert!(close(at(0.0, Termination::Collision), -1.0));
     }
 }
