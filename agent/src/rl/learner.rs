@@ -840,9 +840,22 @@ mod tests {
         assert_eq!(marks, want);
         // A chain cut without a termination (a step that fell back) stops
         // the window too.
-        let ends = [(None, false), (None, true), (None, false), (Some(Deviation), true)];
+        let ends = [
+            (None, false),
+            (None, true),
+            (None, false),
+            (Some(Deviation), true),
+        ];
         let marks = exploration_marks(&ends, 10);
-        assert_eq!(marks, [[None, None], [None, None], [None, ANY_STEER], [None, ANY_STEER]]);
+        assert_eq!(
+            marks,
+            [
+                [None, None],
+                [None, None],
+                [None, ANY_STEER],
+                [None, ANY_STEER]
+            ]
+        );
     }
 
     #[test]
