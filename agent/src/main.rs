@@ -251,6 +251,16 @@ enum Command {
         /// Stop when the simulator of --world leaves.
         #[arg(long, requires = "world")]
         exit_with_world: bool,
+        /// With --exit-with-world: how long the simulator may be gone
+        /// before the recorder stops (a link that drops for a moment takes
+        /// its presence with it until it heals). 0: at once.
+        #[arg(
+            long,
+            default_value_t = 0.0,
+            value_name = "SECONDS",
+            requires = "exit_with_world"
+        )]
+        exit_grace_s: f64,
         /// Stop after this many seconds.
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
@@ -466,6 +476,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             out,
             flush_every_s,
             exit_with_world,
+            exit_grace_s,
             duration_s,
         } => {
             let config = detrive_bridge::record::RecordConfig {
@@ -473,6 +484,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                 path: out,
                 flush_every: std::time::Duration::from_secs_f64(flush_every_s.max(0.01)),
                 exit_with_world,
+                exit_grace: std::time::Duration::from_secs_f64(exit_grace_s.max(0.0)),
             };
             let shutdown = async move {
                 match duration_s {

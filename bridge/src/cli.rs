@@ -43,6 +43,20 @@ pub struct ServeArgs {
     #[arg(long)]
     pub exit_with_world: bool,
 
+    /// With --exit-with-world: how long the simulator may be gone before
+    /// this agent exits. A link that drops for a moment (a router
+    /// restarting, a network blip) takes the simulator's presence with it
+    /// until it heals; a few seconds here ride that out, at the cost of
+    /// exiting that much later after a simulator that really left. 0: exit
+    /// at once.
+    #[arg(
+        long,
+        default_value_t = 0.0,
+        value_name = "SECONDS",
+        requires = "exit_with_world"
+    )]
+    pub exit_grace_s: f64,
+
     /// Write the final metrics as JSON to this file.
     #[arg(long, value_name = "FILE")]
     pub metrics_json: Option<std::path::PathBuf>,
@@ -60,6 +74,7 @@ impl ServeArgs {
         config.batch_window = self.batch_window_ms.map(Duration::from_millis);
         config.discovery_timeout = Duration::from_secs_f64(self.wait_s.max(0.0));
         config.exit_with_world = self.exit_with_world;
+        config.exit_grace = Duration::from_secs_f64(self.exit_grace_s.max(0.0));
         config.report_interval =
             (self.report_every_s > 0.0).then(|| Duration::from_secs_f64(self.report_every_s));
         Ok(config)

@@ -5,10 +5,66 @@ use std::time::Duration;
 use detrive_protocol::keys::{Key, Pattern};
 use detrive_protocol::{AgentId, VehicleId, WorldId, WorldInfo, codec};
 use zenoh::Session;
+use zenoh::handlers::FifoChannelHandler;
 use zenoh::liveliness::LivelinessToken;
-use zenoh::sample::SampleKind;
+use zenoh::sample::{Sample, SampleKind};
 
 use crate::error::{BridgeError, zenoh_err};
+
+/// A liveliness subscriber, as [`simulator_gone`] follows one.
+pub type PresenceSubscriber = zenoh::pubsub::Subscriber<FifoChannelHandler<Sample>>;
+
+/// Follows a world's simulator through `presence` (a liveliness subscriber
+/// on the world's presence key) and logs it leaving and coming back.
+///
+/// With `exit_after` it returns once the simulator has been gone that long
+/// without coming back; `Duration::ZERO` returns as soon as its token goes.
+/// A link that drops for a moment (a router restarting, a network blip)
+/// takes the token with it and brings it back when it heals, which a grace
+/// period rides out; a simulator that exits does not come back. Without
+/// `exit_after`, or when the subscriber closes, it never returns.
+pub async fn simulator_gone(
+    presence: &PresenceSubscriber,
+    world: &WorldId,
+    exit_after: Option<Duration>,
+) {
+    // Whether the token came back (false: the subscriber closed).
+    async fn returned(presence: &PresenceSubscriber) -> bool {
+        while let Ok(sample) = presence.recv_async().await {
+            if sample.kind() == SampleKind::Put {
+                return true;
+            }
+        }
+        false
+    }
+    loop {
+        let Ok(sample) = presence.recv_async().await else {
+            break;
+        };
+        if sample.kind() == SampleKind::Put {
+            tracing::info!(%world, "the simulator is back");
+            continue;
+        }
+        tracing::info!(%world, "the simulator left");
+        match exit_after {
+            None => {}
+            Some(grace) if grace.is_zero() => return,
+            Some(grace) => match tokio::time::timeout(grace, returned(presence)).await {
+                Ok(true) => tracing::info!(%world, "the simulator is back"),
+                Ok(false) => break,
+                Err(_) => {
+                    tracing::info!(
+                        %world,
+                        grace_s = grace.as_secs_f64(),
+                        "the simulator did not come back in time"
+                    );
+                    return;
+                }
+            },
+        }
+    }
+    std::future::pending::<()>().await;
+}
 
 /// Which vehicles of a world an agent serves.
 #[derive(Debug, Clone, PartialEq, Eq)]

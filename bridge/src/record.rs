@@ -30,6 +30,7 @@ use serde::Serialize;
 use zenoh::Session;
 use zenoh::qos::CongestionControl;
 
+use crate::discovery::simulator_gone;
 use crate::error::{BridgeError, zenoh_err};
 
 /// The message encoding of every channel: the protocol payload, preamble included.
@@ -72,6 +73,9 @@ pub struct RecordConfig {
     pub flush_every: Duration,
     /// Also stop when the world's simulator leaves (needs `world`).
     pub exit_with_world: bool,
+    /// With `exit_with_world`: how long the simulator may be gone before
+    /// the recorder stops (zero: at once).
+    pub exit_grace: Duration,
 }
 
 /// What a recording holds, as the recorder or [`read`] counts it.
@@ -168,16 +172,12 @@ pub async fn record(
         _ => None,
     };
     let world_left = async {
-        let Some(presence) = &presence else {
-            return std::future::pending::<()>().await;
-        };
-        while let Ok(sample) = presence.recv_async().await {
-            if sample.kind() == zenoh::sample::SampleKind::Delete {
-                tracing::info!("the simulator left");
-                return;
+        match (&presence, &config.world) {
+            (Some(presence), Some(world)) => {
+                simulator_gone(presence, world, Some(config.exit_grace)).await;
             }
+            _ => std::future::pending::<()>().await,
         }
-        std::future::pending::<()>().await;
     };
     tracing::info!(path = %path.display(), "recording");
     tokio::select! {

@@ -24,7 +24,7 @@ use zenoh::sample::Sample;
 
 use crate::assembly::{Assembler, Part};
 use crate::batcher::{Batcher, Wake};
-use crate::discovery::{VehicleSelection, claim, find_world};
+use crate::discovery::{VehicleSelection, claim, find_world, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
 use crate::metrics::{Report, VehicleMetrics};
 use crate::policy::Policy;
@@ -53,6 +53,10 @@ pub struct ServeConfig {
     /// Stop when the simulator's presence token goes away (instead of
     /// waiting for it to come back).
     pub exit_with_world: bool,
+    /// With `exit_with_world`: how long the token may stay away before the
+    /// agent stops (a link that drops for a moment takes it with it); zero
+    /// stops at once.
+    pub exit_grace: Duration,
     /// Ground truth every observation waits for (`Bev`, `Ego`), for a
     /// learner or an expert; empty for an agent under evaluation.
     pub ground_truth: Vec<Privileged>,
@@ -73,6 +77,7 @@ impl ServeConfig {
             report_interval: Some(Duration::from_secs(10)),
             metrics_window: 8192,
             exit_with_world: false,
+            exit_grace: Duration::ZERO,
             ground_truth: Vec::new(),
             events: false,
         }
@@ -263,20 +268,11 @@ pub async fn serve<P: Policy>(
         .declare_subscriber(Pattern::world(&config.world).world_presence())
         .await
         .map_err(zenoh_err("following simulator presence"))?;
-    let world_gone = async {
-        loop {
-            match presence.recv_async().await {
-                Ok(sample) if sample.kind() == zenoh::sample::SampleKind::Delete => {
-                    tracing::info!(world = %config.world, "the simulator left");
-                    if config.exit_with_world {
-                        return;
-                    }
-                }
-                Ok(_) => tracing::info!(world = %config.world, "the simulator is back"),
-                Err(_) => std::future::pending::<()>().await,
-            }
-        }
-    };
+    let world_gone = simulator_gone(
+        &presence,
+        &config.world,
+        config.exit_with_world.then_some(config.exit_grace),
+    );
 
     let (done_tx, mut done_rx) = tokio::sync::oneshot::channel();
     let batcher = Batcher::new(

@@ -3,7 +3,9 @@
 //! simulator checks the echo-step controls of each), steps without an
 //! answer fall back and are counted, and driving resumes.
 //!
-//! * the router is killed and restarted mid-episode (clients reconnect);
+//! * the router is killed and restarted mid-episode (clients reconnect); an
+//!   agent that exits with its world rides that out with `--exit-grace-s`,
+//!   and without it leaves;
 //! * the simulator is killed mid-episode: the agent waits, then serves the
 //!   next simulator of the world exactly;
 //! * on three hosts (network namespaces), the agent's link is cut for 3 s
@@ -163,6 +165,59 @@ fn a_restarted_router_is_rejoined_and_lockstep_resumes_at_the_right_step() -> Re
     router.kill();
     agent.kill();
     check_resumed(&summary, steps, 40)
+}
+
+/// Two worlds through one router, each with an agent that exits with its
+/// world: one rides out the router's restart on its grace period, the other
+/// (no grace) takes the lost presence token for a simulator that left.
+#[test]
+fn an_exit_grace_keeps_an_agent_through_a_router_restart() -> Result<()> {
+    let port = free_port()?;
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let mut router = start_router(router_cmd(&endpoint)?)?;
+    let steps = 200;
+    let (mut sims, mut agents) = (Vec::new(), Vec::new());
+    for (world, grace_s) in [("grace", "15"), ("no-grace", "0")] {
+        let mut sim = fake(&endpoint, &sim_args(world, steps, &[]))?;
+        sims.push(Proc::spawn(&format!("simulator {world}"), &mut sim).map_err(err)?);
+        let mut agent = echo_agent(&endpoint, world)?;
+        agent.args(["--exit-with-world", "--exit-grace-s", grace_s]);
+        agents.push(Proc::spawn(&format!("agent {world}"), &mut agent).map_err(err)?);
+    }
+    for sim in &mut sims {
+        sim.wait_for_stderr(&format!("step 40 of {steps}"), Duration::from_secs(120))
+            .map_err(err)?;
+    }
+    router.kill();
+    std::thread::sleep(Duration::from_secs(2));
+    let mut router = start_router(router_cmd(&endpoint)?)?;
+    let mut sims = sims.into_iter();
+    let (kept, dropped) = (
+        summary(sims.next().unwrap())?,
+        summary(sims.next().unwrap())?,
+    );
+    router.kill();
+    let mut agents = agents.into_iter();
+    let (mut graceful, mut graceless) = (agents.next().unwrap(), agents.next().unwrap());
+    let graceless_stayed = graceless.is_running();
+    graceless.kill();
+    check_resumed(&kept, steps, 40)?;
+    ensure!(
+        resumed_at(&dropped) == steps && !graceless_stayed,
+        "without a grace period the agent should have left at the restart: {dropped:#}"
+    );
+    // Its simulator gone for good, the graceful agent leaves after the grace.
+    let left = std::time::Instant::now();
+    while graceful.is_running() && left.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    let stayed = graceful.is_running();
+    graceful.kill();
+    ensure!(
+        !stayed,
+        "the agent with a grace period did not exit after its simulator"
+    );
+    Ok(())
 }
 
 #[test]
