@@ -396,6 +396,21 @@ def test_collected_shards_hold_the_visible_boxes_of_each_sample(tmp_path) -> Non
     assert ((b[:, 2:] > 0) & (b[:, :2] - b[:, 2:] / 2 >= -1e-6) & (b[:, :2] + b[:, 2:] / 2 <= 1 + 1e-6)).all()
 
 
+def test_a_route_outcome_names_how_the_route_ended() -> None:
+    from detrive_sim.mujoco import collect
+
+    world = World(Scenario("t-outcome", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=0))
+    assert collect.route_outcome(world, "t", 0)["end"] == "aborted", "not ended yet"
+    # Every reason by its own name, the first (0) included.
+    for reason in p.EndReason:
+        world.egos[0].monitor.ended = reason
+        outcome = collect.route_outcome(world, "t", 2)
+        assert outcome["end"] == reason.name.lower()
+        assert (outcome["completion"] == 1.0) == (reason == p.EndReason.ROUTE_COMPLETED)
+        assert outcome["collisions"] == 2
+    world.close()
+
+
 def test_an_actor_behind_a_building_has_no_image_box_and_in_front_of_it_has_one() -> None:
     import mujoco
 

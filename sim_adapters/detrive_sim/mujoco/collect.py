@@ -192,6 +192,22 @@ def collect_scenario(
     return kept, steps
 
 
+def route_outcome(world: World, name: str, collisions: int) -> dict:
+    """A driven route's line of ``student_outcomes.json``: its steps,
+    completion, collisions and how it ended (``aborted``: it had not when
+    the collector stopped it)."""
+    monitor = world.egos[0].monitor
+    # ROUTE_COMPLETED is 0: test for None, not truth.
+    end = monitor.ended if monitor.ended is not None else p.EndReason.ABORTED
+    return {
+        "scenario": name,
+        "steps": world.step_index,
+        "completion": monitor.completion,
+        "collisions": collisions,
+        "end": end.name.lower(),
+    }
+
+
 def collect_student(
     sim,
     sc: suites.Scenario,
@@ -268,13 +284,7 @@ def collect_student(
         world.apply(0, applied.controls)
         events = world.step()[0]
         collisions += sum(isinstance(e, p.Collision) for e in events)
-    outcome = {
-        "scenario": sc.name,
-        "steps": world.step_index,
-        "completion": world.egos[0].monitor.completion,
-        "collisions": collisions,
-        "end": (world.egos[0].monitor.ended or p.EndReason.ABORTED).name.lower(),
-    }
+    outcome = route_outcome(world, sc.name, collisions)
     xy, yaw = world.ego_pose(0)
     poses.append((float(xy[0]), float(xy[1]), yaw))
     world.close()
