@@ -1,11 +1,13 @@
 //! PPO as Roach trains its expert: generalised advantage estimation, the
 //! clipped surrogate, the value and entropy terms, the KL estimate that
 //! stops an update early, and the exploration prior's KL on the states
-//! that led to a termination.
+//! that led to a termination (which steps, and which prior, per action
+//! dimension).
 
 use tch::{Kind, Tensor};
 
 use super::beta::Beta;
+use super::reward::Termination;
 
 /// Advantages and returns of one environment's rollout, by generalised
 /// advantage estimation (Schulman et al. 2016).
@@ -136,6 +138,43 @@ pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
     (kl * mask).sum(Kind::Float) / marked
 }
 
+/// Roach's exploration prior of a termination, per action dimension
+/// (acceleration, steer): the Beta parameters the steps before it are
+/// pulled towards, `None` for a dimension it says nothing of. Brake before
+/// a collision or a red light, accelerate before being blocked, steer
+/// anywhere (uniform) before leaving the route.
+pub fn exploration_prior(t: Termination) -> [Option<[f32; 2]>; 2] {
+    match t {
+        Termination::Collision | Termination::RedLight => [Some([1.0, 2.5]), None],
+        Termination::Blocked => [Some([2.5, 1.0]), None],
+        Termination::Deviation => [None, Some([1.0, 1.0])],
+        Termination::Other | Termination::Completed => [None, None],
+    }
+}
+
+/// The exploration prior of each of one vehicle's steps, given each step's
+/// termination and whether it ends a chain: the last `steps` steps up to a
+/// termination, not reaching back past an earlier chain end, take its
+/// prior.
+pub fn exploration_marks(
+    ends: &[(Option<Termination>, bool)],
+    steps: usize,
+) -> Vec<[Option<[f32; 2]>; 2]> {
+    let mut marks = vec![[None, None]; ends.len()];
+    for (t, (termination, _)) in ends.iter().enumerate() {
+        let Some(prior) = termination.map(exploration_prior) else {
+            continue;
+        };
+        for back in (0..=t).rev().take(steps) {
+            if back < t && ends[back].1 {
+                break;
+            }
+            marks[back] = prior;
+        }
+    }
+    marks
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -264,5 +303,52 @@ mod tests {
         // The steer of row 0 (uniform already) and the acceleration of row 1.
         assert!(close(at([0.0, 1.0, 1.0, 0.0]), 0.0));
         assert!(close(at([0.0; 4]), 0.0));
+    }
+
+    #[test]
+    fn the_steps_before_a_termination_take_its_prior_per_dimension() {
+        use Termination::{Collision, Deviation, Other};
+        const BRAKE: Option<[f32; 2]> = Some([1.0, 2.5]);
+        const ANY_STEER: Option<[f32; 2]> = Some([1.0, 1.0]);
+        // Steps 0-2 end in a collision (a chain end), 3-6 leave the route,
+        // 7 times out, 8-9 go on.
+        let mut ends = vec![(None, false); 10];
+        ends[2] = (Some(Collision), true);
+        ends[6] = (Some(Deviation), true);
+        ends[7] = (Some(Other), true);
+        let marks = exploration_marks(&ends, 5);
+        let want = [
+            [BRAKE, None],
+            [BRAKE, None],
+            [BRAKE, None],
+            // The deviation's window of 5 stops at the collision's end.
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            [None, ANY_STEER],
+            // A timeout suggests nothing; nor do steps with no end ahead.
+            [None, None],
+            [None, None],
+            [None, None],
+        ];
+        assert_eq!(marks, want);
+        // A chain cut without a termination (a step that fell back) stops
+        // the window too.
+        let ends = [
+            (None, false),
+            (None, true),
+            (None, false),
+            (Some(Deviation), true),
+        ];
+        let marks = exploration_marks(&ends, 10);
+        assert_eq!(
+            marks,
+            [
+                [None, None],
+                [None, None],
+                [None, ANY_STEER],
+                [None, ANY_STEER]
+            ]
+        );
     }
 }
