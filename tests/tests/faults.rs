@@ -196,7 +196,6 @@ fn an_exit_grace_keeps_an_agent_through_a_router_restart() -> Result<()> {
         summary(sims.next().unwrap())?,
         summary(sims.next().unwrap())?,
     );
-    router.kill();
     let mut agents = agents.into_iter();
     let (mut graceful, mut graceless) = (agents.next().unwrap(), agents.next().unwrap());
     let graceless_stayed = graceless.is_running();
@@ -206,13 +205,15 @@ fn an_exit_grace_keeps_an_agent_through_a_router_restart() -> Result<()> {
         resumed_at(&dropped) == steps && !graceless_stayed,
         "without a grace period the agent should have left at the restart: {dropped:#}"
     );
-    // Its simulator gone for good, the graceful agent leaves after the grace.
+    // Its simulator gone for good (the router still up), the graceful agent
+    // leaves after the grace.
     let left = std::time::Instant::now();
     while graceful.is_running() && left.elapsed() < Duration::from_secs(60) {
         std::thread::sleep(Duration::from_millis(200));
     }
     let stayed = graceful.is_running();
     graceful.kill();
+    router.kill();
     ensure!(
         !stayed,
         "the agent with a grace period did not exit after its simulator"

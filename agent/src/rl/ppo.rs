@@ -143,7 +143,7 @@ pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
 /// pulled towards, `None` for a dimension it says nothing of. Brake before
 /// a collision or a red light, accelerate before being blocked, steer
 /// anywhere (uniform) before leaving the route.
-pub fn exploration_prior(t: Termination) -> [Option<[f32; 2]>; 2] {
+fn exploration_prior(t: Termination) -> [Option<[f32; 2]>; 2] {
     match t {
         Termination::Collision | Termination::RedLight => [Some([1.0, 2.5]), None],
         Termination::Blocked => [Some([2.5, 1.0]), None],
