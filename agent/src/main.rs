@@ -253,7 +253,9 @@ enum Command {
         exit_with_world: bool,
         /// With --exit-with-world: how long the simulator may be gone
         /// before the recorder stops (a link that drops for a moment takes
-        /// its presence with it until it heals). 0: at once.
+        /// its presence with it until it heals; a simulator that exits
+        /// withdraws its world, and the recorder then stops at once). 0: as
+        /// soon as the presence goes.
         #[arg(
             long,
             default_value_t = 0.0,

@@ -290,6 +290,13 @@ impl Roster {
                 messages: &["put"],
                 keys: observed,
             },
+            // A simulator that exits deletes the world's info (PROTOCOL.md).
+            Rule {
+                id: format!("{name}: see the world withdrawn"),
+                flows: EGRESS,
+                messages: &["delete"],
+                keys: vec![world.world_info()],
+            },
             Rule {
                 id: format!("{name}: see the world and its holders"),
                 flows: EGRESS,
@@ -346,7 +353,13 @@ impl Roster {
                     Rule {
                         id: format!("{evaluator}: receive everything"),
                         flows: EGRESS,
-                        messages: &["put", "reply", "liveliness_token", "declare_subscriber"],
+                        messages: &[
+                            "put",
+                            "delete",
+                            "reply",
+                            "liveliness_token",
+                            "declare_subscriber",
+                        ],
                         keys: everything.clone(),
                     },
                 ],

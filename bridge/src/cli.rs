@@ -46,9 +46,9 @@ pub struct ServeArgs {
     /// With --exit-with-world: how long the simulator may be gone before
     /// this agent exits. A link that drops for a moment (a router
     /// restarting, a network blip) takes the simulator's presence with it
-    /// until it heals; a few seconds here ride that out, at the cost of
-    /// exiting that much later after a simulator that really left. 0: exit
-    /// at once.
+    /// until it heals; a few seconds here ride that out. A simulator that
+    /// exits withdraws its world, and this agent then exits at once. 0:
+    /// exit as soon as the presence goes.
     #[arg(
         long,
         default_value_t = 0.0,

@@ -4,6 +4,7 @@ use std::time::Duration;
 
 use detrive_protocol::keys::{Key, Pattern};
 use detrive_protocol::{AgentId, VehicleId, WorldId, WorldInfo, codec};
+use tokio::sync::watch;
 use zenoh::Session;
 use zenoh::handlers::FifoChannelHandler;
 use zenoh::liveliness::LivelinessToken;
@@ -14,17 +15,62 @@ use crate::error::{BridgeError, zenoh_err};
 /// A liveliness subscriber, as [`simulator_gone`] follows one.
 pub type PresenceSubscriber = zenoh::pubsub::Subscriber<FifoChannelHandler<Sample>>;
 
+/// Whether a world's simulator has withdrawn it. A simulator that exits
+/// cleanly deletes its world info before its tokens go (PROTOCOL.md,
+/// section 3); a link that drops takes the tokens without that delete, so
+/// the two can be told apart.
+pub struct Withdrawal {
+    withdrawn: watch::Receiver<bool>,
+    _subscriber: zenoh::pubsub::Subscriber<()>,
+}
+
+impl Withdrawal {
+    /// Subscribes to the world's info: a delete withdraws the world, a put
+    /// (the same world started again) announces it anew.
+    pub async fn follow(session: &Session, world: &WorldId) -> Result<Self, BridgeError> {
+        let (tx, withdrawn) = watch::channel(false);
+        let key = Key::WorldInfo {
+            world: world.clone(),
+        }
+        .expr();
+        let subscriber = session
+            .declare_subscriber(key)
+            .callback(move |sample| {
+                tx.send_replace(sample.kind() == SampleKind::Delete);
+            })
+            .await
+            .map_err(zenoh_err("following the world's info"))?;
+        Ok(Self {
+            withdrawn,
+            _subscriber: subscriber,
+        })
+    }
+
+    fn is_withdrawn(&self) -> bool {
+        *self.withdrawn.borrow()
+    }
+
+    /// Returns once the world is withdrawn.
+    async fn wait(&mut self) {
+        if self.withdrawn.wait_for(|w| *w).await.is_err() {
+            std::future::pending::<()>().await;
+        }
+    }
+}
+
 /// Follows a world's simulator through `presence` (a liveliness subscriber
 /// on the world's presence key) and logs it leaving and coming back.
 ///
 /// With `exit_after` it returns once the simulator has been gone that long
-/// without coming back; `Duration::ZERO` returns as soon as its token goes.
+/// without coming back, or at once when it withdrew the world (it exited;
+/// see [`Withdrawal`]); `Duration::ZERO` returns as soon as its token goes.
 /// A link that drops for a moment (a router restarting, a network blip)
 /// takes the token with it and brings it back when it heals, which a grace
-/// period rides out; a simulator that exits does not come back. Without
-/// `exit_after`, or when the subscriber closes, it never returns.
+/// period rides out. Without `exit_after`, or when the subscriber closes, it
+/// never returns.
 pub async fn simulator_gone(
     presence: &PresenceSubscriber,
+    mut withdrawal: Withdrawal,
     world: &WorldId,
     exit_after: Option<Duration>,
 ) {
@@ -46,10 +92,16 @@ pub async fn simulator_gone(
             continue;
         }
         tracing::info!(%world, "the simulator left");
-        match exit_after {
-            None => {}
-            Some(grace) if grace.is_zero() => return,
-            Some(grace) => match tokio::time::timeout(grace, returned(presence)).await {
+        let Some(grace) = exit_after else { continue };
+        if grace.is_zero() {
+            return;
+        }
+        if withdrawal.is_withdrawn() {
+            tracing::info!(%world, "the simulator withdrew the world");
+            return;
+        }
+        tokio::select! {
+            back = tokio::time::timeout(grace, returned(presence)) => match back {
                 Ok(true) => tracing::info!(%world, "the simulator is back"),
                 Ok(false) => break,
                 Err(_) => {
@@ -61,6 +113,10 @@ pub async fn simulator_gone(
                     return;
                 }
             },
+            () = withdrawal.wait() => {
+                tracing::info!(%world, "the simulator withdrew the world");
+                return;
+            }
         }
     }
     std::future::pending::<()>().await;

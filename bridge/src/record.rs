@@ -30,7 +30,7 @@ use serde::Serialize;
 use zenoh::Session;
 use zenoh::qos::CongestionControl;
 
-use crate::discovery::simulator_gone;
+use crate::discovery::{Withdrawal, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
 
 /// The message encoding of every channel: the protocol payload, preamble included.
@@ -161,20 +161,21 @@ pub async fn record(
             .map_err(zenoh_err("subscribing to the world's keys"))?
     };
     let presence = match (&config.world, config.exit_with_world) {
-        (Some(world), true) => Some(
+        (Some(world), true) => Some((
             session
                 .liveliness()
                 .declare_subscriber(Pattern::world(world).world_presence())
                 .history(true)
                 .await
                 .map_err(zenoh_err("following simulator presence"))?,
-        ),
+            Withdrawal::follow(session, world).await?,
+        )),
         _ => None,
     };
     let world_left = async {
-        match (&presence, &config.world) {
-            (Some(presence), Some(world)) => {
-                simulator_gone(presence, world, Some(config.exit_grace)).await;
+        match (presence, &config.world) {
+            (Some((presence, withdrawal)), Some(world)) => {
+                simulator_gone(&presence, withdrawal, world, Some(config.exit_grace)).await;
             }
             _ => std::future::pending::<()>().await,
         }

@@ -24,7 +24,7 @@ use zenoh::sample::Sample;
 
 use crate::assembly::{Assembler, Part};
 use crate::batcher::{Batcher, Wake};
-use crate::discovery::{VehicleSelection, claim, find_world, simulator_gone};
+use crate::discovery::{VehicleSelection, Withdrawal, claim, find_world, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
 use crate::metrics::{Report, VehicleMetrics};
 use crate::policy::Policy;
@@ -268,8 +268,10 @@ pub async fn serve<P: Policy>(
         .declare_subscriber(Pattern::world(&config.world).world_presence())
         .await
         .map_err(zenoh_err("following simulator presence"))?;
+    let withdrawal = Withdrawal::follow(session, &config.world).await?;
     let world_gone = simulator_gone(
         &presence,
+        withdrawal,
         &config.world,
         config.exit_with_world.then_some(config.exit_grace),
     );

@@ -141,7 +141,10 @@ class Simulator:
         self._declared.append(live.declare_token(keys.world_presence(w)))
 
     def close(self) -> None:
-        """Withdraws the world: tokens, subscribers, publishers."""
+        """Withdraws the world: deletes its info (an exit, not a dropped
+        link, PROTOCOL.md section 3), then tokens, subscribers, publishers."""
+        if not self._closed:
+            self.session.delete(keys.world_info(self.world), congestion_control=zenoh.CongestionControl.BLOCK)
         with self._holder_lock:
             self._closed = True
             for v in self._vehicles.values():

@@ -193,6 +193,44 @@ def test_world_info_is_announced_and_queryable(sessions) -> None:
         assert [str(r.ok.key_expr) for r in live if r.ok is not None] == [keys.vehicle_presence(WORLD, EGO)]
 
 
+def test_closing_withdraws_the_world_once(sessions) -> None:
+    """An exit deletes the world's info as the presence token goes: a
+    watcher can tell it from a dropped link, which takes the token alone."""
+    sim_session, agent_session = sessions
+    seen: list[str] = []
+    lock = threading.Lock()
+
+    def note(what: str) -> None:
+        with lock:
+            seen.append(what)
+
+    info = agent_session.declare_subscriber(
+        keys.world_info(WORLD), lambda s: note("info " + str(s.kind).rsplit(".", 1)[-1].lower())
+    )
+    present = threading.Event()
+
+    def on_presence(s: zenoh.Sample) -> None:
+        if s.kind == zenoh.SampleKind.PUT:
+            present.set()
+        else:
+            note("presence gone")
+
+    live = agent_session.liveliness().declare_subscriber(
+        keys.world_presence(WORLD), on_presence, history=True
+    )
+    sim = Simulator(
+        sim_session, world=WORLD, vehicles=[spec()], mode=p.RealTime(), control_rate_hz=10.0, simulator="test"
+    )
+    assert present.wait(10.0)
+    sim.close()
+    sim.close()  # closing twice withdraws once
+    wait_until(lambda: "presence gone" in seen and "info delete" in seen)
+    time.sleep(0.2)
+    live.undeclare()
+    info.undeclare()
+    assert seen.count("info delete") == 1, seen
+
+
 def test_fallback_steps_are_reported_as_runs() -> None:
     from detrive_sim.fake import step_ranges
 

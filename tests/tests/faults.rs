@@ -169,7 +169,9 @@ fn a_restarted_router_is_rejoined_and_lockstep_resumes_at_the_right_step() -> Re
 
 /// Two worlds through one router, each with an agent that exits with its
 /// world: one rides out the router's restart on its grace period, the other
-/// (no grace) takes the lost presence token for a simulator that left.
+/// (no grace) takes the lost presence token for a simulator that left. When
+/// its simulator exits and withdraws the world, the graceful agent leaves
+/// without waiting out its grace.
 #[test]
 fn an_exit_grace_keeps_an_agent_through_a_router_restart() -> Result<()> {
     let port = free_port()?;
@@ -205,15 +207,18 @@ fn an_exit_grace_keeps_an_agent_through_a_router_restart() -> Result<()> {
         resumed_at(&dropped) == steps && !graceless_stayed,
         "without a grace period the agent should have left at the restart: {dropped:#}"
     );
-    // Its simulator gone for good (the router still up), the graceful agent
-    // leaves after the grace.
+    // Its simulator has exited (the router still up) and withdrawn the
+    // world: the graceful agent leaves at once, not after its 15-s grace.
+    let withdrawn =
+        graceful.wait_for_stderr("the simulator withdrew the world", Duration::from_secs(60));
     let left = std::time::Instant::now();
-    while graceful.is_running() && left.elapsed() < Duration::from_secs(60) {
+    while graceful.is_running() && left.elapsed() < Duration::from_secs(30) {
         std::thread::sleep(Duration::from_millis(200));
     }
     let stayed = graceful.is_running();
     graceful.kill();
     router.kill();
+    withdrawn.map_err(err)?;
     ensure!(
         !stayed,
         "the agent with a grace period did not exit after its simulator"
