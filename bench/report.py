@@ -124,13 +124,17 @@ def policy_goals(out: Path) -> list[dict[str, Any]]:
             _goal(name_fall, "not measured", None, {}),
         ]
     ratios = {r["batch"]: r["ratio"] for r in rows}
+    unfolded = {r["batch"]: r.get("unfolded_ratio") for r in rows}
     per = {r["batch"]: r["tch_ms_per_frame"] for r in rows}
     batches = sorted(per)
     falling = all(per[a] > per[b] for a, b in itertools.pairwise(batches))
+    figure = ", ".join(f"b{b} {ratios[b]:.2f}x" for b in batches) + " (batch norms folded, as served)"
+    if all(v is not None for v in unfolded.values()):
+        figure += "; unfolded " + ", ".join(f"{unfolded[b]:.2f}x" for b in batches)
     return [
         _goal(
             name_ratio,
-            ", ".join(f"b{b} {ratios[b]:.2f}x" for b in batches),
+            figure,
             all(v <= 1.0 for v in ratios.values()),
             {"rows": rows},
         ),

@@ -125,6 +125,11 @@ pub enum ModelCommand {
         /// Time training steps instead of inference.
         #[arg(long)]
         train: bool,
+        /// Inference with the batch norms as separate layers. By default
+        /// they are folded into the convolutions, as a serving policy does
+        /// (`Model::fold_batch_norms`).
+        #[arg(long, conflicts_with = "train")]
+        unfolded: bool,
     },
 }
 
@@ -260,10 +265,15 @@ pub fn run(command: ModelCommand) -> anyhow::Result<()> {
             threads,
             device,
             train,
+            unfolded,
         } => {
             tch::set_num_threads(threads);
             let device = device.device()?;
-            let model = Model::new(parse_config(&config)?, device)?;
+            let mut model = Model::new(parse_config(&config)?, device)?;
+            let folded = !train && !unfolded;
+            if folded {
+                model.fold_batch_norms();
+            }
             let mut optimiser =
                 tch::nn::OptimizerConfig::build(tch::nn::Adam::default(), model.var_store(), 1e-4)?;
             let _guard = (!train).then(tch::no_grad_guard);
@@ -297,6 +307,7 @@ pub fn run(command: ModelCommand) -> anyhow::Result<()> {
             let report = serde_json::json!({
                 "config": model.config().name,
                 "mode": if train { "train" } else { "inference" },
+                "folded_batch_norms": folded,
                 "parameters": model.parameter_count(),
                 "peak_rss_mib": peak_rss_mib(),
                 "rows": rows,

@@ -69,8 +69,10 @@ pub struct ModelPolicy {
 }
 
 impl ModelPolicy {
-    /// Wraps a loaded model.
-    pub fn new(model: Model) -> Self {
+    /// Wraps a loaded model, its batch norms folded for serving
+    /// ([`Model::fold_batch_norms`]).
+    pub fn new(mut model: Model) -> Self {
+        model.fold_batch_norms();
         let control = model.config().detrive().map(|(.., control)| *control);
         let name = format!("model:{}", model.config().name);
         Self {

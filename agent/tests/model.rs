@@ -259,3 +259,64 @@ fn tempdir() -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+/// Gives every batch norm of `model` running statistics and an affine
+/// transform far from the identity, so that folding them has work to do.
+fn perturb_batch_norms(model: &Model, seed: i64) {
+    let _guard = tch::no_grad_guard();
+    tch::manual_seed(seed);
+    let mut touched = 0;
+    for (name, mut var) in model.var_store().variables() {
+        let in_batch_norm =
+            name.split('.').any(|part| part.starts_with("bn")) || name.contains("downsample.1.");
+        let (lo, hi) = match name.rsplit('.').next() {
+            Some("running_mean" | "bias") => (-0.5, 0.5),
+            Some("running_var") => (0.2, 3.0),
+            Some("weight") => (0.5, 1.5),
+            _ => continue,
+        };
+        if in_batch_norm {
+            let _ = var.uniform_(lo, hi);
+            touched += 1;
+        }
+    }
+    assert!(touched > 20, "only {touched} batch-norm tensors found");
+}
+
+#[test]
+fn folded_batch_norms_agree_with_the_unfolded_network() {
+    for name in ModelConfig::PRESETS {
+        let config = ModelConfig::preset(name).unwrap();
+        let mut model = Model::new(config.clone(), Device::Cpu).unwrap();
+        perturb_batch_norms(&model, 3);
+        let x = inputs(&config, 3, 11);
+        let unfolded = waypoints(&model, &x);
+        let variables: Vec<(String, Tensor)> = {
+            let mut v: Vec<_> = model.var_store().variables().into_iter().collect();
+            v.sort_by(|a, b| a.0.cmp(&b.0));
+            v.into_iter().map(|(n, t)| (n, t.copy())).collect()
+        };
+        model.fold_batch_norms();
+        let folded = waypoints(&model, &x);
+        let scale = unfolded.abs().max().double_value(&[]).max(1.0);
+        let diff = (&folded - &unfolded).abs().max().double_value(&[]);
+        assert!(
+            diff <= 1e-4 * scale,
+            "{name}: folded and unfolded differ by {diff} (largest value {scale})"
+        );
+        // The variables (what a checkpoint saves) are left as they were.
+        for (var, before) in &variables {
+            let now = &model.var_store().variables()[var];
+            assert!(now.equal(before), "{name}: folding changed {var}");
+        }
+    }
+}
+
+#[test]
+#[should_panic(expected = "for evaluation only")]
+fn a_folded_network_refuses_to_train() {
+    let config = ModelConfig::preset("compact").unwrap();
+    let mut model = Model::new(config.clone(), Device::Cpu).unwrap();
+    model.fold_batch_norms();
+    let _ = model.forward(&inputs(&config, 1, 0), true);
+}

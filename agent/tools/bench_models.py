@@ -4,7 +4,10 @@ one run, on the same machine, with the same thread count.
 Each side runs in a process of its own (``detrive model bench`` and
 ``twin.py bench``) so that peak memory is per side. Prints a table and
 writes JSON; the ratio is tch / PyTorch per batch size (<= 1.0 means tch is
-at least as fast). A figure, never a gate.
+at least as fast). A figure, never a gate. The tch side is timed as a
+policy serves the model, its batch norms folded into the convolutions; in
+inference runs it is also timed unfolded (``tch_unfolded_ms``), the same
+network as the twin's, layer for layer.
 
     python agent/tools/bench_models.py --configs compact,released-ii --batch 1,8
 
@@ -44,10 +47,16 @@ def main(argv: list[str] | None = None) -> None:
     results = []
     for config in args.configs.split(","):
         rust = bench([str(args.detrive), "model", "bench", "--config", config, *common])
+        unfolded = (
+            None
+            if args.train
+            else bench([str(args.detrive), "model", "bench", "--config", config, "--unfolded", *common])
+        )
         torch = bench(
             [sys.executable, str(ROOT / "agent/tools/twin.py"), "bench", "--config", config, *common]
         )
-        for r, t in zip(rust["rows"], torch["rows"], strict=True):
+        plain = unfolded["rows"] if unfolded else [None] * len(rust["rows"])
+        for r, u, t in zip(rust["rows"], plain, torch["rows"], strict=True):
             results.append(
                 {
                     "config": config,
@@ -62,19 +71,24 @@ def main(argv: list[str] | None = None) -> None:
                     "tch_samples_per_s": 1e3 * r["batch"] / r["median_ms"],
                     "pytorch_samples_per_s": 1e3 * t["batch"] / t["median_ms"],
                     "ratio": r["median_ms"] / t["median_ms"],
+                    "tch_unfolded_ms": u and u["median_ms"],
+                    "unfolded_ratio": u and u["median_ms"] / t["median_ms"],
                     "tch_peak_rss_mib": rust["peak_rss_mib"],
                     "pytorch_peak_rss_mib": torch["peak_rss_mib"],
                 }
             )
     columns = ("config", 12), ("params", 11), ("GFLOP", 6), ("batch", 5), ("tch ms", 8)
-    columns += ("torch ms", 9), ("ms/frame", 9), ("ratio", 6), ("samples/s tch/torch", 20)
+    columns += ("unfolded", 9), ("torch ms", 9), ("ms/frame", 9), ("ratio", 6)
+    columns += (("samples/s tch/torch", 20),)
     columns += (("RSS MiB tch/torch", 18),)
     print(("training steps" if args.train else "inference") + f", {args.threads} threads")
     print(" ".join(f"{name:>{width}}" for name, width in columns))
     for row in results:
         print(
             f"{row['config']:>12} {row['parameters']:>11,} {row['gflops_per_frame']:>6.2f}"
-            f" {row['batch']:>5} {row['tch_ms']:>8.1f} {row['pytorch_ms']:>9.1f}"
+            f" {row['batch']:>5} {row['tch_ms']:>8.1f}"
+            f" {'-' if row['tch_unfolded_ms'] is None else format(row['tch_unfolded_ms'], '.1f'):>9}"
+            f" {row['pytorch_ms']:>9.1f}"
             f" {row['tch_ms_per_frame']:>9.2f} {row['ratio']:>6.2f}"
             f" {row['tch_samples_per_s']:>9.1f}/{row['pytorch_samples_per_s']:<10.1f}"
             f" {row['tch_peak_rss_mib']:>9.0f}/{row['pytorch_peak_rss_mib']:<8.0f}"

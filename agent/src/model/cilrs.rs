@@ -57,6 +57,11 @@ impl CilrsNet {
         }
     }
 
+    /// See [`crate::model::Model::fold_batch_norms`].
+    pub fn fold_batch_norms(&mut self) {
+        self.backbone.fold_batch_norms();
+    }
+
     /// `images` normalised [b, 3, h, w].
     pub fn forward(&self, images: &Tensor, inputs: &Inputs, train: bool) -> CilrsOutput {
         use nn::ModuleT;

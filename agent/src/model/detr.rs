@@ -96,6 +96,11 @@ impl Detr {
         }
     }
 
+    /// See [`crate::model::Model::fold_batch_norms`].
+    pub fn fold_batch_norms(&mut self) {
+        self.backbone.fold_batch_norms();
+    }
+
     /// `images` [b, 3, h, w], normalised.
     pub fn forward(&self, images: &Tensor, train: bool) -> Detections {
         let map = self.conv.forward(&self.backbone.forward(images, train)); // [b, d, h', w']

@@ -111,6 +111,11 @@ impl DetriveNet {
         }
     }
 
+    /// See [`crate::model::Model::fold_batch_norms`].
+    pub fn fold_batch_norms(&mut self) {
+        self.image_encoder.features.fold_batch_norms();
+    }
+
     /// -> (waypoints [b, n, 2] in the reference frame, detections).
     pub fn forward(&self, images: &Tensor, inputs: &Inputs, train: bool) -> (Tensor, Detections) {
         let (mut fused, detections) = self.image_encoder.forward(images, train);

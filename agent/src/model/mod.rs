@@ -146,6 +146,20 @@ impl Model {
         }
     }
 
+    /// Folds the backbone's batch norms into its convolutions (channels-last
+    /// weights) for a model that is only evaluated from here on, as a
+    /// policy serving it: the evaluation-mode forward is faster and agrees
+    /// with the unfolded one to float rounding. The variables are left as
+    /// they are (a checkpoint saved later is the unfolded model), but later
+    /// changes to them do not reach the evaluation-mode forward, and a
+    /// training-mode forward panics.
+    pub fn fold_batch_norms(&mut self) {
+        match &mut self.net {
+            Net::Detrive(net) => net.fold_batch_norms(),
+            Net::Cilrs(net) => net.fold_batch_norms(),
+        }
+    }
+
     /// One forward pass. `train` turns dropout and batch-norm statistics on.
     pub fn forward(&self, inputs: &Inputs, train: bool) -> Outputs {
         let images = self.normalise(&inputs.images.to_kind(Kind::Float));
