@@ -43,6 +43,21 @@ pub enum ExpertCommand {
     ///
     /// Example: `detrive expert collect --checkpoint runs/expert/last.safetensors --out data/rl-train`
     Collect(CollectArgs),
+    /// Write a checkpoint's network without the optimiser's moments.
+    ///
+    /// The options, config and training log come along; the file is a
+    /// third of the size. `eval --policy` and `expert collect` load it like
+    /// the full checkpoint; `expert train --resume` needs the full one.
+    ///
+    /// Example: `detrive expert export --checkpoint runs/expert/last.safetensors --out models/expert.safetensors`
+    Export {
+        /// A checkpoint of `detrive expert train`.
+        #[arg(long)]
+        checkpoint: PathBuf,
+        /// The file to write.
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 /// Flags of `detrive expert collect`.
@@ -154,6 +169,18 @@ pub fn run(command: ExpertCommand) -> anyhow::Result<()> {
     match command {
         ExpertCommand::Train(args) => train(args),
         ExpertCommand::Collect(args) => collect(args),
+        ExpertCommand::Export { checkpoint, out } => {
+            let tensors = detrive_agent::rl::expert::export(&checkpoint, &out)
+                .with_context(|| format!("exporting {}", checkpoint.display()))?;
+            let bytes = std::fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
+            println!(
+                "{}: the network of {} ({tensors} tensors, {:.1} MB)",
+                out.display(),
+                checkpoint.display(),
+                bytes as f64 / 1e6
+            );
+            Ok(())
+        }
     }
 }
 

@@ -55,6 +55,24 @@ impl LearnerView<'_> {
     }
 }
 
+/// Writes the network of the expert checkpoint `from` to `to`, with its
+/// options, config and training log but without the optimiser's moments
+/// (a third of the size): what `eval --policy` and `expert collect` load,
+/// not what `expert train --resume` continues from. Returns the tensors
+/// written.
+pub fn export(from: &Path, to: &Path) -> Result<usize, CheckpointError> {
+    read_options(from)?;
+    let (tensors, mut metadata) = checkpoint::read_tensors(from)?;
+    metadata.remove(ADAM_T_KEY);
+    let mut network: Vec<(String, Tensor)> = tensors
+        .into_iter()
+        .filter(|(name, _)| name.starts_with("net/"))
+        .collect();
+    network.sort_by(|a, b| a.0.cmp(&b.0));
+    checkpoint::write_tensors(to, &network, metadata)?;
+    Ok(network.len())
+}
+
 /// The options a checkpoint was trained with.
 pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
     let metadata = checkpoint::read_metadata(path)?;
@@ -83,7 +101,7 @@ impl ExpertPolicy {
     /// Loads an expert checkpoint.
     pub fn load(path: &Path) -> Result<Self, CheckpointError> {
         let options = read_options(path)?;
-        let (net, vs) = Learner::resume(options.clone(), path)?.into_network();
+        let (net, vs) = Learner::from_weights(options.clone(), path)?.into_network();
         Ok(Self {
             net,
             _vs: vs,
@@ -111,5 +129,57 @@ impl Policy for ExpertPolicy {
             .chunks(2)
             .map(|a| controls([a[0], a[1]]).into())
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+    use crate::rl::adam::Adam;
+    use crate::rl::net::RoachConfig;
+
+    #[test]
+    fn an_export_holds_the_network_and_cannot_resume_training() {
+        let dir = std::env::temp_dir().join(format!("detrive-export-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (full, small) = (dir.join("full.safetensors"), dir.join("small.safetensors"));
+        let options = LearnerOptions::default();
+        let vs = VarStore::new(tch::Device::Cpu);
+        let config = RoachConfig {
+            bev_size: i64::from(options.bev_size),
+            ..RoachConfig::roach()
+        };
+        let net = RoachPolicy::new(&vs.root(), config);
+        let adam = Adam::new(vs.variables().into_iter().collect(), 1e-3, None);
+        let view = LearnerView {
+            vs: &vs,
+            adam: &adam,
+            log: &[],
+            options: &options,
+            config: net.config(),
+        };
+        view.save(&full).unwrap();
+        let tensors = export(&full, &small).unwrap();
+        assert_eq!(tensors, vs.variables().len());
+        let (size, full_size) = (
+            std::fs::metadata(&small).unwrap().len(),
+            std::fs::metadata(&full).unwrap().len(),
+        );
+        assert!(size * 5 < full_size * 2, "{size} of {full_size} bytes");
+
+        // It drives with the same weights; training resumes from the full file only.
+        let (_, loaded) = Learner::from_weights(read_options(&small).unwrap(), &small)
+            .unwrap()
+            .into_network();
+        let loaded = loaded.variables();
+        for (name, var) in vs.variables() {
+            assert!(loaded[&name].equal(&var), "{name} differs");
+        }
+        assert!(Learner::resume(options.clone(), &full).is_ok());
+        let refused = Learner::resume(options, &small).err().unwrap().to_string();
+        assert!(refused.contains("training cannot resume"), "{refused}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

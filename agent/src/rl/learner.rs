@@ -294,7 +294,18 @@ impl Learner {
     /// A learner that continues from a checkpoint written by
     /// [`Learner::save`] (its network, optimiser moments, update count and
     /// log; `options` should be the checkpoint's, see [`read_options`]).
+    /// An exported checkpoint (the network only, [`super::expert::export`]) is refused.
     pub fn resume(options: LearnerOptions, path: &Path) -> Result<Self, CheckpointError> {
+        Self::load(options, path, true)
+    }
+
+    /// A learner with the network of a full or an exported checkpoint and
+    /// a fresh optimiser: for driving, not for training on.
+    pub fn from_weights(options: LearnerOptions, path: &Path) -> Result<Self, CheckpointError> {
+        Self::load(options, path, false)
+    }
+
+    fn load(options: LearnerOptions, path: &Path, adam: bool) -> Result<Self, CheckpointError> {
         let learner = Self::new(options);
         let (tensors, metadata) = checkpoint::read_tensors(path)?;
         let bad = |reason: String| CheckpointError::Format {
@@ -313,11 +324,12 @@ impl Learner {
                 }
                 var.copy_(saved);
             }
-            let t = metadata
-                .get(ADAM_T_KEY)
-                .and_then(|t| t.parse().ok())
-                .ok_or_else(|| bad(format!("no {ADAM_T_KEY}")))?;
-            st.adam.load_state(&tensors, t).map_err(bad)?;
+            if adam {
+                let t = metadata.get(ADAM_T_KEY).and_then(|t| t.parse().ok());
+                let only = "the network only (expert export): it drives, training cannot resume";
+                let t = t.ok_or_else(|| bad(format!("no {ADAM_T_KEY}, {only}")))?;
+                st.adam.load_state(&tensors, t).map_err(bad)?;
+            }
             let log: Vec<UpdateLog> = metadata
                 .get(LOG_KEY)
                 .map(|l| serde_json::from_str(l))
