@@ -81,6 +81,11 @@ pub struct CollectArgs {
     /// End a route after N steps.
     #[arg(long, default_value_t = 1500)]
     max_steps: u32,
+    /// Collectors run at once, each on every N-th scenario with its own
+    /// world and its own copy of the expert (one per core is about right;
+    /// the shards are the same whatever the count).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
+    parts: u32,
     /// The project's Python (default: .venv/bin/python beside the repository of this binary).
     #[arg(long)]
     python: Option<PathBuf>,
@@ -186,61 +191,113 @@ pub fn run(command: ExpertCommand) -> anyhow::Result<()> {
 
 fn collect(args: CollectArgs) -> anyhow::Result<()> {
     let (root, python) = project_python(args.python.clone())?;
-    let policy = ExpertPolicy::load(&args.checkpoint)
+    let parts = args.parts;
+    let policies = (0..parts)
+        .map(|_| ExpertPolicy::load(&args.checkpoint))
+        .collect::<Result<Vec<_>, _>>()
         .with_context(|| format!("--checkpoint {}", args.checkpoint.display()))?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     // The collector runs in sim_adapters/: hand it an absolute path.
     let out = args.out.canonicalize()?;
-    let endpoint = free_endpoint()?;
-    let log_path = out.join("collect.log");
-    let log = std::fs::File::create(&log_path)?;
-    let mut collector = Command::new(&python);
-    collector
-        .current_dir(root.join("sim_adapters"))
-        .args([
-            "-m",
-            "detrive_sim.mujoco.collect",
-            "--student",
-            "--teacher",
-            "agent",
-        ])
-        .args(["--world", "rl-collect", "--listen", &endpoint])
-        .args(["--every", &args.every.to_string()])
-        .args(["--max-steps", &args.max_steps.to_string()])
-        .arg("--out")
-        .arg(&out);
-    if args.scenario.is_empty() {
-        collector.args(["--suite", &args.suite]);
+    let mut collectors = Vec::new();
+    for part in 0..parts {
+        let (world, log_path) = if parts == 1 {
+            ("rl-collect".to_owned(), out.join("collect.log"))
+        } else {
+            (
+                format!("rl-collect-{part}"),
+                out.join(format!("collect-{part}.log")),
+            )
+        };
+        let endpoint = free_endpoint()?;
+        let log = std::fs::File::create(&log_path)?;
+        let mut collector = Command::new(&python);
+        collector
+            .current_dir(root.join("sim_adapters"))
+            .args([
+                "-m",
+                "detrive_sim.mujoco.collect",
+                "--student",
+                "--teacher",
+                "agent",
+            ])
+            .args(["--world", &world, "--listen", &endpoint])
+            .args(["--part", &format!("{part}/{parts}")])
+            .args(["--every", &args.every.to_string()])
+            .args(["--max-steps", &args.max_steps.to_string()])
+            .arg("--out")
+            .arg(&out);
+        if args.scenario.is_empty() {
+            collector.args(["--suite", &args.suite]);
+        }
+        for s in &args.scenario {
+            collector.args(["--scenario", s]);
+        }
+        let child = collector
+            .stdout(Stdio::null())
+            .stderr(log)
+            .spawn()
+            .context("starting the collector")?;
+        eprintln!(
+            "collecting with {} as the teacher; collector log: {}",
+            args.checkpoint.display(),
+            log_path.display()
+        );
+        collectors.push((child, world, endpoint, log_path));
     }
-    for s in &args.scenario {
-        collector.args(["--scenario", s]);
-    }
-    let mut child = collector
-        .stdout(Stdio::null())
-        .stderr(log)
-        .spawn()
-        .context("starting the collector")?;
-    eprintln!(
-        "collecting with {} as the teacher; collector log: {}",
-        args.checkpoint.display(),
-        log_path.display()
-    );
     tch::set_num_threads(1);
-    crate::eval_cmd::serve_child_world(
-        &endpoint,
-        "rl-collect",
-        policy,
-        &out.join("agent.json"),
-        true,
-    )?;
-    crate::eval_cmd::wait_child(&mut child, "the collector", &log_path)?;
+    std::thread::scope(|scope| -> anyhow::Result<()> {
+        let servers: Vec<_> = collectors
+            .iter()
+            .zip(policies)
+            .map(|((_, world, endpoint, _), policy)| {
+                let report = if parts == 1 {
+                    out.join("agent.json")
+                } else {
+                    out.join(format!("agent-{world}.json"))
+                };
+                scope.spawn(move || {
+                    crate::eval_cmd::serve_child_world(endpoint, world, policy, &report, true)
+                })
+            })
+            .collect();
+        for server in servers {
+            server
+                .join()
+                .map_err(|_| anyhow::anyhow!("a serving thread panicked"))??;
+        }
+        Ok(())
+    })?;
+    for (mut child, _, _, log_path) in collectors {
+        crate::eval_cmd::wait_child(&mut child, "the collector", &log_path)?;
+    }
+    if parts > 1 {
+        merge_outcomes(&out, parts)?;
+    }
     eprintln!(
         "shards in {} (outcomes: {})",
         out.display(),
         out.join("student_outcomes.json").display()
     );
     Ok(())
+}
+
+/// Joins the parts' `student_outcomes_part<k>of<n>.json` into
+/// `student_outcomes.json`, part by part.
+fn merge_outcomes(out: &Path, parts: u32) -> anyhow::Result<()> {
+    let mut all = Vec::new();
+    for part in 0..parts {
+        let path = out.join(format!("student_outcomes_part{part}of{parts}.json"));
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("reading {}", path.display()))?;
+        let rows: Vec<serde_json::Value> =
+            serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+        all.extend(rows);
+    }
+    let path = out.join("student_outcomes.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&all)?)
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 fn learner_options(args: &TrainArgs) -> LearnerOptions {

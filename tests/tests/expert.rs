@@ -170,7 +170,54 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         .as_str()
         .unwrap_or_default();
     ensure!(teacher.contains("rl-expert"), "{teacher}");
-    for dir in [a, b, c, eval_out, data] {
+
+    // Its exported network teaches the same, and two collectors at once
+    // (every other scenario each) write the same shards as one.
+    let export_dir = out_dir("exported");
+    std::fs::create_dir_all(&export_dir)?;
+    let exported = export_dir.join("expert.safetensors");
+    let mut export = detrive(&[
+        "expert",
+        "export",
+        "--checkpoint",
+        checkpoint.to_str().unwrap_or_default(),
+        "--out",
+        exported.to_str().unwrap_or_default(),
+    ])
+    .map_err(|e| anyhow!(e))?;
+    completed(&mut export).map_err(|e| anyhow!(e))?;
+    let parted = out_dir("data-parts");
+    let mut collect = detrive(&[
+        "expert",
+        "collect",
+        "--checkpoint",
+        exported.to_str().unwrap_or_default(),
+        "--parts",
+        "2",
+        "--scenario",
+        "curve-0",
+        "--scenario",
+        "straight-lanes-0",
+        "--max-steps",
+        "80",
+        "--out",
+        parted.to_str().unwrap_or_default(),
+    ])
+    .map_err(|e| anyhow!(e))?;
+    completed(&mut collect).map_err(|e| anyhow!(e))?;
+    ensure!(
+        std::fs::read(parted.join("curve-0.safetensors"))? == shard,
+        "the exported expert in two parts collected another curve-0"
+    );
+    let outcomes: Value = serde_json::from_str(&std::fs::read_to_string(
+        parted.join("student_outcomes.json"),
+    )?)?;
+    let driven: Vec<&str> = outcomes
+        .as_array()
+        .map(|rows| rows.iter().filter_map(|r| r["scenario"].as_str()).collect())
+        .unwrap_or_default();
+    assert_eq!(driven, ["curve-0", "straight-lanes-0"], "{outcomes:#}");
+    for dir in [a, b, c, eval_out, data, parted, export_dir] {
         let _ = std::fs::remove_dir_all(dir);
     }
     Ok(())

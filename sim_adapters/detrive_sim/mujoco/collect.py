@@ -447,7 +447,9 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
                 )
     finally:
         session.close()
-    (args.out / "student_outcomes.json").write_text(json.dumps(outcomes, indent=2))
+    k, n = (int(v) for v in args.part.split("/"))
+    name = "student_outcomes.json" if n == 1 else f"student_outcomes_part{k}of{n}.json"
+    (args.out / name).write_text(json.dumps(outcomes, indent=2))
     return 0
 
 
