@@ -148,6 +148,11 @@ pub async fn record(
         session
             .declare_subscriber(pattern)
             .callback(move |sample| {
+                // A delete carries no message: the simulator withdrawing
+                // its world's info as it exits (PROTOCOL.md, section 3).
+                if sample.kind() != zenoh::sample::SampleKind::Put {
+                    return;
+                }
                 let item = Sample {
                     key: sample.key_expr().as_str().to_owned(),
                     payload: sample.payload().to_bytes().into_owned(),
