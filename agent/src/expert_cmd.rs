@@ -191,7 +191,11 @@ pub fn run(command: ExpertCommand) -> anyhow::Result<()> {
 
 fn collect(args: CollectArgs) -> anyhow::Result<()> {
     let (root, python) = project_python(args.python.clone())?;
-    let parts = args.parts;
+    // A part without a scenario would have nothing to drive.
+    let parts = match args.scenario.len() {
+        0 => args.parts,
+        n => args.parts.min(n as u32),
+    };
     let policies = (0..parts)
         .map(|_| ExpertPolicy::load(&args.checkpoint))
         .collect::<Result<Vec<_>, _>>()
