@@ -263,6 +263,17 @@ enum Command {
             requires = "exit_with_world"
         )]
         exit_grace_s: f64,
+        /// With --exit-with-world: once the simulator has left, go on
+        /// recording until nothing has arrived for this long (at most ten
+        /// times it), so the last step's messages, still on their way on
+        /// other links, are in the file.
+        #[arg(
+            long,
+            default_value_t = 0.5,
+            value_name = "SECONDS",
+            requires = "exit_with_world"
+        )]
+        drain_s: f64,
         /// Stop after this many seconds.
         #[arg(long, value_name = "SECONDS")]
         duration_s: Option<f64>,
@@ -479,6 +490,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             flush_every_s,
             exit_with_world,
             exit_grace_s,
+            drain_s,
             duration_s,
         } => {
             let config = detrive_bridge::record::RecordConfig {
@@ -487,6 +499,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                 flush_every: std::time::Duration::from_secs_f64(flush_every_s.max(0.01)),
                 exit_with_world,
                 exit_grace: std::time::Duration::from_secs_f64(exit_grace_s.max(0.0)),
+                drain: std::time::Duration::from_secs_f64(drain_s.max(0.0)),
             };
             let shutdown = async move {
                 match duration_s {

@@ -76,7 +76,15 @@ pub struct RecordConfig {
     /// With `exit_with_world`: how long the simulator may be gone before
     /// the recorder stops (zero: at once).
     pub exit_grace: Duration,
+    /// Once the simulator has left, go on recording until nothing has
+    /// arrived for this long (at most [`DRAIN_LIMIT`] times it): the last
+    /// step's messages can still be on their way, an agent's action on
+    /// another link, a frame queued behind the token's removal.
+    pub drain: Duration,
 }
+
+/// How many quiet periods ([`RecordConfig::drain`]) a drain lasts at most.
+pub const DRAIN_LIMIT: u32 = 10;
 
 /// What a recording holds, as the recorder or [`read`] counts it.
 #[derive(Debug, Clone, Default, Serialize, PartialEq, Eq)]
@@ -127,6 +135,9 @@ pub async fn record(
     })?;
     let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(QUEUE);
     let dropped = Arc::new(AtomicU64::new(0));
+    // When the last sample arrived, ns after `epoch`: what a drain waits on.
+    let epoch = Instant::now();
+    let last_arrival = Arc::new(AtomicU64::new(0));
     let writer = {
         let path = path.clone();
         let flush_every = config.flush_every;
@@ -145,6 +156,7 @@ pub async fn record(
     .all_vehicle_keys();
     let subscriber = {
         let (tx, dropped): (SyncSender<Sample>, _) = (tx.clone(), dropped.clone());
+        let last_arrival = last_arrival.clone();
         session
             .declare_subscriber(pattern)
             .callback(move |sample| {
@@ -153,6 +165,7 @@ pub async fn record(
                 if sample.kind() != zenoh::sample::SampleKind::Put {
                     return;
                 }
+                last_arrival.store(elapsed_ns(epoch), Ordering::Relaxed);
                 let item = Sample {
                     key: sample.key_expr().as_str().to_owned(),
                     payload: sample.payload().to_bytes().into_owned(),
@@ -188,7 +201,7 @@ pub async fn record(
     tracing::info!(path = %path.display(), "recording");
     tokio::select! {
         () = shutdown => {}
-        () = world_left => {}
+        () = world_left => drain(epoch, &last_arrival, config.drain).await,
     }
     subscriber
         .undeclare()
@@ -201,6 +214,26 @@ pub async fn record(
     })??;
     report.dropped = dropped.load(Ordering::Relaxed);
     Ok(report)
+}
+
+fn elapsed_ns(epoch: Instant) -> u64 {
+    u64::try_from(epoch.elapsed().as_nanos()).unwrap_or(u64::MAX)
+}
+
+/// Waits until no sample has arrived for `quiet`, or [`DRAIN_LIMIT`]
+/// times `quiet` in all.
+async fn drain(epoch: Instant, last_arrival: &AtomicU64, quiet: Duration) {
+    let deadline = Instant::now() + quiet * DRAIN_LIMIT;
+    let quiet_ns = u64::try_from(quiet.as_nanos()).unwrap_or(u64::MAX);
+    loop {
+        let since = elapsed_ns(epoch).saturating_sub(last_arrival.load(Ordering::Relaxed));
+        let now = Instant::now();
+        if since >= quiet_ns || now >= deadline {
+            return;
+        }
+        let wait = Duration::from_nanos(quiet_ns - since).min(deadline - now);
+        tokio::time::sleep(wait).await;
+    }
 }
 
 fn write_loop(
@@ -415,4 +448,44 @@ pub async fn replay(session: &Session, config: ReplayConfig) -> Result<RecordRep
     }
     report.dropped = 0;
     Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn a_drain_ends_after_a_quiet_period_or_at_its_limit() {
+        let quiet = Duration::from_millis(100);
+        let epoch = Instant::now();
+        let last = AtomicU64::new(elapsed_ns(epoch));
+        // Nothing more arrives: one quiet period.
+        let start = Instant::now();
+        drain(epoch, &last, quiet).await;
+        let took = start.elapsed();
+        assert!(
+            took >= quiet.mul_f64(0.9) && took < quiet * (DRAIN_LIMIT - 1),
+            "{took:?}"
+        );
+
+        // Samples keep arriving: the limit ends it.
+        let last = Arc::new(AtomicU64::new(elapsed_ns(epoch)));
+        let feeder = {
+            let last = last.clone();
+            tokio::spawn(async move {
+                loop {
+                    tokio::time::sleep(Duration::from_millis(10)).await;
+                    last.store(elapsed_ns(epoch), Ordering::Relaxed);
+                }
+            })
+        };
+        let start = Instant::now();
+        drain(epoch, &last, quiet).await;
+        feeder.abort();
+        assert!(
+            start.elapsed() >= quiet * DRAIN_LIMIT,
+            "{:?}",
+            start.elapsed()
+        );
+    }
 }

@@ -110,7 +110,7 @@ fn a_recording_holds_every_step_and_replays_exactly() -> Result<()> {
     // Replay as fast as possible into a subscriber: the same payloads, key by key.
     let port = free_port()?;
     let runtime = tokio::runtime::Runtime::new()?;
-    let received = runtime.block_on(async {
+    let (received, replay_log) = runtime.block_on(async {
         let session = ZenohArgs {
             listen: vec![format!("tcp/127.0.0.1:{port}")],
             ..ZenohArgs::default()
@@ -155,7 +155,7 @@ fn a_recording_holds_every_step_and_replays_exactly() -> Result<()> {
                 .unwrap_or_else(std::sync::PoisonError::into_inner),
         );
         session.close().await.map_err(|e| anyhow!("{e}"))?;
-        Ok::<_, anyhow::Error>(got)
+        Ok::<_, anyhow::Error>((got, String::from_utf8_lossy(&replay.stderr).into_owned()))
     })?;
     let by_key = |items: Vec<(String, Vec<u8>)>| {
         let mut map: BTreeMap<String, Vec<Vec<u8>>> = BTreeMap::new();
@@ -165,9 +165,26 @@ fn a_recording_holds_every_step_and_replays_exactly() -> Result<()> {
         map
     };
     let recorded = by_key(messages.into_iter().map(|m| (m.key, m.payload)).collect());
+    let replayed = by_key(received);
+    let differing: Vec<String> = recorded
+        .keys()
+        .chain(replayed.keys())
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .filter(|k| recorded.get(*k) != replayed.get(*k))
+        .map(|k| {
+            let count = |m: &BTreeMap<String, Vec<Vec<u8>>>| m.get(k).map_or(0, Vec::len);
+            format!(
+                "{k}: {} recorded, {} replayed",
+                count(&recorded),
+                count(&replayed)
+            )
+        })
+        .collect();
     assert!(
-        recorded == by_key(received),
-        "replayed samples differ from the recording"
+        differing.is_empty(),
+        "replayed samples differ from the recording:\n{}\nthe replay's log:\n{replay_log}",
+        differing.join("\n")
     );
     Ok(())
 }
