@@ -251,30 +251,71 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
         collectors.push((child, world, endpoint, log_path));
     }
     tch::set_num_threads(1);
-    std::thread::scope(|scope| -> anyhow::Result<()> {
+    // Each part's server runs until its collector's world leaves; a part
+    // that fails is reported as it fails and does not stop the others
+    // (their shards are whole scenarios, written as each ends).
+    let served: Vec<anyhow::Result<()>> = std::thread::scope(|scope| {
         let servers: Vec<_> = collectors
             .iter()
             .zip(policies)
-            .map(|((_, world, endpoint, _), policy)| {
+            .map(|((_, world, endpoint, log_path), policy)| {
                 let report = if parts == 1 {
                     out.join("agent.json")
                 } else {
                     out.join(format!("agent-{world}.json"))
                 };
                 scope.spawn(move || {
-                    crate::eval_cmd::serve_child_world(endpoint, world, policy, &report, true)
+                    let served =
+                        crate::eval_cmd::serve_child_world(endpoint, world, policy, &report, true);
+                    if let Err(e) = &served {
+                        eprintln!(
+                            "serving {world} failed: {e:#}; collector log: {}",
+                            log_path.display()
+                        );
+                    }
+                    served
                 })
             })
             .collect();
-        for server in servers {
-            server
-                .join()
-                .map_err(|_| anyhow::anyhow!("a serving thread panicked"))??;
+        servers
+            .into_iter()
+            .map(|server| {
+                server
+                    .join()
+                    .unwrap_or_else(|_| Err(anyhow::anyhow!("its serving thread panicked")))
+            })
+            .collect()
+    });
+    let mut failed = Vec::new();
+    for ((mut child, world, _, log_path), served) in collectors.into_iter().zip(served) {
+        let outcome = match served {
+            // The collector's own failure first: it is what its log explains.
+            Ok(()) => crate::eval_cmd::wait_child(&mut child, "the collector", &log_path),
+            Err(e) => match child.try_wait() {
+                Ok(Some(status)) if !status.success() => Err(anyhow::anyhow!(
+                    "the collector failed ({status}); see {}",
+                    log_path.display()
+                )),
+                _ => {
+                    stop_child(&mut child);
+                    Err(e.context(format!(
+                        "serving {world}; collector log: {}",
+                        log_path.display()
+                    )))
+                }
+            },
+        };
+        if let Err(e) = outcome {
+            failed.push(format!("{world}: {e:#}"));
         }
-        Ok(())
-    })?;
-    for (mut child, _, _, log_path) in collectors {
-        crate::eval_cmd::wait_child(&mut child, "the collector", &log_path)?;
+    }
+    if !failed.is_empty() {
+        bail!(
+            "{} of {parts} collector parts failed (the shards of the scenarios that ended are in {}):\n{}",
+            failed.len(),
+            out.display(),
+            failed.join("\n")
+        );
     }
     if parts > 1 {
         merge_outcomes(&out, parts)?;
