@@ -61,18 +61,17 @@ impl Withdrawal {
 /// Follows a world's simulator through `presence` (a liveliness subscriber
 /// on the world's presence key) and logs it leaving and coming back.
 ///
-/// With `exit_after` it returns once the simulator has been gone that long
-/// without coming back, or at once when it withdrew the world (it exited;
-/// see [`Withdrawal`]); `Duration::ZERO` returns as soon as its token goes.
-/// A link that drops for a moment (a router restarting, a network blip)
-/// takes the token with it and brings it back when it heals, which a grace
-/// period rides out. Without `exit_after`, or when the subscriber closes, it
-/// never returns.
+/// With `exit` (a grace and the world's [`Withdrawal`]) it returns once the
+/// simulator has been gone for the grace without coming back, or at once
+/// when it withdrew the world (it exited); a zero grace returns as soon as
+/// its token goes. A link that drops for a moment (a router restarting, a
+/// network blip) takes the token with it and brings it back when it heals,
+/// which a grace rides out. Without `exit`, or when the subscriber closes,
+/// it never returns.
 pub async fn simulator_gone(
     presence: &PresenceSubscriber,
-    mut withdrawal: Withdrawal,
     world: &WorldId,
-    exit_after: Option<Duration>,
+    mut exit: Option<(Duration, Withdrawal)>,
 ) {
     // Whether the token came back (false: the subscriber closed).
     async fn returned(presence: &PresenceSubscriber) -> bool {
@@ -92,7 +91,10 @@ pub async fn simulator_gone(
             continue;
         }
         tracing::info!(%world, "the simulator left");
-        let Some(grace) = exit_after else { continue };
+        let Some((grace, withdrawal)) = exit.as_mut() else {
+            continue;
+        };
+        let grace = *grace;
         if grace.is_zero() {
             return;
         }

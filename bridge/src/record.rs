@@ -193,7 +193,7 @@ pub async fn record(
     let world_left = async {
         match (presence, &config.world) {
             (Some((presence, withdrawal)), Some(world)) => {
-                simulator_gone(&presence, withdrawal, world, Some(config.exit_grace)).await;
+                simulator_gone(&presence, world, Some((config.exit_grace, withdrawal))).await;
             }
             _ => std::future::pending::<()>().await,
         }

@@ -268,13 +268,15 @@ pub async fn serve<P: Policy>(
         .declare_subscriber(Pattern::world(&config.world).world_presence())
         .await
         .map_err(zenoh_err("following simulator presence"))?;
-    let withdrawal = Withdrawal::follow(session, &config.world).await?;
-    let world_gone = simulator_gone(
-        &presence,
-        withdrawal,
-        &config.world,
-        config.exit_with_world.then_some(config.exit_grace),
-    );
+    let exit = if config.exit_with_world {
+        Some((
+            config.exit_grace,
+            Withdrawal::follow(session, &config.world).await?,
+        ))
+    } else {
+        None
+    };
+    let world_gone = simulator_gone(&presence, &config.world, exit);
 
     let (done_tx, mut done_rx) = tokio::sync::oneshot::channel();
     let batcher = Batcher::new(
