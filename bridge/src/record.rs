@@ -468,20 +468,11 @@ mod tests {
             "{took:?}"
         );
 
-        // Samples keep arriving: the limit ends it.
-        let last = Arc::new(AtomicU64::new(elapsed_ns(epoch)));
-        let feeder = {
-            let last = last.clone();
-            tokio::spawn(async move {
-                loop {
-                    tokio::time::sleep(Duration::from_millis(10)).await;
-                    last.store(elapsed_ns(epoch), Ordering::Relaxed);
-                }
-            })
-        };
+        // Samples keep arriving (a last arrival that is never a quiet
+        // period old): the limit ends it.
+        let last = AtomicU64::new(elapsed_ns(epoch) + 3_600_000_000_000);
         let start = Instant::now();
         drain(epoch, &last, quiet).await;
-        feeder.abort();
         assert!(
             start.elapsed() >= quiet * DRAIN_LIMIT,
             "{:?}",
