@@ -1,13 +1,18 @@
-//! `detrive dagger`: the student drives, the expert labels the states it
-//! visits, the new data is mixed half and half with the old, retrain.
+//! `detrive dagger`: the student drives, the expert (the rule-based one, or
+//! an RL expert over a second world) labels the states it visits, the new
+//! data is mixed half and half with the old, retrain.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use anyhow::Context;
 use detrive_agent::model::checkpoint;
+use detrive_agent::rl::expert::ExpertPolicy;
 use detrive_agent::train;
 use tch::Tensor;
+
+/// The world the RL teacher serves beside the student's (`--teacher <checkpoint>`).
+const TEACHER_WORLD: &str = "dagger-teacher";
 
 /// Flags of `detrive dagger`.
 #[derive(clap::Args, Debug)]
@@ -18,6 +23,14 @@ pub struct DaggerArgs {
     /// The data it was trained on (shard files or directories; repeatable).
     #[arg(long, required = true)]
     data: Vec<PathBuf>,
+    /// Who labels the student's states: `autopilot` (the simulator's
+    /// rule-based expert, its rollout on a copy of the physics) or an RL
+    /// expert checkpoint (`detrive expert train` or `export`): from each
+    /// recorded state it drives the world itself for 2 s, over a second,
+    /// camera-less world of the bridge, and the world is then put back; its
+    /// first controls and its positions are the labels.
+    #[arg(long, default_value = "autopilot")]
+    teacher: String,
     /// Output directory: iter<k>/new (the student's states), iter<k>/model.
     #[arg(long)]
     out: PathBuf,
@@ -96,6 +109,16 @@ fn half_and_half(old: &[PathBuf], new_samples: i64, seed: i64) -> anyhow::Result
 /// Runs `detrive dagger`.
 pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
     let (root, python) = crate::eval_cmd::project_python(args.python.clone())?;
+    // Checked before anything starts.
+    let rl_teacher = (args.teacher != "autopilot").then(|| PathBuf::from(&args.teacher));
+    if let Some(path) = &rl_teacher {
+        ExpertPolicy::load(path).with_context(|| {
+            format!(
+                "--teacher {} (autopilot or an RL expert checkpoint)",
+                path.display()
+            )
+        })?;
+    }
     let mut student = args.init.clone();
     let mut all_shards = train::dataset::shard_paths(&args.data)?;
     for k in 1..=args.iterations {
@@ -140,6 +163,16 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
                 &args.max_steps.to_string(),
             ])
             .args(["--seed", &(args.seed + k as i64).to_string()])
+            .args(if rl_teacher.is_some() {
+                &[
+                    "--teacher",
+                    "agent-rollout",
+                    "--teacher-world",
+                    TEACHER_WORLD,
+                ][..]
+            } else {
+                &[]
+            })
             .arg("--out")
             .arg(&new)
             .stdout(Stdio::null())
@@ -151,13 +184,41 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
         tch::set_num_threads(1);
         let model = checkpoint::load(&student, tch::Device::Cpu, None)?;
         let image = model.config().image;
-        crate::eval_cmd::serve_child_world(
-            &endpoint,
-            "dagger",
-            detrive_agent::policy::ModelPolicy::new(model),
-            &dir.join("agent.json"),
-            false,
-        )?;
+        let student_policy = detrive_agent::policy::ModelPolicy::new(model);
+        let student_report = dir.join("agent.json");
+        let serve_student = || {
+            crate::eval_cmd::serve_child_world(
+                &endpoint,
+                "dagger",
+                student_policy,
+                &student_report,
+                false,
+            )
+        };
+        match &rl_teacher {
+            None => serve_student()?,
+            Some(path) => {
+                let teacher = ExpertPolicy::load(path)?;
+                let teacher_report = dir.join("teacher.json");
+                let (student, teacher) = std::thread::scope(|scope| {
+                    let teacher = scope.spawn(|| {
+                        crate::eval_cmd::serve_child_world(
+                            &endpoint,
+                            TEACHER_WORLD,
+                            teacher,
+                            &teacher_report,
+                            true,
+                        )
+                    });
+                    let student = serve_student();
+                    (student, teacher.join())
+                });
+                student.context("serving the student")?;
+                teacher
+                    .unwrap_or_else(|_| Err(anyhow::anyhow!("its serving thread panicked")))
+                    .context("serving the teacher")?;
+            }
+        }
         crate::eval_cmd::wait_child(&mut collector, "the collector", &dir.join("collect.log"))?;
         // 2. Half new, half old.
         let new_shards = train::dataset::shard_paths(std::slice::from_ref(&new))?;

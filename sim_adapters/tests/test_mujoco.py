@@ -16,9 +16,10 @@ from helpers import drive, only
 from detrive_sim import protocol as p
 from detrive_sim import scoring
 from detrive_sim.episodes import RunOptions, run_episode
-from detrive_sim.mujoco import expert, groundtruth, layout, route, suites
+from detrive_sim.mujoco import collect, expert, groundtruth, layout, route, suites
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
 from detrive_sim.mujoco.world import World
+from detrive_sim.runtime import Applied
 
 # --- layouts and routes ---------------------------------------------------------
 
@@ -162,6 +163,110 @@ def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> Non
     front, behind = starts(suites.with_seed(town, 3), vehicles=2)
     assert front - behind == pytest.approx(14.0, abs=1.0)
     assert front <= length - 60.0 + 1.0
+
+
+def test_a_restored_world_drives_on_as_if_the_detour_never_happened() -> None:
+    """DAgger's teacher rollouts drive the world itself from a snapshot and
+    restore it: the drive after a detour must be the drive without one, to
+    the bit (physics, traffic and its random draws, pedestrians, monitor)."""
+    sc = suites.scenario("town-cross-0")  # six traffic cars
+
+    def state(world: World) -> tuple:
+        xy, yaw = world.ego_pose(0)
+        m = world.egos[0].monitor
+        actors = [(a.id, a.xy.tolist(), a.yaw) for a in world.actors()]
+        return (xy.tolist(), yaw, world.time_s, world.step_index, actors, m.index, m.outside_m, m.ended)
+
+    def run(detour: bool) -> list:
+        world = World(sc)
+        trace = []
+        for k in range(160):
+            if detour and k in (40, 100):
+                saved = world.snapshot()
+                before = state(world)
+                events = drive(world, lambda w: p.Controls(1.0, 1.0, 0.0), 60)  # hard right, full throttle
+                assert only(events, p.OutsideRouteLanes)
+                assert state(world) != before
+                world.restore(saved)
+                assert state(world) == before
+            world.apply(0, expert.decide_for(world, 0).controls)
+            trace.append((world.step()[0], state(world)))
+        return trace
+
+    assert run(detour=True) == run(detour=False)
+
+
+class _ScriptedTeacher:
+    """Stands in for the teacher's world (a ``Simulator``) in a unit test:
+    answers every step with ``controls``, but falls back at step ``fall_back_at``."""
+
+    world = p.WorldId("teacher")
+
+    def __init__(self, controls: p.Controls, fall_back_at: int | None = None) -> None:
+        self.controls, self.fall_back_at = controls, fall_back_at
+        self.steps: list[tuple[int, int]] = []
+        self.privileged: list[str] = []
+
+    def publish_step(self, *, header, cameras, speed, route) -> None:
+        assert not cameras
+        self.header = header
+        self.steps.append((header.episode, header.step))
+
+    def publish_privileged(self, message) -> None:
+        self.privileged.append(type(message).__name__)
+
+    def collect(self) -> dict:
+        if self.header.step == self.fall_back_at:
+            return {p.VehicleId("ego0"): Applied(p.Controls.BRAKE, None)}
+        action = p.Action(self.header, p.AgentId("teacher"), self.controls)
+        return {p.VehicleId("ego0"): Applied(self.controls, action)}
+
+
+def test_a_teacher_rollout_labels_with_its_own_drive_and_puts_the_world_back() -> None:
+    sc = suites.scenario("curve-0")
+    teacher_drives = p.Controls(-0.3, 0.6, 0.0)  # left, whatever the route does
+
+    def drive_to(world: World, seen=None) -> None:
+        for _ in range(30):
+            if seen is not None:
+                seen.record()
+            world.apply(0, expert.decide_for(world, 0).controls)
+            world.step()
+
+    world = World(sc)
+    seen = world.privileged(("bev", "ego"))
+    drive_to(world, seen)
+    seen.record()
+    before = (world.ego_pose(0)[0].tolist(), world.time_s, world.egos[0].monitor.index)
+    history = [a.xy.tolist() for a in seen.bev.history[0]]
+
+    teacher = _ScriptedTeacher(teacher_drives)
+    controls, waypoints = collect.teacher_rollout(world, seen, teacher, 7)
+    assert controls == (teacher_drives.steer, teacher_drives.throttle, teacher_drives.brake)
+    assert teacher.steps == [(7, k) for k in range(40)]
+    assert teacher.privileged == ["BirdsEyeView", "EgoState"] * 40
+    assert (world.ego_pose(0)[0].tolist(), world.time_s, world.egos[0].monitor.index) == before
+    assert [a.xy.tolist() for a in seen.bev.history[0]] == history
+
+    # The labels are where the teacher's own drive went: the same world,
+    # driven there without a snapshot, at 0.5, 1, 1.5 and 2 s.
+    replay = World(sc)
+    drive_to(replay)
+    xy0, yaw0 = replay.ego_pose(0)
+    c, s = math.cos(yaw0), math.sin(yaw0)
+    expected = []
+    for k in range(1, 41):
+        replay.apply(0, teacher_drives)
+        replay.step()
+        if k % 10 == 0:
+            d = replay.ego_pose(0)[0] - xy0
+            expected.append(collect.reference_from_ego(c * d[0] + s * d[1], -s * d[0] + c * d[1]))
+    assert np.array_equal(waypoints, np.array(expected, np.float32))
+    assert waypoints[-1][0] < -1.0  # x right: the teacher's left turn
+
+    # A rollout that falls back gives no label, and the world is put back all the same.
+    assert collect.teacher_rollout(world, seen, _ScriptedTeacher(teacher_drives, fall_back_at=25), 8) is None
+    assert (world.ego_pose(0)[0].tolist(), world.time_s, world.egos[0].monitor.index) == before
 
 
 def test_crossing_a_stop_line_on_red_is_exactly_one_red_light() -> None:

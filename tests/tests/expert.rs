@@ -1,8 +1,9 @@
 //! `detrive expert train` end to end with a real MuJoCo world over Zenoh
 //! (and a SUMO world with two egos):
 //! the same seed gives the same training, a resumed run continues from its
-//! checkpoint, `detrive eval` drives the trained expert and `detrive expert
-//! collect` records imitation data with it as the teacher.
+//! checkpoint, `detrive eval` drives the trained expert, `detrive expert
+//! collect` records imitation data with it as the teacher and `detrive
+//! dagger --teacher` labels a student's states with its rollouts.
 
 use std::path::{Path, PathBuf};
 
@@ -60,6 +61,13 @@ fn tensor_bytes(path: &Path) -> Result<Vec<u8>> {
     ensure!(bytes.len() > 8, "{} is too short", path.display());
     let header = u64::from_le_bytes(bytes[..8].try_into()?) as usize;
     Ok(bytes[8 + header..].to_vec())
+}
+
+/// The JSON header of a safetensors file's bytes.
+fn shard_header(bytes: &[u8]) -> Result<Value> {
+    ensure!(bytes.len() > 8, "not a safetensors file");
+    let len = u64::from_le_bytes(bytes[..8].try_into()?) as usize;
+    Ok(serde_json::from_slice(&bytes[8..8 + len])?)
 }
 
 /// The fields of a log line that do not depend on wall time.
@@ -162,8 +170,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     .map_err(|e| anyhow!(e))?;
     completed(&mut collect).map_err(|e| anyhow!(e))?;
     let shard = std::fs::read(data.join("curve-0.safetensors"))?;
-    let header_len = u64::from_le_bytes(shard[..8].try_into()?) as usize;
-    let header: Value = serde_json::from_slice(&shard[8..8 + header_len])?;
+    let header = shard_header(&shard)?;
     assert_eq!(header["waypoints"]["shape"], serde_json::json!([21, 4, 2]));
     assert_eq!(header["controls"]["shape"], serde_json::json!([21, 3]));
     let teacher = header["__metadata__"]["detrive.dataset"]
@@ -217,7 +224,55 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         .map(|rows| rows.iter().filter_map(|r| r["scenario"].as_str()).collect())
         .unwrap_or_default();
     assert_eq!(driven, ["curve-0", "straight-lanes-0"], "{outcomes:#}");
-    for dir in [a, b, c, eval_out, data, parted, export_dir] {
+
+    // As DAgger's teacher: an (untrained) student drives a validation
+    // route, and from each recorded state (every 4th of 40) the expert
+    // drives the world itself for 2 s over a second world: every label is
+    // its own, 40 of its steps each, and the student retrains on them.
+    let dagger = out_dir("dagger");
+    std::fs::create_dir_all(&dagger)?;
+    let student = dagger.join("student.safetensors");
+    let student_s = student.to_str().unwrap_or_default();
+    let mut init = detrive(&["model", "init", "--config", "compact", "--out", student_s])
+        .map_err(|e| anyhow!(e))?;
+    completed(&mut init).map_err(|e| anyhow!(e))?;
+    let out = dagger.join("run");
+    #[rustfmt::skip]
+    let mut run = detrive(&[
+        "dagger", "--init", student_s,
+        "--data", data.to_str().unwrap_or_default(),
+        "--teacher", checkpoint.to_str().unwrap_or_default(),
+        "--out", out.to_str().unwrap_or_default(),
+        "--iterations", "1", "--suite", "validation", "--scenario-stride", "12",
+        "--every", "4", "--max-steps", "40", "--epochs", "1", "--batch", "4",
+    ])
+    .map_err(|e| anyhow!(e))?;
+    completed(&mut run).map_err(|e| anyhow!(e))?;
+    let iter = out.join("iter1");
+    let header = shard_header(&std::fs::read(iter.join("new/val-straight-0.safetensors"))?)?;
+    assert_eq!(header["waypoints"]["shape"], serde_json::json!([10, 4, 2]));
+    let meta: Value = serde_json::from_str(
+        header["__metadata__"]["detrive.dataset"]
+            .as_str()
+            .unwrap_or_default(),
+    )?;
+    assert_eq!(meta["teacher"], "rl-expert", "{meta:#}");
+    assert_eq!(meta["student"], true, "{meta:#}");
+    let outcomes: Value = serde_json::from_str(&std::fs::read_to_string(
+        iter.join("new/student_outcomes_part0of12.json"),
+    )?)?;
+    assert_eq!(outcomes[0]["steps"], 40, "{outcomes:#}");
+    assert_eq!(outcomes[0]["teacher_fell_back"], 0, "{outcomes:#}");
+    let teacher: Value =
+        serde_json::from_str(&std::fs::read_to_string(iter.join("teacher.json"))?)?;
+    assert_eq!(teacher["policy"], "rl-expert");
+    assert_eq!(teacher["steps_served"], 400, "{teacher:#}");
+    ensure!(
+        iter.join("model/best.safetensors").is_file(),
+        "no retrained student"
+    );
+
+    for dir in [a, b, c, eval_out, data, parted, export_dir, dagger] {
         let _ = std::fs::remove_dir_all(dir);
     }
     Ok(())

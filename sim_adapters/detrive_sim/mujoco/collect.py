@@ -22,12 +22,14 @@ the perturbed state on a copy of the simulation.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -36,6 +38,10 @@ from ..net import ZenohArgs, add_zenoh_args
 from . import expert as expert_mod
 from . import groundtruth, suites
 from .world import World
+
+if TYPE_CHECKING:
+    from ..runtime import Simulator
+    from .privileged import Privileged
 
 __all__ = ["Sample", "collect_scenario", "main"]
 
@@ -218,25 +224,37 @@ def collect_student(
     factor: int,
     max_steps: int,
     teacher: bool = False,
+    rollouts: Simulator | None = None,
 ) -> tuple[list[Sample], dict]:
     """DAgger: the student (an agent over Zenoh) drives; every recorded state is
-    labelled by the expert's rollout from that state. Returns the samples and
-    the episode's outcome.
+    labelled by the expert's rollout from that state: the rule-based
+    expert's on a copy of the physics, or with ``rollouts`` (the world of
+    an agent that is the expert, the RL expert) that agent's own, see
+    :func:`teacher_rollout`. Returns the samples and the episode's outcome;
+    a state whose rollout fell back has no sample.
 
     ``teacher``: the agent over Zenoh is the teacher instead (the RL expert,
     which reads the bird's-eye view and ego state published for it): its
     applied controls and its own logged future positions are the labels."""
     world = World(sc)
     source = world.privileged(("bev", "ego")) if teacher else None
+    seen_by_teacher = world.privileged(("bev", "ego")) if rollouts is not None else None
     poses: list[tuple[float, float, float]] = []
     fell_back: set[int] = set()
     fmt, intr, mount = world.camera_spec()
     vid = p.VehicleId("ego0")
     wid = p.WorldId(world_id)
     samples: list[Sample] = []
-    collisions = 0
+    collisions = rollouts_fell_back = 0
     while world.egos[0].monitor.ended is None and world.step_index < max_steps:
         step = world.step_index
+        labels = None
+        if seen_by_teacher is not None:
+            seen_by_teacher.record()
+            if step % every == 0:
+                # One episode of the teacher's world per rollout, numbered in order.
+                labels = teacher_rollout(world, seen_by_teacher, rollouts, episode * max_steps + step)
+                rollouts_fell_back += labels is None
         header = p.Header(wid, vid, episode, step, world.time_s, time.time_ns())
         pixels = world.render(0)
         command, target = world.route_target(0)
@@ -252,8 +270,10 @@ def collect_student(
             source.record()
             for message in source.messages(0, header):
                 sim.publish_privileged(message)
-        if step % every == 0:
-            if source is None:
+        if step % every == 0 and (rollouts is None or labels is not None):
+            if labels is not None:
+                controls, waypoints = labels
+            elif source is None:
                 decision = expert_mod.decide_for(world, 0)
                 c = decision.controls
                 controls = (c.steer, c.throttle, c.brake)
@@ -285,6 +305,8 @@ def collect_student(
         events = world.step()[0]
         collisions += sum(isinstance(e, p.Collision) for e in events)
     outcome = route_outcome(world, sc.name, collisions)
+    if rollouts is not None:
+        outcome["teacher_fell_back"] = rollouts_fell_back
     xy, yaw = world.ego_pose(0)
     poses.append((float(xy[0]), float(xy[1]), yaw))
     world.close()
@@ -292,6 +314,58 @@ def collect_student(
         # A step that fell back was not the teacher's: no label through it.
         samples = logged_future_labels(samples, poses, fell_back)
     return samples, outcome
+
+
+def teacher_rollout(
+    world: World, seen: Privileged, teacher: Simulator, episode: int
+) -> tuple[tuple[float, float, float], np.ndarray] | None:
+    """DAgger with an agent as the expert: from the current state, the
+    agent of ``teacher``'s world (the RL expert, which reads the bird's-eye
+    view and ego state of ``seen``) drives the world itself for 2 s, as
+    episode ``episode`` of its own world; then the world and ``seen``'s
+    history are put back as they were. Traffic, pedestrians and lights move
+    on as in the drive itself. Returns the teacher's first controls and its
+    positions :data:`LABEL_STEPS` on, in the reference frame; None when a
+    step fell back (no action in time): that label would not be the
+    teacher's. The current step must be recorded in ``seen`` already; the
+    ego state's acceleration is zero at the rollout's first step (the
+    expert does not read it)."""
+    saved, history = world.snapshot(), seen.history()
+    seen.previous_velocity = [None] * len(seen.previous_velocity)
+    vid = p.VehicleId("ego0")
+    xy0, yaw0 = world.ego_pose(0)
+    c0, s0 = math.cos(yaw0), math.sin(yaw0)
+    first: p.Controls | None = None
+    waypoints = []
+    try:
+        for k in range(LABEL_STEPS[-1]):
+            if k > 0:
+                seen.record()
+            header = p.Header(teacher.world, vid, episode, k, world.time_s, time.time_ns())
+            command, target = world.route_target(0)
+            teacher.publish_step(
+                header=header,
+                cameras=[],
+                speed=p.Speed(header, world.speed(0)),
+                route=p.Route(header, command, target, None),
+            )
+            for message in seen.messages(0, header):
+                teacher.publish_privileged(message)
+            applied = teacher.collect()[vid]
+            if applied.action is None:
+                return None
+            if first is None:
+                first = applied.controls
+            world.apply(0, applied.controls)
+            world.step()
+            if k + 1 in LABEL_STEPS:
+                d = world.ego_pose(0)[0] - xy0
+                waypoints.append(reference_from_ego(c0 * d[0] + s0 * d[1], -s0 * d[0] + c0 * d[1]))
+    finally:
+        world.restore(saved)
+        seen.restore_history(history)
+    assert first is not None
+    return (first.steer, first.throttle, first.brake), np.array(waypoints, np.float32)
 
 
 def write_shard(path: Path, samples: list[Sample], meta: dict) -> None:
@@ -336,11 +410,19 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument(
         "--teacher",
-        choices=["autopilot", "agent"],
+        choices=["autopilot", "agent", "agent-rollout"],
         default="autopilot",
         help="with --student: who labels the states. autopilot: the rule-based expert's rollout "
         "(DAgger); agent: the agent over Zenoh is the teacher (the RL expert: it gets the "
-        "bird's-eye view and ego state), its controls and its logged future are the labels",
+        "bird's-eye view and ego state), its controls and its logged future are the labels; "
+        "agent-rollout: DAgger with the agent of --teacher-world as the expert (the RL expert): "
+        "at each recorded state of the student's drive it drives the world for 2 s, its first "
+        "controls and its positions are the labels, then the world is put back",
+    )
+    ap.add_argument(
+        "--teacher-world",
+        default="dagger-teacher",
+        help="with --teacher agent-rollout: the world id the teacher serves (a camera-less ego0)",
     )
     ap.add_argument("--world", default="dagger", help="with --student: the world id the agent serves")
     ap.add_argument("--max-steps", type=int, default=1500, help="with --student: end a route after N steps")
@@ -400,17 +482,40 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
         first = World(scenarios[0])
         specs = vehicle_specs(first)
         first.close()
-        with Simulator(
-            session,
-            world=args.world,
-            vehicles=specs,
-            mode=p.Lockstep(10_000, p.Fallback.BRAKE),
-            control_rate_hz=20.0,
-            simulator="detrive_sim.mujoco.collect --student",
-        ) as sim:
-            if not sim.wait_for_claims(args.wait_agents_s):
-                log.error("no agent claimed the vehicle within %.0f s", args.wait_agents_s)
-                return 1
+        rollout = args.teacher == "agent-rollout"
+        lockstep = p.Lockstep(10_000, p.Fallback.BRAKE)
+        with contextlib.ExitStack() as stack:
+            sim = stack.enter_context(
+                Simulator(
+                    session,
+                    world=args.world,
+                    vehicles=specs,
+                    mode=lockstep,
+                    control_rate_hz=20.0,
+                    simulator="detrive_sim.mujoco.collect --student",
+                )
+            )
+            # The teacher's world: no camera, it reads the ground truth.
+            teacher = (
+                stack.enter_context(
+                    Simulator(
+                        session,
+                        world=args.teacher_world,
+                        vehicles=[p.VehicleSpec(p.VehicleId("ego0"), [p.SpeedSensor(), p.RouteSensor()])],
+                        mode=lockstep,
+                        control_rate_hz=20.0,
+                        simulator="detrive_sim.mujoco.collect --teacher agent-rollout",
+                    )
+                )
+                if rollout
+                else None
+            )
+            for world in (sim, teacher):
+                if world is not None and not world.wait_for_claims(args.wait_agents_s):
+                    log.error(
+                        "no agent claimed the vehicle of %s within %.0f s", world.world, args.wait_agents_s
+                    )
+                    return 1
             for i, sc in enumerate(scenarios):
                 samples, outcome = collect_student(
                     sim,
@@ -421,6 +526,7 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
                     factor=factor,
                     max_steps=args.max_steps,
                     teacher=args.teacher == "agent",
+                    rollouts=teacher,
                 )
                 outcomes.append(outcome)
                 if samples:
@@ -428,8 +534,8 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
                         "scenario": sc.name,
                         "seed": sc.seed,
                         "every": args.every,
-                        "student": args.teacher == "autopilot",
-                        "teacher": "rl-expert" if args.teacher == "agent" else "autopilot",
+                        "student": args.teacher != "agent",
+                        "teacher": "autopilot" if args.teacher == "autopilot" else "rl-expert",
                     }
                     write_shard(args.out / f"{sc.name}.safetensors", samples, meta)
                 total += len(samples)

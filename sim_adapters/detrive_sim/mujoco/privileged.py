@@ -5,6 +5,7 @@ label, for the topics asked for.
 
 from __future__ import annotations
 
+from collections import deque
 from typing import Any
 
 import numpy as np
@@ -30,6 +31,18 @@ class Privileged:
     def record(self) -> None:
         if self.bev is not None:
             self.bev.record()
+
+    def history(self) -> tuple[deque | None, list[np.ndarray | None]]:
+        """What :meth:`record` and :meth:`messages` keep between steps, for
+        :meth:`restore_history` after a detour of the world (a rollout)."""
+        bev = None if self.bev is None else deque(self.bev.history, self.bev.history.maxlen)
+        return bev, list(self.previous_velocity)
+
+    def restore_history(self, saved: tuple[deque | None, list[np.ndarray | None]]) -> None:
+        bev, velocities = saved
+        if self.bev is not None and bev is not None:
+            self.bev.history = bev
+        self.previous_velocity = velocities
 
     def messages(self, i: int, header: p.Header) -> list[Any]:
         world, out = self.world, []

@@ -8,6 +8,7 @@ full brake, out-of-range values are clamped, and both are counted.
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
 import os
@@ -28,7 +29,7 @@ from .route import Route, plan, stops
 from .suites import Scenario
 from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
 
-__all__ = ["CONTROL_DT_S", "Actor", "Ego", "World"]
+__all__ = ["CONTROL_DT_S", "Actor", "Ego", "World", "WorldState"]
 
 CONTROL_DT_S = 0.05
 PHYSICS_STEPS = 10
@@ -79,6 +80,18 @@ def set_actuators(data: mujoco.MjData, ego: Ego, controls: p.Controls) -> None:
     data.ctrl[ego.steer] = -controls.steer * scene_mod.CAR.max_steer_rad
     data.ctrl[ego.drive] = controls.throttle if controls.brake < 0.05 else 0.0
     data.ctrl[ego.brake] = controls.brake
+
+
+@dataclass
+class WorldState:
+    """What :meth:`World.snapshot` saves: the physics and everything a step changes."""
+
+    data: mujoco.MjData
+    python: dict
+
+
+_STEPPED = ("time_s", "step_index", "rng", "cars", "pedestrians", "egos")
+"""The world's attributes a step changes (beside the MuJoCo data)."""
 
 
 class World:
@@ -396,6 +409,25 @@ class World:
                         (target, other_id, float(abs(force[0]) * CONTROL_DT_S))
                     )
         return out
+
+    def _fixed(self) -> dict:
+        """A deepcopy memo that keeps what no step changes: the routes and the layout."""
+        keep = {id(ego.route): ego.route for ego in self.egos}
+        keep[id(self.layout)] = self.layout
+        return keep
+
+    def snapshot(self) -> WorldState:
+        """Saves the world now: :meth:`restore` puts it back, so that a
+        detour (a teacher's rollout from this state, DAgger) leaves no trace
+        on the drive. The renderer is not state and is kept."""
+        stepped = copy.deepcopy({k: getattr(self, k) for k in _STEPPED}, self._fixed())
+        return WorldState(copy.copy(self.data), stepped)
+
+    def restore(self, state: WorldState) -> None:
+        """Puts back the world of a :meth:`snapshot` (which stays valid for another restore)."""
+        mujoco.mj_copyData(self.data, self.model, state.data)
+        for k, v in copy.deepcopy(state.python, self._fixed()).items():
+            setattr(self, k, v)
 
     # --- observations ---------------------------------------------------------
 
