@@ -331,18 +331,32 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
 /// Joins the parts' `student_outcomes_part<k>of<n>.json` into
 /// `student_outcomes.json`, part by part.
 fn merge_outcomes(out: &Path, parts: u32) -> anyhow::Result<()> {
-    let mut all = Vec::new();
+    let mut by_part = Vec::new();
     for part in 0..parts {
         let path = out.join(format!("student_outcomes_part{part}of{parts}.json"));
         let text = std::fs::read_to_string(&path)
             .with_context(|| format!("reading {}", path.display()))?;
         let rows: Vec<serde_json::Value> =
             serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
-        all.extend(rows);
+        by_part.push(rows);
     }
     let path = out.join("student_outcomes.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&all)?)
+    std::fs::write(&path, serde_json::to_string_pretty(&suite_order(by_part))?)
         .with_context(|| format!("writing {}", path.display()))
+}
+
+/// The rows of the parts in the suite's order: part `k` of `n` drove the
+/// scenarios `k`, `k + n`, `k + 2n`, ... (`collect --part k/n`).
+fn suite_order<T>(by_part: Vec<Vec<T>>) -> Vec<T> {
+    let mut parts: Vec<_> = by_part.into_iter().map(Vec::into_iter).collect();
+    let mut all = Vec::new();
+    loop {
+        let before = all.len();
+        all.extend(parts.iter_mut().filter_map(Iterator::next));
+        if all.len() == before {
+            return all;
+        }
+    }
 }
 
 fn learner_options(args: &TrainArgs) -> LearnerOptions {
@@ -699,5 +713,19 @@ fn plot_rewards(python: &Path, root: &Path, log: &Path, png: &Path) {
         Ok(s) if s.success() => {}
         Ok(s) => eprintln!("warning: plotting {} failed ({s})", png.display()),
         Err(e) => eprintln!("warning: plotting {}: {e}", png.display()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::suite_order;
+
+    #[test]
+    fn parts_merge_in_the_suites_order_also_when_one_stopped_early() {
+        // 7 scenarios in 3 parts: 0, 3, 6 / 1, 4 / 2, 5; then part 1 without its last.
+        let parts = vec![vec![0, 3, 6], vec![1, 4], vec![2, 5]];
+        assert_eq!(suite_order(parts), [0, 1, 2, 3, 4, 5, 6]);
+        assert_eq!(suite_order(vec![vec![0, 2, 4], vec![1]]), [0, 1, 2, 4]);
+        assert_eq!(suite_order::<u8>(vec![vec![], vec![]]), Vec::<u8>::new());
     }
 }

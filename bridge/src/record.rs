@@ -199,9 +199,14 @@ pub async fn record(
         }
     };
     tracing::info!(path = %path.display(), "recording");
+    let mut shutdown = std::pin::pin!(shutdown);
     tokio::select! {
-        () = shutdown => {}
-        () = world_left => drain(epoch, &last_arrival, config.drain).await,
+        () = &mut shutdown => {}
+        // A shutdown (Ctrl-C) ends a drain at once.
+        () = world_left => tokio::select! {
+            () = drain(epoch, &last_arrival, config.drain) => {}
+            () = &mut shutdown => {}
+        },
     }
     subscriber
         .undeclare()

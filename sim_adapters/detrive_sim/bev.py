@@ -43,12 +43,31 @@ class BevGrid:
         return xy[0] + c * self.forward - s * self.left, xy[1] + s * self.forward + c * self.left
 
     def box(self, xy, yaw: float, size_m, wx: np.ndarray, wy: np.ndarray, grow_m: float = 0.0) -> np.ndarray:
-        """A plane with the box (centre ``xy``, ``yaw``, length and width of ``size_m``) set."""
+        """A plane with the box (centre ``xy``, ``yaw``, length and width of
+        ``size_m``) set; ``wx``, ``wy``: this grid's :meth:`world_coords`.
+
+        Only the pixels near the box are tested (a box covers a few hundred of
+        the grid's 36,864; testing all of them was most of a view's time)."""
         ca, sa = math.cos(yaw), math.sin(yaw)
-        dx, dy = wx - xy[0], wy - xy[1]
-        along, across = ca * dx + sa * dy, -sa * dx + ca * dy
         half_l, half_w = size_m[0] / 2 + grow_m, size_m[1] / 2 + grow_m
-        return ((np.abs(along) <= half_l) & (np.abs(across) <= half_w)).astype(np.uint8) * 255
+        plane = np.zeros((self.size, self.size), np.uint8)
+        # The box's centre in pixel units: rows and columns of the grid are
+        # orthogonal steps of 1 / ppm metres, so a dot product finds it.
+        d = (xy[0] - wx[0, 0], xy[1] - wy[0, 0])
+        per_row = (wx[1, 0] - wx[0, 0], wy[1, 0] - wy[0, 0]) if self.size > 1 else (0.0, 0.0)
+        per_col = (wx[0, 1] - wx[0, 0], wy[0, 1] - wy[0, 0]) if self.size > 1 else (0.0, 0.0)
+        ppm2 = self.ppm * self.ppm
+        row = (d[0] * per_row[0] + d[1] * per_row[1]) * ppm2
+        col = (d[0] * per_col[0] + d[1] * per_col[1]) * ppm2
+        reach = math.hypot(half_l, half_w) * self.ppm + 2  # every pixel centre inside, and a margin
+        r0, r1 = max(0, math.floor(row - reach)), min(self.size, math.ceil(row + reach) + 1)
+        c0, c1 = max(0, math.floor(col - reach)), min(self.size, math.ceil(col + reach) + 1)
+        if r0 >= r1 or c0 >= c1:
+            return plane
+        dx, dy = wx[r0:r1, c0:c1] - xy[0], wy[r0:r1, c0:c1] - xy[1]
+        along, across = ca * dx + sa * dy, -sa * dx + ca * dy
+        plane[r0:r1, c0:c1] = ((np.abs(along) <= half_l) & (np.abs(across) <= half_w)) * np.uint8(255)
+        return plane
 
     def polyline(self, points: np.ndarray, xy: np.ndarray, c: float, s: float, radius_m: float) -> np.ndarray:
         """A plane with the points (world frame) drawn as disks; ``c``, ``s``: the ego's heading."""

@@ -15,6 +15,7 @@ from helpers import drive, only
 
 from detrive_sim import protocol as p
 from detrive_sim import scoring
+from detrive_sim.bev import BevGrid
 from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.mujoco import collect, expert, groundtruth, layout, route, suites
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
@@ -558,6 +559,32 @@ def test_birds_eye_view_has_the_road_under_the_ego_and_the_route_ahead() -> None
     assert road[row, col + 60] == 0  # 12 m to the right is off the road
     assert route_plane[row - 50, col] == 255  # 10 m ahead
     assert planes[groundtruth.BEV_CHANNELS.index("lane_markings")].any()
+
+
+def test_a_view_box_sets_exactly_the_pixels_whose_centres_lie_inside_it() -> None:
+    """The box is tested on a window of pixels only: it must set the pixels
+    a test of the whole grid sets, rotated, at the view's edges and outside it."""
+    rng = np.random.default_rng(3)
+    for size, ppm in ((192, 5.0), (96, 2.5), (48, 5.0)):
+        grid = BevGrid(size, ppm, 40 * size // 192)
+        for _ in range(60):
+            ego, ego_yaw = rng.uniform(-50, 50, 2), float(rng.uniform(-math.pi, math.pi))
+            wx, wy = grid.world_coords(ego, ego_yaw)
+            xy = ego + rng.uniform(-45, 45, 2)
+            yaw, length, width = (
+                float(rng.uniform(-4, 4)),
+                float(rng.uniform(0.3, 6)),
+                float(rng.uniform(0.3, 3)),
+            )
+            grow = float(rng.choice([0.0, 0.3]))
+            ca, sa = math.cos(yaw), math.sin(yaw)
+            dx, dy = wx - xy[0], wy - xy[1]
+            whole = (np.abs(ca * dx + sa * dy) <= length / 2 + grow) & (
+                np.abs(-sa * dx + ca * dy) <= width / 2 + grow
+            )
+            assert np.array_equal(
+                grid.box(xy, yaw, (length, width), wx, wy, grow), whole.astype(np.uint8) * 255
+            )
 
 
 def test_expert_labels_are_four_waypoints_ahead_half_a_second_apart() -> None:
