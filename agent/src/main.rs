@@ -356,10 +356,28 @@ fn main() -> ExitCode {
     match run(cli.command) {
         Ok(code) => code,
         Err(err) => {
-            eprintln!("error: {err:#}");
+            eprintln!("error: {}", error_chain(&err));
             ExitCode::FAILURE
         }
     }
+}
+
+/// An error and its causes, `: `-joined as `{:#}` does, without a cause
+/// that the message before it already ends with (the errors that show
+/// their source, `path: No such file or directory`, would repeat it).
+fn error_chain(err: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in err.chain() {
+        let text = cause.to_string();
+        if out.ends_with(&text) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&text);
+    }
+    out
 }
 
 /// The async runtime of the Zenoh commands: two workers, named threads.
@@ -653,7 +671,7 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                 match inspect::file_to_json(file) {
                     Ok(json) => println!("{json}"),
                     Err(err) => {
-                        eprintln!("error: {err:#}");
+                        eprintln!("error: {}", error_chain(&err));
                         failed = true;
                     }
                 }
@@ -664,5 +682,29 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
                 ExitCode::SUCCESS
             })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::error_chain;
+
+    #[test]
+    fn an_error_chain_names_each_cause_once() {
+        #[derive(Debug, thiserror::Error)]
+        #[error("x.safetensors: {source}")]
+        struct ShowsItsSource {
+            source: std::io::Error,
+        }
+        let io = std::io::Error::new(std::io::ErrorKind::NotFound, "No such file");
+        let err =
+            anyhow::Error::new(ShowsItsSource { source: io }).context("--teacher x.safetensors");
+        assert_eq!(
+            error_chain(&err),
+            "--teacher x.safetensors: x.safetensors: No such file"
+        );
+        // A cause the message does not show is named.
+        let err = anyhow::anyhow!("inner").context("outer");
+        assert_eq!(error_chain(&err), "outer: inner");
     }
 }

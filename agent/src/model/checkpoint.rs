@@ -42,6 +42,15 @@ pub enum CheckpointError {
         /// The parser's message.
         reason: String,
     },
+    /// A safetensors file that is not the checkpoint asked for (its
+    /// metadata or tensors say otherwise).
+    #[error("{path}: {reason}")]
+    Content {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// The file has no embedded config and none was given.
     #[error("{path} carries no model config; pass one (--config <preset or file>)")]
     NoConfig {

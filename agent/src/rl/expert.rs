@@ -31,7 +31,7 @@ impl LearnerView<'_> {
             .collect();
         tensors.extend(self.adam.state());
         let json = |r: serde_json::Result<String>| {
-            r.map_err(|e| CheckpointError::Format {
+            r.map_err(|e| CheckpointError::Content {
                 path: path.to_owned(),
                 reason: e.to_string(),
             })
@@ -76,7 +76,7 @@ pub fn export(from: &Path, to: &Path) -> Result<usize, CheckpointError> {
 /// The options a checkpoint was trained with.
 pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
     let metadata = checkpoint::read_metadata(path)?;
-    let bad = |reason: String| CheckpointError::Format {
+    let bad = |reason: String| CheckpointError::Content {
         path: path.to_owned(),
         reason,
     };

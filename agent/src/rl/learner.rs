@@ -308,7 +308,7 @@ impl Learner {
     fn load(options: LearnerOptions, path: &Path, adam: bool) -> Result<Self, CheckpointError> {
         let learner = Self::new(options);
         let (tensors, metadata) = checkpoint::read_tensors(path)?;
-        let bad = |reason: String| CheckpointError::Format {
+        let bad = |reason: String| CheckpointError::Content {
             path: path.to_owned(),
             reason,
         };
