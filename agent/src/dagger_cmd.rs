@@ -1,8 +1,8 @@
 //! `detrive dagger`: the student drives, the expert (the rule-based one, or
 //! an RL expert over a second world) labels the states it visits, the new
-//! data is mixed half and half with the old, retrain.
+//! data is mixed half and half with the old (or with all of it), retrain.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
 use anyhow::Context;
@@ -61,6 +61,12 @@ pub struct DaggerArgs {
     /// Weight of DETR's set loss in the fine-tuning (0 = imitation only; needs shards with boxes).
     #[arg(long, default_value_t = 0.0)]
     detection_weight: f64,
+    /// What each iteration retrains on besides its new samples: `half`, as
+    /// many old samples as new ones (whole shards, chosen by the seed), or
+    /// `all`, every sample so far (the first data and every iteration's new
+    /// ones; DAgger's aggregation, as the paper).
+    #[arg(long, value_enum, default_value_t = Mix::Half)]
+    mix: Mix,
     /// Seed of the mixing and the training.
     #[arg(long, default_value_t = 0)]
     seed: i64,
@@ -69,12 +75,13 @@ pub struct DaggerArgs {
     python: Option<PathBuf>,
 }
 
-fn link_or_copy(from: &Path, to: &Path) -> std::io::Result<()> {
-    if to.exists() {
-        return Ok(());
-    }
-    let from = from.canonicalize()?;
-    std::os::unix::fs::symlink(&from, to).or_else(|_| std::fs::copy(&from, to).map(|_| ()))
+/// What DAgger retrains on besides an iteration's new samples (`--mix`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Mix {
+    /// As many old samples as new ones.
+    Half,
+    /// Every sample so far.
+    All,
 }
 
 /// Old shards chosen (deterministically) until they hold as many samples as the new ones.
@@ -220,17 +227,25 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             }
         }
         crate::eval_cmd::wait_child(&mut collector, "the collector", &dir.join("collect.log"))?;
-        // 2. Half new, half old.
+        // 2. The new samples and old ones: as many, or all of them. The old
+        // shards are handed over as files: shards of one scenario from
+        // several iterations share a name (which keeps a scenario on one
+        // side of the validation split).
         let new_shards = train::dataset::shard_paths(std::slice::from_ref(&new))?;
         let new_samples = train::Dataset::load(&new_shards, (image.height, image.width))?.len();
-        let mix = dir.join("mix");
-        std::fs::create_dir_all(&mix)?;
-        for path in half_and_half(&all_shards, new_samples, args.seed + k as i64)? {
-            let name = path.file_name().map(PathBuf::from).unwrap_or_default();
-            link_or_copy(&path, &mix.join(name))?;
-        }
+        let old = match args.mix {
+            Mix::Half => half_and_half(&all_shards, new_samples, args.seed + k as i64)?,
+            Mix::All => all_shards.clone(),
+        };
+        let listed: Vec<String> = old.iter().map(|p| p.display().to_string()).collect();
+        std::fs::write(dir.join("mix.json"), serde_json::to_string_pretty(&listed)?)?;
         eprintln!(
-            "dagger iteration {k}: {new_samples} new samples, mixed with as many old ones; retraining"
+            "dagger iteration {k}: {new_samples} new samples, with {} old shards ({}); retraining",
+            old.len(),
+            match args.mix {
+                Mix::Half => "as many samples",
+                Mix::All => "every one so far",
+            }
         );
         // 3. Retrain from the current student.
         #[derive(clap::Parser)]
@@ -240,14 +255,19 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
         }
         let model_dir = dir.join("model");
         let init = student.to_string_lossy().into_owned();
-        let train_args = <TrainFlags as clap::Parser>::try_parse_from([
+        // Canonical paths: the training orders its shards by path.
+        let mut data = vec![new.to_string_lossy().into_owned()];
+        for path in old {
+            let path = path
+                .canonicalize()
+                .with_context(|| format!("resolving {}", path.display()))?;
+            data.push(path.to_string_lossy().into_owned());
+        }
+        let data = data.into_iter().flat_map(|p| ["--data".to_owned(), p]);
+        let flags = [
             "train".to_owned(),
             "--init".into(),
             init,
-            "--data".into(),
-            new.to_string_lossy().into_owned(),
-            "--data".into(),
-            mix.to_string_lossy().into_owned(),
             "--out".into(),
             model_dir.to_string_lossy().into_owned(),
             "--epochs".into(),
@@ -260,8 +280,9 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             (args.seed + k as i64).to_string(),
             "--detection-weight".into(),
             args.detection_weight.to_string(),
-        ])?
-        .train;
+        ];
+        let train_args =
+            <TrainFlags as clap::Parser>::try_parse_from(flags.into_iter().chain(data))?.train;
         crate::train_cmd::run(train_args)?;
         all_shards.extend(new_shards);
         student = model_dir.join("best.safetensors");

@@ -228,7 +228,9 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     // As DAgger's teacher: an (untrained) student drives a validation
     // route, and from each recorded state (every 4th of 40) the expert
     // drives the world itself for 2 s over a second world: every label is
-    // its own, 40 of its steps each, and the student retrains on them.
+    // its own, 40 of its steps each, and the student retrains on them and
+    // on all the old data (`--mix all`: both shards of the two-part
+    // collection, where half would take one).
     let dagger = out_dir("dagger");
     std::fs::create_dir_all(&dagger)?;
     let student = dagger.join("student.safetensors");
@@ -240,7 +242,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     #[rustfmt::skip]
     let mut run = detrive(&[
         "dagger", "--init", student_s,
-        "--data", data.to_str().unwrap_or_default(),
+        "--data", parted.to_str().unwrap_or_default(), "--mix", "all",
         "--teacher", checkpoint.to_str().unwrap_or_default(),
         "--out", out.to_str().unwrap_or_default(),
         "--iterations", "1", "--suite", "validation", "--scenario-stride", "12",
@@ -271,6 +273,9 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         iter.join("model/best.safetensors").is_file(),
         "no retrained student"
     );
+    let mixed: Vec<String> =
+        serde_json::from_str(&std::fs::read_to_string(iter.join("mix.json"))?)?;
+    assert_eq!(mixed.len(), 2, "{mixed:?}");
 
     for dir in [a, b, c, eval_out, data, parted, export_dir, dagger] {
         let _ = std::fs::remove_dir_all(dir);
