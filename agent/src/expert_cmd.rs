@@ -329,7 +329,7 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
 }
 
 /// Joins the parts' `student_outcomes_part<k>of<n>.json` into
-/// `student_outcomes.json`, part by part.
+/// `student_outcomes.json`, in the suite's order.
 fn merge_outcomes(out: &Path, parts: u32) -> anyhow::Result<()> {
     let mut by_part = Vec::new();
     for part in 0..parts {

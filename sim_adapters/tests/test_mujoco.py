@@ -169,7 +169,8 @@ def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> Non
 def test_a_restored_world_drives_on_as_if_the_detour_never_happened() -> None:
     """DAgger's teacher rollouts drive the world itself from a snapshot and
     restore it: the drive after a detour must be the drive without one, to
-    the bit (physics, traffic and its random draws, pedestrians, monitor)."""
+    the bit (physics, traffic, pedestrians, monitor, and the random draws
+    of respawning traffic: drawn here by hand, no car respawns this soon)."""
     sc = suites.scenario("town-cross-0")  # six traffic cars
 
     def state(world: World) -> tuple:
@@ -186,12 +187,14 @@ def test_a_restored_world_drives_on_as_if_the_detour_never_happened() -> None:
                 saved = world.snapshot()
                 before = state(world)
                 events = drive(world, lambda w: p.Controls(1.0, 1.0, 0.0), 60)  # hard right, full throttle
+                world.rng.random(3)
                 assert only(events, p.OutsideRouteLanes)
                 assert state(world) != before
                 world.restore(saved)
                 assert state(world) == before
             world.apply(0, expert.decide_for(world, 0).controls)
             trace.append((world.step()[0], state(world)))
+        trace.append(world.rng.random())
         return trace
 
     assert run(detour=True) == run(detour=False)
