@@ -123,7 +123,7 @@ impl Policy for ExpertPolicy {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let (bev, state) = inputs(&prepared, self.options.bev_size);
-        let mean = tch::no_grad(|| self.net.forward(&bev, &state).dist.mean());
+        let mean = tch::no_grad(|| self.net.forward_each(&bev, &state).dist.mean());
         let mean = floats(&mean);
         Ok(mean
             .chunks(2)

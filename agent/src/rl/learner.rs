@@ -397,7 +397,7 @@ impl Learner {
             .collect();
         let mut st = self.lock();
         let (bev, state) = inputs(&prepared, o.bev_size);
-        let before = tch::no_grad(|| st.net.forward(&bev, &state));
+        let before = tch::no_grad(|| st.net.forward_each(&bev, &state));
         let values = floats(&before.value);
         for ((p, key), (obs, value)) in prepared.iter().zip(&keys).zip(batch.iter().zip(&values)) {
             st.close(key, (obs.header.episode, obs.header.step), p, *value, o);
@@ -442,7 +442,7 @@ impl Learner {
         let out = if st.updates == generation {
             before
         } else {
-            tch::no_grad(|| st.net.forward(&bev, &state))
+            tch::no_grad(|| st.net.forward_each(&bev, &state))
         };
         let alpha = floats(&out.dist.alpha);
         let beta = floats(&out.dist.beta);

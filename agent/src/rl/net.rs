@@ -179,6 +179,23 @@ impl RoachPolicy {
         let value = self.value.forward(&features).squeeze_dim(1);
         RoachOutput { dist, value }
     }
+
+    /// [`forward`](Self::forward) one sample at a time. A batched
+    /// convolution rounds otherwise than a single one, so a sample's output
+    /// would depend on which vehicles the batcher served with it; this way a
+    /// rollout (or a drive) is the same however they were grouped.
+    pub fn forward_each(&self, bev: &Tensor, state: &Tensor) -> RoachOutput {
+        let outs: Vec<RoachOutput> = (0..bev.size()[0])
+            .map(|i| self.forward(&bev.narrow(0, i, 1), &state.narrow(0, i, 1)))
+            .collect();
+        let cat = |part: fn(&RoachOutput) -> &Tensor| {
+            Tensor::cat(&outs.iter().map(part).collect::<Vec<_>>(), 0)
+        };
+        RoachOutput {
+            dist: Beta::new(cat(|o| &o.dist.alpha), cat(|o| &o.dist.beta)),
+            value: cat(|o| &o.value),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -187,6 +204,27 @@ mod tests {
     use super::*;
     use tch::nn::OptimizerConfig;
     use tch::{Device, nn::VarStore};
+
+    #[test]
+    fn one_at_a_time_each_sample_gives_what_it_gives_alone() {
+        let vs = VarStore::new(Device::Cpu);
+        let config = RoachConfig {
+            bev_size: 48,
+            ..RoachConfig::roach()
+        };
+        let net = RoachPolicy::new(&vs.root(), config);
+        tch::manual_seed(3);
+        let (bev, state) = inputs(config, 5);
+        let each = tch::no_grad(|| net.forward_each(&bev, &state));
+        assert_eq!(each.value.size(), [5]);
+        assert_eq!(each.dist.alpha.size(), [5, 2]);
+        for i in [0, 3] {
+            let alone = tch::no_grad(|| net.forward(&bev.narrow(0, i, 1), &state.narrow(0, i, 1)));
+            assert!(each.value.narrow(0, i, 1).equal(&alone.value));
+            assert!(each.dist.alpha.narrow(0, i, 1).equal(&alone.dist.alpha));
+            assert!(each.dist.beta.narrow(0, i, 1).equal(&alone.dist.beta));
+        }
+    }
 
     fn inputs(config: RoachConfig, n: i64) -> (Tensor, Tensor) {
         let s = config.bev_size;
