@@ -328,6 +328,10 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// How long a training world's first ready vehicle waits for the others
+/// (the batch is taken at once when all are ready).
+const WORLD_BATCH_WINDOW: Duration = Duration::from_millis(500);
+
 /// Joins the parts' `student_outcomes_part<k>of<n>.json` into
 /// `student_outcomes.json`, in the suite's order.
 fn merge_outcomes(out: &Path, parts: u32) -> anyhow::Result<()> {
@@ -619,6 +623,10 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
                             WorldId::new(world.name.clone())?,
                         );
                         config.ground_truth = vec![Privileged::Bev, Privileged::Ego];
+                        // A world's vehicles are served together (in lockstep
+                        // each has a step every time): served one by one, which
+                        // of them acted after an update depended on timing.
+                        config.batch_window = Some(WORLD_BATCH_WINDOW);
                         config.events = true;
                         config.exit_with_world = true;
                         config.discovery_timeout = Duration::from_secs(120);
