@@ -54,8 +54,8 @@ class BevGrid:
         # The box's centre in pixel units: rows and columns of the grid are
         # orthogonal steps of 1 / ppm metres, so a dot product finds it.
         d = (xy[0] - wx[0, 0], xy[1] - wy[0, 0])
-        per_row = (wx[1, 0] - wx[0, 0], wy[1, 0] - wy[0, 0]) if self.size > 1 else (0.0, 0.0)
-        per_col = (wx[0, 1] - wx[0, 0], wy[0, 1] - wy[0, 0]) if self.size > 1 else (0.0, 0.0)
+        per_row = (wx[1, 0] - wx[0, 0], wy[1, 0] - wy[0, 0])
+        per_col = (wx[0, 1] - wx[0, 0], wy[0, 1] - wy[0, 0])
         ppm2 = self.ppm * self.ppm
         row = (d[0] * per_row[0] + d[1] * per_row[1]) * ppm2
         col = (d[0] * per_col[0] + d[1] * per_col[1]) * ppm2
