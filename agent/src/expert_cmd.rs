@@ -99,8 +99,14 @@ pub struct TrainArgs {
     out: PathBuf,
     /// Continue from OUT/last.safetensors (its options; the budget flags
     /// below still apply).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "init")]
     resume: bool,
+    /// Start from the network of this expert checkpoint (full or exported,
+    /// e.g. models/expert-rl-mujoco.safetensors) with a fresh optimiser and
+    /// this run's options: fine-tuning, say with `--start turns`. Its log
+    /// carries on (the update count continues); --bev-size must match.
+    #[arg(long, value_name = "CHECKPOINT")]
+    init: Option<PathBuf>,
     /// Simulator processes (worlds) driven at once.
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
     worlds: u32,
@@ -127,9 +133,11 @@ pub struct TrainArgs {
     deviation_m: f64,
     /// Where a world starts each route: `anywhere` (a point drawn from the
     /// world's seed, up to 60 m before the route's end, as Roach spawns
-    /// anywhere: the junctions deep into a route get driven too) or
-    /// `route-start`. Default: anywhere with MuJoCo; SUMO's worlds can only
-    /// start at the start.
+    /// anywhere: the junctions deep into a route get driven too), `turns`
+    /// (5-35 m before one of the route's turns, drawn; a route without a
+    /// turn starts anywhere: a curriculum for the turns) or `route-start`.
+    /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
+    /// start.
     #[arg(long, value_enum)]
     start: Option<Start>,
     /// Stop after this many updates.
@@ -381,18 +389,35 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
 pub enum Start {
     /// A seeded point anywhere along the route.
     Anywhere,
+    /// A seeded point shortly before one of the route's turns.
+    Turns,
     /// The route's own start, as evaluation does.
-    RouteStart,
+    #[value(name = "route-start")]
+    Route,
+}
+
+impl Start {
+    /// The simulator's `--start` value.
+    fn flag(self) -> &'static str {
+        match self {
+            Start::Anywhere => "anywhere",
+            Start::Turns => "turns",
+            Start::Route => "route",
+        }
+    }
 }
 
 impl TrainArgs {
     /// `--start`, defaulted for the simulator; an error where the simulator cannot.
     fn start(&self) -> anyhow::Result<Start> {
         match (self.sim, self.start) {
-            (Sim::Sumo, Some(Start::Anywhere)) => {
-                bail!("--start anywhere is MuJoCo only: SUMO's worlds start at the route's start")
+            (Sim::Sumo, Some(start @ (Start::Anywhere | Start::Turns))) => {
+                bail!(
+                    "--start {} is MuJoCo only: SUMO's worlds start at the route's start",
+                    start.flag()
+                )
             }
-            (Sim::Sumo, _) => Ok(Start::RouteStart),
+            (Sim::Sumo, _) => Ok(Start::Route),
             (Sim::Mujoco, start) => Ok(start.unwrap_or(Start::Anywhere)),
         }
     }
@@ -407,7 +432,8 @@ struct World {
 
 impl World {
     /// Starts round `self.round` of this world: the split (or the chosen
-    /// scenarios) with a seed of its own, episode numbers that never repeat.
+    /// scenarios), each scenario with a seed of its own drawn from the
+    /// world's and the round's (`--reseed`), episode numbers that never repeat.
     fn start(
         &self,
         args: &TrainArgs,
@@ -424,13 +450,13 @@ impl World {
             .args(["--vehicles", &args.vehicles.to_string()])
             .args(["--width", "64", "--height", "64"])
             .args(["--deadline-ms", "600000", "--wait-agents-s", "120"])
-            .args(["--seed", &seed.to_string()])
+            .args(["--reseed", &seed.to_string()])
             .args(["--first-episode", &(self.round * 1000).to_string()])
             .args(["--max-steps", &args.max_episode_steps.to_string()])
             .args(["--deviation-m", &args.deviation_m.to_string()])
             .arg("--end-on-infraction");
-        if args.start()? == Start::Anywhere {
-            sim.arg("--random-start");
+        if args.sim == Sim::Mujoco {
+            sim.args(["--start", args.start()?.flag()]);
         }
         if args.scenario.is_empty() {
             sim.args(["--suite", &args.suite]);
@@ -535,7 +561,19 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
                 last.display()
             );
         }
-        Learner::new(learner_options(&args))
+        match &args.init {
+            Some(init) => {
+                let learner = Learner::from_weights(learner_options(&args), init)
+                    .with_context(|| format!("--init {}", init.display()))?;
+                eprintln!(
+                    "starting from the network of {} (after update {}) with a fresh optimiser",
+                    init.display(),
+                    learner.updates()
+                );
+                learner
+            }
+            None => Learner::new(learner_options(&args)),
+        }
     };
     let learner = Arc::new(learner);
     let started = Instant::now();

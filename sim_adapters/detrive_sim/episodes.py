@@ -15,6 +15,7 @@ import logging
 import math
 import sys
 import time
+import zlib
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -35,11 +36,13 @@ __all__ = [
     "add_bench_args",
     "add_render_args",
     "add_run_args",
+    "add_seed_args",
     "bench",
     "checked_controls",
     "chosen_scenarios",
     "cli_main",
     "parse_privileged",
+    "reseeded",
     "run_episode",
     "serve_scenarios",
     "summary",
@@ -515,7 +518,32 @@ def chosen_scenarios(args: argparse.Namespace, suites: Any) -> list[Any]:
     chosen = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
     if args.seed is not None:
         chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
+    if getattr(args, "reseed", None) is not None:
+        chosen = [suites.with_seed(sc, reseeded(sc, args.reseed)) for sc in chosen]
     return chosen[: args.limit] if args.limit else chosen
+
+
+def reseeded(sc: Any, k: int) -> int:
+    """Scenario ``sc``'s seed in round ``k`` of a training (``--reseed``): a
+    draw from its name, its own seed and ``k``, so that every scenario of a
+    round gets a seed of its own (``--seed`` gives them all one, and with it
+    one traffic and one start draw; some scenarios share their own seed). In
+    0 .. 2^31 - 1, which SUMO's ``--seed`` takes."""
+    words = [zlib.crc32(sc.name.encode()), sc.seed, k]
+    return int(np.random.SeedSequence(words).generate_state(1)[0] >> 1)
+
+
+def add_seed_args(run: argparse.ArgumentParser) -> None:
+    """``--seed`` and ``--reseed`` of every adapter's ``run`` command."""
+    seeds = run.add_mutually_exclusive_group()
+    seeds.add_argument("--seed", type=int, help="override every scenario's seed")
+    seeds.add_argument(
+        "--reseed",
+        type=int,
+        metavar="K",
+        help="give every scenario a seed drawn from its own and K (RL training: each round "
+        "of a world drives other traffic and other starts, and no two scenarios share a seed)",
+    )
 
 
 def add_render_args(render: argparse.ArgumentParser, *, scenario: str, steps_help: str) -> None:

@@ -5,6 +5,7 @@ the validation suite."""
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import json
 import math
@@ -13,13 +14,13 @@ import numpy as np
 import pytest
 from helpers import drive, only
 
+from detrive_sim import episodes, scoring
 from detrive_sim import protocol as p
-from detrive_sim import scoring
 from detrive_sim.bev import BevGrid
 from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.mujoco import collect, expert, groundtruth, layout, route, suites
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
-from detrive_sim.mujoco.world import World
+from detrive_sim.mujoco.world import TURN_START_M, World
 from detrive_sim.runtime import Applied
 
 # --- layouts and routes ---------------------------------------------------------
@@ -147,10 +148,10 @@ def test_the_expert_stops_for_the_same_pedestrian() -> None:
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
     town = suites.scenario("town-cross-0")  # a long route through five junctions
-    assert World(town).egos[0].monitor.index == World(town, random_start=False).egos[0].monitor.index
+    assert World(town).egos[0].monitor.index == World(town, start="route").egos[0].monitor.index
 
     def starts(sc: Scenario, vehicles: int = 1) -> list[float]:
-        world = World(sc, vehicles=vehicles, random_start=True)
+        world = World(sc, vehicles=vehicles, start="anywhere")
         return [float(e.route.s[e.monitor.index]) for e in world.egos]
 
     spec = town.routes[0]
@@ -164,6 +165,42 @@ def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> Non
     front, behind = starts(suites.with_seed(town, 3), vehicles=2)
     assert front - behind == pytest.approx(14.0, abs=1.0)
     assert front <= length - 60.0 + 1.0
+
+
+def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None:
+    def start_s(sc: Scenario) -> float:
+        ego = World(sc, start="turns").egos[0]
+        return float(ego.route.s[ego.monitor.index])
+
+    town = suites.scenario("town-cross-0")  # four turns
+    route = World(town).egos[0].route
+    turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
+    firsts = [float(route.s[k]) for k in np.flatnonzero(turning & ~np.r_[False, turning[:-1]])]
+    assert len(firsts) == 4
+    drawn = [start_s(suites.with_seed(town, seed)) for seed in range(16)]
+    assert drawn == [start_s(suites.with_seed(town, seed)) for seed in range(16)]  # seeded
+    before = [min(t - s for t in firsts if t >= s) for s in drawn]
+    assert all(TURN_START_M[0] - 1.0 <= b <= TURN_START_M[1] + 1.0 for b in before), before
+    # Each turn gets its starts, not only the first.
+    assert len({min(t for t in firsts if t >= s) for s in drawn}) == 4
+    # A route without a turn starts anywhere, as with start="anywhere".
+    straight = suites.with_seed(suites.scenario("straight-lanes-0"), 5)
+    anywhere = World(straight, start="anywhere").egos[0]
+    assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
+    with pytest.raises(ValueError, match="start: expected one of route, anywhere, turns"):
+        World(town, start="junction")
+
+
+def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:
+    train = suites.suite("train")
+    args = argparse.Namespace(scenario=None, suite="train", seed=None, reseed=3, limit=None)
+    seeds = [sc.seed for sc in episodes.chosen_scenarios(args, suites)]
+    assert len(set(seeds)) == len(train)  # --seed 3 gives all 72 one seed; their own: 32 seeds
+    assert seeds == [episodes.reseeded(sc, 3) for sc in train]
+    assert seeds != [
+        sc.seed for sc in episodes.chosen_scenarios(argparse.Namespace(**{**vars(args), "reseed": 4}), suites)
+    ]
+    assert all(0 <= s < 2**31 for s in seeds)
 
 
 def test_a_restored_world_drives_on_as_if_the_detour_never_happened() -> None:

@@ -193,6 +193,39 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     ])
     .map_err(|e| anyhow!(e))?;
     completed(&mut export).map_err(|e| anyhow!(e))?;
+    // Fine-tuning from the exported network: its log carries on and the
+    // update count continues (`--start turns`: the curve has no turn, so
+    // the world starts anywhere on it).
+    let tuned = out_dir("tuned");
+    let exported_s = exported.to_str().unwrap_or_default();
+    let progress = train(
+        &tuned,
+        &[
+            "--init",
+            exported_s,
+            "--start",
+            "turns",
+            "--updates",
+            "1",
+            "--seed",
+            "5",
+        ],
+    )?;
+    ensure!(
+        progress.contains("after update 3") && progress.contains("update 4/4"),
+        "no start line or no progress:\n{progress}"
+    );
+    let log_t = log(&tuned)?;
+    assert_eq!(log_t.len(), 4);
+    for (x, y) in log_t.iter().zip(&log_r) {
+        assert_eq!(learnt(x), learnt(y), "the parent's log changed");
+    }
+    assert_eq!(log_t[3]["total_steps"], 192);
+    ensure!(
+        tensor_bytes(&tuned.join("last.safetensors"))? != tensor_bytes(&checkpoint)?,
+        "fine-tuning did not change the weights"
+    );
+
     let parted = out_dir("data-parts");
     let mut collect = detrive(&[
         "expert",
@@ -341,6 +374,21 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     let sumo_anywhere =
         run(&[&one_update[..], &["--sim", "sumo", "--start", "anywhere"]].concat())?;
     ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");
+    let sumo_turns = run(&[&one_update[..], &["--sim", "sumo", "--start", "turns"]].concat())?;
+    ensure!(
+        sumo_turns.contains("--start turns is MuJoCo only"),
+        "{sumo_turns}"
+    );
+    // The shipped expert's network is 96 px: a 48 px run cannot start from it.
+    let shipped = detrive_tests::repo_root().join("models/expert-rl-mujoco.safetensors");
+    let shipped_s = shipped.to_str().unwrap_or_default();
+    let small = run(&[&one_update[..], &["--init", shipped_s, "--bev-size", "48"]].concat())?;
+    ensure!(
+        small.contains("--init") && small.contains("has shape"),
+        "{small}"
+    );
+    let both = run(&[&one_update[..], &["--init", shipped_s, "--resume"]].concat())?;
+    ensure!(both.contains("cannot be used with"), "{both}");
     let _ = std::fs::remove_dir_all(out);
     Ok(())
 }

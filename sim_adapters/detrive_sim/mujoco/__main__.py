@@ -59,9 +59,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         return 2
 
     def make(sc: suites.Scenario) -> World:
-        return World(
-            sc, vehicles=args.vehicles, width=args.width, height=args.height, random_start=args.random_start
-        )
+        return World(sc, vehicles=args.vehicles, width=args.width, height=args.height, start=args.start)
 
     def describe(sc: suites.Scenario) -> str:
         return f"{sc.name} ({sc.layout}, seed {sc.seed}, {sc.weather})"
@@ -141,13 +139,16 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--route", help="with --layout: the nodes to drive through, e.g. a,x,n")
     run.add_argument("--npcs", type=int, default=4, help="with --layout: traffic cars")
     run.add_argument("--weather", choices=list(scene_mod.WEATHERS), default="noon", help="with --layout")
-    run.add_argument("--seed", type=int, help="override every scenario's seed")
+    run_mod.add_seed_args(run)
     run.add_argument("--limit", type=int, help="only the first N scenarios")
     run.add_argument(
-        "--random-start",
-        action="store_true",
-        help="start each route at a point drawn from the scenario's seed, anywhere up to "
-        "60 m before its end (RL training, as Roach spawns anywhere; the suites start at the start)",
+        "--start",
+        choices=suites.STARTS,
+        default="route",
+        help="where each route starts: its own start (the suites' episodes), or, for RL "
+        "training, a point drawn from the scenario's seed: anywhere up to 60 m before its end "
+        "(as Roach spawns anywhere) or 5-35 m before one of its turns (a route without one: "
+        "anywhere)",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-__all__ = ["SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "scenario", "suite"]
+__all__ = ["STARTS", "SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "scenario", "suite"]
 
 
 @dataclass(frozen=True)
@@ -216,6 +216,8 @@ def _base() -> list[Scenario]:
 
 SCENARIOS = {sc.name: sc for sc in _base()}
 SUITES = ("train", "validation", "test")
+STARTS = ("route", "anywhere", "turns")
+"""Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 
 
 def scenario(name: str) -> Scenario:

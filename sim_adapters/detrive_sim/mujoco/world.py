@@ -26,7 +26,7 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import Scenario
+from .suites import STARTS, Scenario
 from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
 
 __all__ = ["CONTROL_DT_S", "Actor", "Ego", "World", "WorldState"]
@@ -37,6 +37,8 @@ CACHE = Path(os.environ.get("DETRIVE_CACHE", Path.home() / ".cache" / "detrive")
 CAMERA_FOVY_DEG = 60.0
 RANDOM_START_ROOM_M = 60.0
 """A random start (RL training) leaves at least this much of the route ahead."""
+TURN_START_M = (5.0, 35.0)
+"""A start before a turn (RL training) lies this far before the turn's first point."""
 
 
 @dataclass
@@ -94,11 +96,32 @@ _STEPPED = ("time_s", "step_index", "rng", "cars", "pedestrians", "egos")
 """The world's attributes a step changes (beside the MuJoCo data)."""
 
 
+def _start_shift(route: Route, start_m: float, ahead_m: float, start: str, seed: list[int]) -> float:
+    """How far past ``start_m`` a route's first ego starts (``World``'s
+    ``start``), drawn from a generator of its own (the scenario's draws the
+    traffic). ``ahead_m``: the queue of egos behind it on the route."""
+    if start == "route":
+        return 0.0
+    rng = np.random.default_rng(seed)
+    room = max(0.0, route.length_m - RANDOM_START_ROOM_M - start_m - ahead_m)
+    turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
+    # The first point of each turn the ego could reach from the route's start.
+    first = np.flatnonzero(turning & ~np.concatenate([[False], turning[:-1]]))
+    turns = [float(route.s[k]) for k in first if route.s[k] - TURN_START_M[0] >= start_m + ahead_m]
+    if start == "anywhere" or not turns:
+        return float(rng.uniform(0.0, room))
+    turn = turns[int(rng.integers(len(turns)))]
+    before = float(rng.uniform(*TURN_START_M))
+    return float(np.clip(turn - before - start_m - ahead_m, 0.0, None))
+
+
 class World:
     """A scenario's world. ``vehicles`` egos; more than the scenario's routes
-    start one behind the other on them. ``random_start`` (RL training) moves
-    each route's start to a point drawn from the scenario's seed, at least
-    ``RANDOM_START_ROOM_M`` before its end."""
+    start one behind the other on them. ``start`` (RL training, ``STARTS``)
+    moves each route's start to a point drawn from the scenario's seed:
+    ``anywhere`` at least ``RANDOM_START_ROOM_M`` before its end, ``turns``
+    ``TURN_START_M`` before one of its turns (a route without one: anywhere);
+    ``route`` keeps the route's own start."""
 
     def __init__(
         self,
@@ -108,8 +131,10 @@ class World:
         width: int = 256,
         height: int = 256,
         limits: Limits | None = None,
-        random_start: bool = False,
+        start: str = "route",
     ) -> None:
+        if start not in STARTS:
+            raise ValueError(f"start: expected one of {', '.join(STARTS)}, got {start!r}")
         self.scenario = sc
         self.layout = layout_mod.load(sc.layout)
         self.rng = np.random.default_rng(sc.seed)
@@ -127,10 +152,7 @@ class World:
             )
             ahead_m = 14.0 * (vehicles // n - 1 - i // n)  # egos of one route start one behind the other
             if i < n:  # the first ego of each route is the one furthest ahead
-                room = route.length_m - RANDOM_START_ROOM_M - spec.start_m - ahead_m
-                # A generator of its own: the scenario's draws the traffic.
-                rng = np.random.default_rng([sc.seed, 7, i])
-                shifts.append(float(rng.uniform(0.0, max(0.0, room))) if random_start else 0.0)
+                shifts.append(_start_shift(route, spec.start_m, ahead_m, start, [sc.seed, 7, i]))
             start_m = spec.start_m + shifts[i % n] + ahead_m
             k = int(np.searchsorted(route.s, start_m))
             routes.append(route)

@@ -152,7 +152,7 @@ def parser() -> argparse.ArgumentParser:
         "--traffic", type=float, default=0.5, help="with --net: background cars inserted per second"
     )
     run.add_argument("--palette", choices=["noon", "overcast", "dusk"], default="noon", help="with --net")
-    run.add_argument("--seed", type=int, help="override every scenario's seed")
+    episodes.add_seed_args(run)
     run.add_argument("--limit", type=int, help="only the first N scenarios")
     run.add_argument("--backend", **backend)
     episodes.add_run_args(run, world="sumo")
