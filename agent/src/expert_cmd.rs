@@ -585,10 +585,11 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
             .map(|m| started + Duration::from_secs_f64(m * 60.0)),
     });
     let (stop_tx, stop_rx) = tokio::sync::watch::channel(false);
+    let stop_tx = Arc::new(stop_tx);
     let stopping = Arc::new(AtomicBool::new(false));
     {
         let (out, python, root) = (out.clone(), python.clone(), root.clone());
-        let (budget, stopping) = (budget.clone(), stopping.clone());
+        let (budget, stopping, stop_tx) = (budget.clone(), stopping.clone(), stop_tx.clone());
         let snapshot_every = args.snapshot_every.max(1);
         learner.on_update(move |view| {
             let Some(line) = view.log.last() else { return };
@@ -625,6 +626,19 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
             .enable_all()
             .build()?,
     );
+    // Ctrl-C or SIGTERM stops the run at once. A terminal's Ctrl-C stops
+    // the simulators too, and a world that ended is otherwise restarted:
+    // without this the training would go on.
+    let signalled = Arc::new(AtomicBool::new(false));
+    {
+        let (stopping, signalled) = (stopping.clone(), signalled.clone());
+        runtime.spawn(async move {
+            crate::stop_signal().await;
+            signalled.store(true, Ordering::SeqCst);
+            stopping.store(true, Ordering::SeqCst);
+            let _ = stop_tx.send(true);
+        });
+    }
     eprintln!(
         "training the RL expert: {} worlds x {} vehicles of the {} split, {} steps per vehicle per update; logs: {}/world-<k>.log",
         args.worlds,
@@ -712,6 +726,17 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
                 failure.get_or_insert(anyhow::anyhow!("a world's thread panicked"));
             }
         }
+    }
+    if signalled.load(Ordering::SeqCst) {
+        // The rollout under way is lost; every update before it is saved.
+        if learner.updates() == 0 {
+            bail!("stopped by a signal before the first update: nothing was saved");
+        }
+        bail!(
+            "stopped by a signal after update {}: {} holds it (--resume continues)",
+            learner.updates(),
+            out.join("last.safetensors").display()
+        );
     }
     if let Some(e) = failure {
         return Err(e);

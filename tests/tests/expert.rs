@@ -6,6 +6,7 @@
 //! dagger --teacher` labels a student's states with its rollouts.
 
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use anyhow::{Result, anyhow, ensure};
 use detrive_tests::{completed, detrive};
@@ -354,6 +355,48 @@ fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out()
         assert_eq!(learnt(x), learnt(y), "the same seed trained otherwise");
     }
     ensure!(weights_a == weights_b, "the same seed gave other weights");
+    Ok(())
+}
+
+#[test]
+fn ctrl_c_stops_a_training_and_keeps_its_last_update() -> Result<()> {
+    use std::os::unix::process::CommandExt;
+    // A terminal's Ctrl-C goes to the whole process group: the simulator
+    // too, and the trainer restarts a world that ended; it must stop instead.
+    let out = out_dir("ctrl-c");
+    let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
+    let mut cmd = detrive(&[TRAIN, TINY, &["--out", out_s, "--updates", "1000"]].concat())
+        .map_err(|e| anyhow!(e))?;
+    cmd.process_group(0);
+    let mut proc = detrive_tests::Proc::spawn("expert train", &mut cmd).map_err(|e| anyhow!(e))?;
+    proc.wait_for_stderr("update 1/1000", Duration::from_secs(180))
+        .map_err(|e| anyhow!(e))?;
+    let group = format!("-{}", proc.pid());
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", "--", &group])
+        .status()?;
+    ensure!(sent.success(), "kill -INT failed");
+    let output = proc
+        .finish(Duration::from_secs(60))
+        .map_err(|e| anyhow!(e))?;
+    ensure!(!output.success, "a stopped run reported success");
+    ensure!(
+        output.stderr.contains("stopped by a signal after update")
+            && output.stderr.contains("--resume"),
+        "{}",
+        output.stderr
+    );
+    ensure!(!log(&out)?.is_empty() && out.join("last.safetensors").is_file());
+    // Nothing of the run is left: its simulator is gone with it.
+    let alive = std::process::Command::new("kill")
+        .args(["-0", "--", &group])
+        .stderr(std::process::Stdio::null())
+        .status()?;
+    ensure!(
+        !alive.success(),
+        "a process of the stopped run is still running"
+    );
+    let _ = std::fs::remove_dir_all(out);
     Ok(())
 }
 
