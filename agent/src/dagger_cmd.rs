@@ -146,46 +146,48 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             .port();
         let endpoint = format!("tcp/127.0.0.1:{port}");
         let log = std::fs::File::create(dir.join("collect.log"))?;
-        let mut collector = Command::new(&python)
-            .current_dir(root.join("sim_adapters"))
-            .args([
-                "-m",
-                "detrive_sim.mujoco.collect",
-                "--student",
-                "--world",
-                "dagger",
-                "--listen",
-                &endpoint,
-            ])
-            .args([
-                "--suite",
-                &args.suite,
-                "--part",
-                &format!("0/{}", args.scenario_stride.max(1)),
-            ])
-            .args([
-                "--every",
-                &args.every.to_string(),
-                "--max-steps",
-                &args.max_steps.to_string(),
-            ])
-            .args(["--seed", &(args.seed + k as i64).to_string()])
-            .args(if rl_teacher.is_some() {
-                &[
-                    "--teacher",
-                    "agent-rollout",
-                    "--teacher-world",
-                    TEACHER_WORLD,
-                ][..]
-            } else {
-                &[]
-            })
-            .arg("--out")
-            .arg(&new)
-            .stdout(Stdio::null())
-            .stderr(log)
-            .spawn()
-            .context("starting the collector")?;
+        let mut collector = crate::eval_cmd::Reaped(
+            Command::new(&python)
+                .current_dir(root.join("sim_adapters"))
+                .args([
+                    "-m",
+                    "detrive_sim.mujoco.collect",
+                    "--student",
+                    "--world",
+                    "dagger",
+                    "--listen",
+                    &endpoint,
+                ])
+                .args([
+                    "--suite",
+                    &args.suite,
+                    "--part",
+                    &format!("0/{}", args.scenario_stride.max(1)),
+                ])
+                .args([
+                    "--every",
+                    &args.every.to_string(),
+                    "--max-steps",
+                    &args.max_steps.to_string(),
+                ])
+                .args(["--seed", &(args.seed + k as i64).to_string()])
+                .args(if rl_teacher.is_some() {
+                    &[
+                        "--teacher",
+                        "agent-rollout",
+                        "--teacher-world",
+                        TEACHER_WORLD,
+                    ][..]
+                } else {
+                    &[]
+                })
+                .arg("--out")
+                .arg(&new)
+                .stdout(Stdio::null())
+                .stderr(log)
+                .spawn()
+                .context("starting the collector")?,
+        );
         // One thread while the collector renders beside it (see `eval --threads`);
         // the retraining below sets its own.
         tch::set_num_threads(1);

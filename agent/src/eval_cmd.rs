@@ -172,7 +172,37 @@ pub fn serve_child_world(
     ])?
     .serve;
     let json = crate::serve_report(zenoh, &serve, policy, None, ground_truth)?;
+    if crate::interrupted() {
+        bail!("interrupted (Ctrl-C or SIGTERM): the simulator is stopped, nothing is reported");
+    }
     std::fs::write(report, json).with_context(|| format!("writing {}", report.display()))
+}
+
+/// A child process (a simulator, a collector) that is killed if it is
+/// still running when this is dropped: an error or Ctrl-C leaves nothing
+/// behind.
+pub struct Reaped(pub std::process::Child);
+
+impl std::ops::Deref for Reaped {
+    type Target = std::process::Child;
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for Reaped {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
+    }
+}
+
+impl Drop for Reaped {
+    fn drop(&mut self) {
+        if matches!(self.0.try_wait(), Ok(None)) {
+            let _ = self.0.kill();
+        }
+        let _ = self.0.wait();
+    }
 }
 
 /// Waits for a child process; an error names its log when it failed.
@@ -251,9 +281,10 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     }
     let log = std::fs::File::create(args.out.join("simulator.log"))?;
     sim.stdout(Stdio::null()).stderr(log);
-    let mut child = sim
-        .spawn()
-        .with_context(|| format!("starting {}", python.display()))?;
+    let mut child = Reaped(
+        sim.spawn()
+            .with_context(|| format!("starting {}", python.display()))?,
+    );
     eprintln!(
         "evaluating {} on the {} suite ({}); simulator log: {}",
         args.policy,

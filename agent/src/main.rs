@@ -389,7 +389,17 @@ fn io_runtime() -> std::io::Result<tokio::runtime::Runtime> {
         .build()
 }
 
-/// Ctrl-C or SIGTERM.
+/// Set once Ctrl-C or SIGTERM has reached [`stop_signal`].
+static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether Ctrl-C or SIGTERM has stopped a server of this process: a
+/// command that serves a simulator it started then stops it and reports
+/// nothing (an evaluation would otherwise score the drive without its agent).
+fn interrupted() -> bool {
+    INTERRUPTED.load(std::sync::atomic::Ordering::SeqCst)
+}
+
+/// Ctrl-C or SIGTERM (and [`interrupted`] from then on).
 async fn stop_signal() {
     let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).ok();
     tokio::select! {
@@ -401,6 +411,7 @@ async fn stop_signal() {
             }
         } => {}
     }
+    INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
 }
 
 /// Serves until the shutdown signal (or `duration_s`), then prints the metrics.

@@ -136,3 +136,47 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
     assert_eq!(results["routes"][0]["route"], "sumo-test-grid4-0");
     Ok(())
 }
+
+#[test]
+fn ctrl_c_stops_an_evaluation_and_scores_nothing() -> Result<()> {
+    use std::os::unix::process::CommandExt;
+    // A terminal's Ctrl-C reaches the whole process group. The simulator
+    // kept driving the route without its agent and the evaluation then
+    // wrote that drive's score as its result: it must stop, and say so.
+    let out = std::env::temp_dir().join(format!("detrive-eval-{}-ctrl-c", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let expert = detrive_tests::repo_root().join("models/expert-rl-mujoco.safetensors");
+    let mut cmd = Command::new(binary("detrive").map_err(|e| anyhow!(e))?);
+    cmd.arg("eval")
+        .arg("--policy")
+        .arg(&expert)
+        .args(["--scenario", "val-straight-0", "--out"])
+        .arg(&out)
+        .process_group(0);
+    let mut proc = detrive_tests::Proc::spawn("eval", &mut cmd).map_err(|e| anyhow!(e))?;
+    proc.wait_for_stderr("serving world=eval", std::time::Duration::from_secs(120))
+        .map_err(|e| anyhow!(e))?;
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    let group = format!("-{}", proc.pid());
+    let sent = Command::new("kill").args(["-INT", "--", &group]).status()?;
+    ensure!(sent.success(), "kill -INT failed");
+    let output = proc
+        .finish(std::time::Duration::from_secs(60))
+        .map_err(|e| anyhow!(e))?;
+    ensure!(
+        !output.success,
+        "an interrupted evaluation reported success"
+    );
+    ensure!(output.stderr.contains("interrupted"), "{}", output.stderr);
+    ensure!(
+        !out.join("results.json").exists(),
+        "an interrupted evaluation wrote results"
+    );
+    let alive = Command::new("kill")
+        .args(["-0", "--", &group])
+        .stderr(std::process::Stdio::null())
+        .status()?;
+    ensure!(!alive.success(), "the simulator outlived the evaluation");
+    let _ = std::fs::remove_dir_all(out);
+    Ok(())
+}
