@@ -173,7 +173,7 @@ pub fn serve_child_world(
     .serve;
     let json = crate::serve_report(zenoh, &serve, policy, None, ground_truth)?;
     if crate::interrupted() {
-        bail!("interrupted (Ctrl-C or SIGTERM): the simulator is stopped, nothing is reported");
+        bail!("interrupted (Ctrl-C or SIGTERM)");
     }
     std::fs::write(report, json).with_context(|| format!("writing {}", report.display()))
 }
