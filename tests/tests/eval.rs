@@ -138,12 +138,13 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
 }
 
 #[test]
-fn ctrl_c_stops_an_evaluation_and_scores_nothing() -> Result<()> {
+fn sigterm_stops_an_evaluation_and_its_simulator_and_scores_nothing() -> Result<()> {
     use std::os::unix::process::CommandExt;
-    // A terminal's Ctrl-C reaches the whole process group. The simulator
-    // kept driving the route without its agent and the evaluation then
-    // wrote that drive's score as its result: it must stop, and say so.
-    let out = std::env::temp_dir().join(format!("detrive-eval-{}-ctrl-c", std::process::id()));
+    // A supervisor signals `detrive eval` alone. The agent stopped, the
+    // simulator drove the route on without it, and the evaluation wrote
+    // that drive's score as its result: it must stop the simulator and say
+    // so. Ctrl-C (SIGINT, to the whole group) takes the same path.
+    let out = std::env::temp_dir().join(format!("detrive-eval-{}-sigterm", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let expert = detrive_tests::repo_root().join("models/expert-rl-mujoco.safetensors");
     let mut cmd = Command::new(binary("detrive").map_err(|e| anyhow!(e))?);
@@ -157,9 +158,11 @@ fn ctrl_c_stops_an_evaluation_and_scores_nothing() -> Result<()> {
     proc.wait_for_stderr("serving world=eval", std::time::Duration::from_secs(120))
         .map_err(|e| anyhow!(e))?;
     std::thread::sleep(std::time::Duration::from_secs(1));
+    let sent = Command::new("kill")
+        .args(["-TERM", &proc.pid().to_string()])
+        .status()?;
+    ensure!(sent.success(), "kill -TERM failed");
     let group = format!("-{}", proc.pid());
-    let sent = Command::new("kill").args(["-INT", "--", &group]).status()?;
-    ensure!(sent.success(), "kill -INT failed");
     let output = proc
         .finish(std::time::Duration::from_secs(60))
         .map_err(|e| anyhow!(e))?;

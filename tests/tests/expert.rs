@@ -359,11 +359,13 @@ fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out()
 }
 
 #[test]
-fn ctrl_c_stops_a_training_and_keeps_its_last_update() -> Result<()> {
+fn sigterm_stops_a_training_its_simulators_and_keeps_its_last_update() -> Result<()> {
     use std::os::unix::process::CommandExt;
-    // A terminal's Ctrl-C goes to the whole process group: the simulator
-    // too, and the trainer restarts a world that ended; it must stop instead.
-    let out = out_dir("ctrl-c");
+    // A supervisor (a job scheduler, `timeout`, CI) signals the trainer
+    // alone: it must stop its simulators, which otherwise wait on for an
+    // agent that is gone. Ctrl-C (SIGINT, to the whole group) takes the
+    // same path.
+    let out = out_dir("sigterm");
     let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
     let mut cmd = detrive(&[TRAIN, TINY, &["--out", out_s, "--updates", "1000"]].concat())
         .map_err(|e| anyhow!(e))?;
@@ -371,11 +373,11 @@ fn ctrl_c_stops_a_training_and_keeps_its_last_update() -> Result<()> {
     let mut proc = detrive_tests::Proc::spawn("expert train", &mut cmd).map_err(|e| anyhow!(e))?;
     proc.wait_for_stderr("update 1/1000", Duration::from_secs(180))
         .map_err(|e| anyhow!(e))?;
-    let group = format!("-{}", proc.pid());
     let sent = std::process::Command::new("kill")
-        .args(["-INT", "--", &group])
+        .args(["-TERM", &proc.pid().to_string()])
         .status()?;
-    ensure!(sent.success(), "kill -INT failed");
+    ensure!(sent.success(), "kill -TERM failed");
+    let group = format!("-{}", proc.pid());
     let output = proc
         .finish(Duration::from_secs(60))
         .map_err(|e| anyhow!(e))?;
@@ -394,7 +396,7 @@ fn ctrl_c_stops_a_training_and_keeps_its_last_update() -> Result<()> {
         .status()?;
     ensure!(
         !alive.success(),
-        "a process of the stopped run is still running"
+        "a simulator of the stopped run is still running"
     );
     let _ = std::fs::remove_dir_all(out);
     Ok(())
