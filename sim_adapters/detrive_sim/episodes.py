@@ -513,12 +513,12 @@ def bench(
 
 def chosen_scenarios(args: argparse.Namespace, suites: Any) -> list[Any]:
     """The scenarios ``--scenario`` (repeatable) or ``--suite`` name, with
-    ``--seed`` and ``--limit`` applied; ``suites`` is the adapter's module
+    ``--seed`` (or ``--reseed``) and ``--limit`` applied; ``suites`` is the adapter's module
     (``scenario``, ``suite``, ``with_seed``)."""
     chosen = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
     if args.seed is not None:
         chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
-    if getattr(args, "reseed", None) is not None:
+    if args.reseed is not None:
         chosen = [suites.with_seed(sc, reseeded(sc, args.reseed)) for sc in chosen]
     return chosen[: args.limit] if args.limit else chosen
 
