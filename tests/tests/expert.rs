@@ -362,9 +362,9 @@ fn sumo_trains_two_egos_of_one_world_deterministically_without_waiting_one_out()
 fn sigterm_stops_a_training_its_simulators_and_keeps_its_last_update() -> Result<()> {
     use std::os::unix::process::CommandExt;
     // A supervisor (a job scheduler, `timeout`, CI) signals the trainer
-    // alone: it must stop its simulators, which otherwise wait on for an
-    // agent that is gone. Ctrl-C (SIGINT, to the whole group) takes the
-    // same path.
+    // alone: it must stop its simulators too (a SIGTERM used to kill it
+    // and leave them running). Ctrl-C (SIGINT, to the whole group) takes
+    // the same path.
     let out = out_dir("sigterm");
     let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
     let mut cmd = detrive(&[TRAIN, TINY, &["--out", out_s, "--updates", "1000"]].concat())
