@@ -15,7 +15,7 @@ use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateL
 use detrive_bridge::{ServeConfig, ZenohArgs};
 use detrive_protocol::{AgentId, Privileged, WorldId};
 
-use crate::eval_cmd::{Sim, free_endpoint, project_python};
+use crate::eval_cmd::{Reaped, Sim, free_endpoint, project_python};
 
 /// `detrive expert ...`.
 #[derive(clap::Subcommand, Debug)]
@@ -246,11 +246,14 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
         for s in &args.scenario {
             collector.args(["--scenario", s]);
         }
-        let child = collector
-            .stdout(Stdio::null())
-            .stderr(log)
-            .spawn()
-            .context("starting the collector")?;
+        // Reaped: an error before the parts are served stops those started.
+        let child = Reaped(
+            collector
+                .stdout(Stdio::null())
+                .stderr(log)
+                .spawn()
+                .context("starting the collector")?,
+        );
         eprintln!(
             "collecting with {} as the teacher; collector log: {}",
             args.checkpoint.display(),
@@ -305,7 +308,7 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
                     log_path.display()
                 )),
                 _ => {
-                    stop_child(&mut child);
+                    drop(child); // stops it
                     Err(e.context(format!(
                         "serving {world}; collector log: {}",
                         log_path.display()
@@ -473,13 +476,6 @@ impl World {
         sim.spawn()
             .with_context(|| format!("starting {}", python.display()))
     }
-}
-
-fn stop_child(child: &mut Child) {
-    if child.try_wait().ok().flatten().is_none() {
-        let _ = child.kill();
-    }
-    let _ = child.wait();
 }
 
 /// The progress line of an update.
@@ -669,7 +665,8 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
                     let log = out.join(format!("world-{index}.log"));
                     while !stopping.load(Ordering::SeqCst) {
                         let endpoint = free_endpoint()?;
-                        let mut child = world.start(&args, &root, &python, &endpoint, &log)?;
+                        // Stopped when dropped: after this round, or on an error.
+                        let child = Reaped(world.start(&args, &root, &python, &endpoint, &log)?);
                         let mut config = ServeConfig::new(
                             AgentId::new(format!("rl-learner-{index}"))?,
                             WorldId::new(world.name.clone())?,
@@ -700,7 +697,7 @@ fn train(args: TrainArgs) -> anyhow::Result<()> {
                             )
                             .await
                         }));
-                        stop_child(&mut child);
+                        drop(child);
                         if let Err(e) = served {
                             if stopping.load(Ordering::SeqCst) {
                                 break;
