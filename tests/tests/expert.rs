@@ -71,6 +71,16 @@ fn shard_header(bytes: &[u8]) -> Result<Value> {
     Ok(serde_json::from_slice(&bytes[8..8 + len])?)
 }
 
+/// The scenario seeds of a world log's episodes ("episode 1 of 1:
+/// curve-0 (curve, seed 123, noon)").
+fn episode_seeds(world_log: &str) -> Vec<u64> {
+    world_log
+        .lines()
+        .filter(|l| l.contains(" episode "))
+        .filter_map(|l| l.split(", seed ").nth(1)?.split(',').next()?.parse().ok())
+        .collect()
+}
+
 /// The fields of a log line that do not depend on wall time.
 fn learnt(line: &Value) -> Value {
     let mut line = line.clone();
@@ -114,6 +124,8 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     let refused = train(&a, &["--updates", "1", "--seed", "5"]);
     let message = format!("{:?}", refused.err());
     ensure!(message.contains("--resume"), "not refused: {message}");
+    let world_log = a.join("world-0.log");
+    let before = std::fs::read_to_string(&world_log)?;
     let resumed = train(&a, &["--updates", "1", "--resume", "--seed", "5"])?;
     ensure!(
         resumed.contains("resuming after update 2"),
@@ -127,6 +139,21 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     ensure!(
         tensor_bytes(&a.join("last.safetensors"))? != ta,
         "the resumed run did not change the weights"
+    );
+    // Its world goes on with new rounds: none of its scenarios' seeds is
+    // one the first run drove (the world log is appended to).
+    let after = std::fs::read_to_string(&world_log)?;
+    let (old_seeds, new_seeds) = (
+        episode_seeds(&before),
+        episode_seeds(after.get(before.len()..).unwrap_or_default()),
+    );
+    ensure!(
+        !old_seeds.is_empty() && !new_seeds.is_empty(),
+        "no episodes logged:\n{after}"
+    );
+    ensure!(
+        new_seeds.iter().all(|s| !old_seeds.contains(s)),
+        "the resumed run drove seeds again: {old_seeds:?} then {new_seeds:?}"
     );
 
     // The trained expert drives a route of the validation split over the

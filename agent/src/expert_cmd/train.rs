@@ -5,13 +5,14 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use detrive_agent::rl::expert::read_options;
 use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog};
+use detrive_agent::train::write_atomically;
 use detrive_bridge::{ServeConfig, ZenohArgs};
 use detrive_protocol::{AgentId, Privileged, WorldId};
 
@@ -164,6 +165,71 @@ struct World {
     index: u32,
     name: String,
     round: u64,
+}
+
+/// How many rounds each world has started, kept in `OUT/rounds.json`: a
+/// resumed run goes on with new rounds (new seeds, new episode numbers)
+/// instead of driving its first rounds' scenarios again.
+struct Rounds {
+    path: PathBuf,
+    started: Mutex<Vec<u64>>,
+}
+
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RoundsFile {
+    /// Rounds started, world by world (index = world).
+    started: Vec<u64>,
+}
+
+impl Rounds {
+    const FILE: &str = "rounds.json";
+
+    /// A new run's record, or (`resume`) the record of the run in `out`.
+    fn open(out: &Path, resume: bool) -> anyhow::Result<Self> {
+        let path = out.join(Self::FILE);
+        let started = match std::fs::read(&path) {
+            Ok(bytes) if resume => {
+                serde_json::from_slice::<RoundsFile>(&bytes)
+                    .with_context(|| format!("--resume: {}", path.display()))?
+                    .started
+            }
+            Err(e) if resume && e.kind() == std::io::ErrorKind::NotFound => {
+                eprintln!(
+                    "note: {} is missing (a run of an older build): the worlds start at round 0 and drive the seeds of its first rounds again",
+                    path.display()
+                );
+                Vec::new()
+            }
+            Err(e) if resume => {
+                return Err(e).with_context(|| format!("--resume: {}", path.display()));
+            }
+            _ => Vec::new(),
+        };
+        Ok(Self {
+            path,
+            started: Mutex::new(started),
+        })
+    }
+
+    /// The round world `index` starts now, recorded before it starts.
+    fn start(&self, index: u32) -> anyhow::Result<u64> {
+        let mut started = self
+            .started
+            .lock()
+            .map_err(|_| anyhow::anyhow!("the rounds' record is poisoned"))?;
+        let i = index as usize;
+        if started.len() <= i {
+            started.resize(i + 1, 0);
+        }
+        let round = started[i];
+        started[i] += 1;
+        let json = serde_json::to_vec_pretty(&RoundsFile {
+            started: started.clone(),
+        })?;
+        write_atomically(&self.path, &json)
+            .with_context(|| format!("writing {}", self.path.display()))?;
+        Ok(round)
+    }
 }
 
 impl World {
@@ -335,7 +401,7 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
             let log_path = out.join("expert_log.json");
             match serde_json::to_string_pretty(view.log) {
                 Ok(json) => {
-                    if let Err(e) = std::fs::write(&log_path, json) {
+                    if let Err(e) = write_atomically(&log_path, json.as_bytes()) {
                         eprintln!("error: writing {}: {e}", log_path.display());
                     }
                 }
@@ -380,10 +446,12 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
         args.steps_per_vehicle,
         out.display()
     );
+    let rounds = Arc::new(Rounds::open(&out, args.resume)?);
     let args = Arc::new(args);
     let mut threads = Vec::new();
     for index in 0..args.worlds {
         let (args, learner, runtime) = (args.clone(), learner.clone(), runtime.clone());
+        let rounds = rounds.clone();
         let (root, python, out) = (root.clone(), python.clone(), out.clone());
         let (stopping, stop_rx) = (stopping.clone(), stop_rx.clone());
         threads.push(
@@ -397,6 +465,7 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                     };
                     let log = out.join(format!("world-{index}.log"));
                     while !stopping.load(Ordering::SeqCst) {
+                        world.round = rounds.start(index)?;
                         let endpoint = free_endpoint()?;
                         // Stopped when dropped: after this round, or on an error.
                         let child = Reaped(world.start(&args, &root, &python, &endpoint, &log)?);
@@ -437,7 +506,6 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                             }
                             bail!("world {index}: {e}; see {}", log.display());
                         }
-                        world.round += 1;
                     }
                     Ok(())
                 })?,

@@ -332,9 +332,15 @@ pub fn write_log(out: &Path, log: &TrainLog) -> Result<(), TrainError> {
 }
 
 fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), TrainError> {
+    write_atomically(path, bytes).map_err(io(path))
+}
+
+/// Writes `bytes` to `path` through a `.partial` file beside it, renamed
+/// into place: a crash leaves the previous file or the new one, never half.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let partial = path.with_extension("partial");
-    std::fs::write(&partial, bytes).map_err(io(path))?;
-    std::fs::rename(&partial, path).map_err(io(path))
+    std::fs::write(&partial, bytes)?;
+    std::fs::rename(&partial, path)
 }
 
 /// Reads a previous run's log (empty if there is none).
