@@ -8,7 +8,7 @@ use std::time::Duration;
 use anyhow::{Context, bail};
 use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
-use detrive_agent::rl::expert::{self, ExpertPolicy};
+use detrive_agent::rl::expert::{self, ExpertAction, ExpertPolicy};
 use detrive_agent::video::{VideoOptions, VideoWriter};
 use detrive_bridge::Policy;
 use detrive_bridge::ZenohArgs;
@@ -88,6 +88,10 @@ pub struct EvalArgs {
     /// privileged autopilot.
     #[arg(long)]
     policy: String,
+    /// An RL expert's deterministic action: its Beta distributions' modes
+    /// (Roach's rule) or their means.
+    #[arg(long, value_enum, default_value = "mode")]
+    expert_action: ExpertAction,
     /// Output directory: results.json, the simulator's summary, logs.
     #[arg(long)]
     out: PathBuf,
@@ -244,7 +248,9 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         )
     };
     let rl_policy = if rl_expert {
-        Some(ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?)
+        let policy =
+            ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?;
+        Some(policy.with_action(args.expert_action))
     } else {
         None
     };

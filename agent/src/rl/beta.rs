@@ -68,9 +68,24 @@ impl Beta {
             + (a2 - a1 + b2 - b1) * ab1.digamma()
     }
 
-    /// The mean a / (a + b): the deterministic action.
+    /// The mean a / (a + b).
     pub fn mean(&self) -> Tensor {
         &self.alpha / (&self.alpha + &self.beta)
+    }
+
+    /// The mode, Roach's deterministic action: (a - 1) / (a + b - 2) when
+    /// both concentrations exceed 1; 0 when only b does and 1 when only a
+    /// does (the density rises towards that end); the mean when neither
+    /// does (U-shaped or flat: no single mode).
+    pub fn mode(&self) -> Tensor {
+        let _guard = tch::no_grad_guard();
+        let (a, b) = (&self.alpha, &self.beta);
+        let (a_peaks, b_peaks) = (a.gt(1.0), b.gt(1.0));
+        let interior: Tensor = (a - 1.0) / (a + b - 2.0);
+        // 1 where a > 1 (and b is not), 0 where b > 1 (and a is not).
+        let edge = a.ones_like().where_self(&a_peaks, &a.zeros_like());
+        let one_sided = edge.where_self(&a_peaks.logical_xor(&b_peaks), &self.mean());
+        interior.where_self(&a_peaks.logical_and(&b_peaks), &one_sided)
     }
 
     /// One sample per element, X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b)
@@ -107,6 +122,25 @@ mod tests {
         let d = beta(&[2.0, 1.0], &[3.0, 1.0]);
         let lp = scalar(&d.log_prob(&Tensor::from_slice(&[0.4, 0.9])));
         assert!((lp - 1.728_f64.ln()).abs() < 1e-5, "{lp}");
+    }
+
+    #[test]
+    fn the_mode_follows_roach_in_each_case() {
+        // Both > 1: (a - 1) / (a + b - 2): Beta(3, 2) peaks at 2/3, Beta(2, 5)
+        // at 1/5. Only b > 1: 0; only a > 1: 1; neither: the mean.
+        let d = beta(
+            &[3.0, 2.0, 1.0, 0.5, 3.0, 2.0, 0.5, 1.0],
+            &[2.0, 5.0, 3.0, 2.0, 1.0, 0.5, 0.5, 1.0],
+        );
+        let mode = Vec::<f64>::try_from(d.mode()).unwrap_or_default();
+        let want = [2.0 / 3.0, 0.2, 0.0, 0.0, 1.0, 1.0, 0.5, 0.5];
+        assert_eq!(mode.len(), want.len());
+        for (i, (got, want)) in mode.iter().zip(want).enumerate() {
+            assert!((got - want).abs() < 1e-6, "case {i}: {got} != {want}");
+        }
+        // An asymmetric U (both < 1) gives its mean, not an end.
+        let u = scalar(&beta(&[0.5], &[0.8]).mode());
+        assert!((u - 0.5 / 1.3).abs() < 1e-6, "{u}");
     }
 
     #[test]

@@ -7,6 +7,7 @@ use detrive_bridge::{Decision, Observation, Policy, PolicyError};
 use tch::Tensor;
 use tch::nn::VarStore;
 
+use super::beta::Beta;
 use super::learner::{Learner, LearnerOptions, LearnerView, controls, floats};
 use super::net::RoachPolicy;
 use super::observe::{inputs, prepare};
@@ -89,16 +90,40 @@ pub fn read_options(path: &Path) -> Result<LearnerOptions, CheckpointError> {
     serde_json::from_str(text).map_err(|e| bad(format!("{OPTIONS_KEY}: {e}")))
 }
 
-/// The trained expert as a driving policy: the Beta distributions' means
-/// (no sampling), from the ground truth.
+/// Which point of its action distribution the trained expert drives with
+/// (it never samples).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ExpertAction {
+    /// The Beta distributions' modes, as Roach drives: a skewed
+    /// distribution's mean lies nearer the middle than its peak, so a full
+    /// steering lock or a full brake comes out softer.
+    #[default]
+    Mode,
+    /// The Beta distributions' means (this project's rule until the modes).
+    Mean,
+}
+
+impl ExpertAction {
+    /// The action of `dist`, in [0, 1] per dimension.
+    pub fn of(self, dist: &Beta) -> Tensor {
+        match self {
+            Self::Mode => dist.mode(),
+            Self::Mean => dist.mean(),
+        }
+    }
+}
+
+/// The trained expert as a driving policy: a deterministic point of its
+/// Beta distributions ([`ExpertAction`]), from the ground truth.
 pub struct ExpertPolicy {
     net: RoachPolicy,
     _vs: VarStore,
     options: LearnerOptions,
+    action: ExpertAction,
 }
 
 impl ExpertPolicy {
-    /// Loads an expert checkpoint.
+    /// Loads an expert checkpoint; it drives with its modes.
     pub fn load(path: &Path) -> Result<Self, CheckpointError> {
         let options = read_options(path)?;
         let (net, vs) = Learner::from_weights(options.clone(), path)?.into_network();
@@ -106,7 +131,13 @@ impl ExpertPolicy {
             net,
             _vs: vs,
             options,
+            action: ExpertAction::default(),
         })
+    }
+
+    /// The same expert driving with `action`.
+    pub fn with_action(self, action: ExpertAction) -> Self {
+        Self { action, ..self }
     }
 }
 
@@ -123,9 +154,8 @@ impl Policy for ExpertPolicy {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let (bev, state) = inputs(&prepared, self.options.bev_size);
-        let mean = tch::no_grad(|| self.net.forward_each(&bev, &state).dist.mean());
-        let mean = floats(&mean);
-        Ok(mean
+        let action = tch::no_grad(|| self.action.of(&self.net.forward_each(&bev, &state).dist));
+        Ok(floats(&action)
             .chunks(2)
             .map(|a| controls([a[0], a[1]]).into())
             .collect())
