@@ -85,20 +85,25 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 	$(VENV)/bin/ruff check sim_adapters agent/tools bench
 	$(VENV)/bin/ruff format --check sim_adapters agent/tools bench
 
+# Each step goes through bench/timed, which adds its wall time to
+# bench/out/wall.tsv; bench/report.py prints them with the figures.
+T := bench/timed
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
-	cargo bench -p detrive-protocol --bench codec
-	./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
-	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
-	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
-	cd sim_adapters && ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
+	@mkdir -p bench/out && rm -f bench/out/wall.tsv
+	$(T) codec cargo bench -p detrive-protocol --bench codec
+	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
+	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
+	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
+	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
 	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json
-	$(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
-	$(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
-	cd sim_adapters && ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
-	cd sim_adapters && ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
-	$(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
-	$(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --json bench/out/train-paper.json
-	rm -rf bench/out/collect && cd sim_adapters && ../$(PY) -m detrive_sim.mujoco.collect \
+	$(T) models $(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
+	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
+	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
+	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
+	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
+	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --json bench/out/train-paper.json
+	rm -rf bench/out/collect
+	$(T) collect -C sim_adapters ../$(PY) -m detrive_sim.mujoco.collect \
 	    --scenario curve-0 --scenario town-loop-0 --out ../bench/out/collect
 	$(PY) bench/report.py
 

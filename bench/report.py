@@ -11,7 +11,8 @@ of ``bench/out/``: ``bridge.json`` (bridge step vs raw Zenoh),
 ``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
 ``sumo.json`` (simulator steps per second), ``collect/`` (expert data
 collection steps per second), ``topologies.json`` (step latency per
-deployment: peer to peer, router, three hosts, TCP and TLS).
+deployment: peer to peer, router, three hosts, TCP and TLS), ``wall.tsv``
+(each step's wall time, written by ``bench/timed``).
 
     python bench/report.py            # after make bench
 """
@@ -193,6 +194,22 @@ def topologies(out: Path) -> dict[str, Any] | None:
     return _load(out / "topologies.json")
 
 
+def wall_times(out: Path) -> dict[str, float]:
+    """Each step's wall time in seconds (``bench/timed``), in run order."""
+    try:
+        lines = (out / "wall.tsv").read_text().splitlines()
+    except OSError:
+        return {}
+    steps: dict[str, float] = {}
+    for line in lines:
+        name, _, seconds = line.partition("\t")
+        try:
+            steps[name] = steps.get(name, 0.0) + float(seconds)
+        except ValueError:
+            continue
+    return steps
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "bench/out", help="the bench outputs")
@@ -214,6 +231,7 @@ def main(argv: list[str] | None = None) -> int:
         "goals": goals,
         "simulators": simulators(args.out),
         "topologies": topologies(args.out),
+        "wall_s": wall_times(args.out),
     }
     args.json.write_text(json.dumps(results, indent=2))
     collection = results["simulators"]["collection"]
@@ -227,6 +245,10 @@ def main(argv: list[str] | None = None) -> int:
     for g in goals:
         met = {True: "yes", False: "NO", None: "-"}[g["met"]]
         print(f"{g['goal']:<{width}}  {met:<5} {g['figure']}")
+    wall = results["wall_s"]
+    if wall:
+        steps = ", ".join(f"{name} {s:.0f}" for name, s in wall.items())
+        print(f"wall time of the steps: {sum(wall.values()):.0f} s in all ({steps}; make setup not included)")
     print(f"wrote {args.json}")
     return 0
 
