@@ -38,7 +38,9 @@ pub struct ZenohArgs {
     pub mode: Option<Mode>,
 
     /// Endpoint to connect to, for example `tcp/127.0.0.1:7447` or
-    /// `tls/lab-router:7447`; repeat for several.
+    /// `tls/lab-router:7447`; repeat for several. Links: `tcp`, `tls`,
+    /// `unixsock-stream` (`quic`, `udp` and `ws` in a build with the
+    /// `detrive-bridge/all-transports` feature).
     #[arg(long = "connect", value_name = "ENDPOINT")]
     pub connect: Vec<String>,
 
