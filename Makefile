@@ -90,13 +90,17 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 T := bench/timed
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	@mkdir -p bench/out && rm -f bench/out/wall.tsv
-	$(T) codec cargo bench -p detrive-protocol --bench codec
+	@# The release profile: the bench profile's own copy of every dependency
+	@# cost 44 s of a fresh clone's bench. Criterion's medians settle in 3 s.
+	$(T) codec cargo bench --profile release -p detrive-protocol --bench codec -- \
+	    --warm-up-time 1 --measurement-time 3
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
 	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json
-	$(T) models $(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --json bench/out/models.json
+	$(T) models $(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --iters 10 \
+	    --json bench/out/models.json
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
 	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
 	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json

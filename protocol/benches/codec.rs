@@ -2,7 +2,8 @@
 //! plain copy of the same bytes. Decoding borrows the pixels, so it should
 //! cost about as much as reading the header, far less than the copy.
 //!
-//! `cargo bench -p detrive-protocol --bench codec`
+//! `cargo bench --profile release -p detrive-protocol --bench codec` (as
+//! `make bench` runs it: the release build's dependencies, no copy of its own)
 
 #![allow(clippy::expect_used, missing_docs)]
 
