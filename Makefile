@@ -90,10 +90,10 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 T := bench/timed
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	@mkdir -p bench/out && rm -f bench/out/wall.tsv
-	@# The release profile: the bench profile's own copy of every dependency
-	@# cost 44 s of a fresh clone's bench. Criterion's medians settle in 3 s.
-	$(T) codec cargo bench --profile release -p detrive-protocol --bench codec -- \
-	    --warm-up-time 1 --measurement-time 3
+	@# Criterion's medians settle in 3 s. Building the benchmark takes about
+	@# 50 s in a fresh clone: the protocol crate alone unifies fewer features
+	@# than the workspace, so serde, syn and the like are compiled again.
+	$(T) codec cargo bench -p detrive-protocol --bench codec -- --warm-up-time 1 --measurement-time 3
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json

@@ -83,6 +83,14 @@ impl ZenohArgs {
         } else if self.zenoh_config.is_none() {
             set("mode", "\"peer\"".into())?;
         }
+        for (flag, endpoint) in self
+            .connect
+            .iter()
+            .map(|e| ("--connect", e))
+            .chain(self.listen.iter().map(|e| ("--listen", e)))
+        {
+            check_link(flag, endpoint)?;
+        }
         if !self.connect.is_empty() {
             set("connect/endpoints", json_list(&self.connect))?;
         }
@@ -119,6 +127,32 @@ impl ZenohArgs {
     }
 }
 
+/// The links of the default build (zenoh's features, the workspace's
+/// Cargo.toml); `all-transports` adds zenoh's others.
+const LINKS: &[&str] = &["tcp", "tls", "unixsock-stream"];
+
+/// Refuses an endpoint that is not LINK/ADDRESS, or (in the default build)
+/// whose link this build lacks, naming the fix: zenoh itself says
+/// "Unicast not supported for quic protocol".
+fn check_link(flag: &str, endpoint: &str) -> Result<(), BridgeError> {
+    let refuse = |reason: String| BridgeError::ZenohConfig {
+        what: format!("{flag} {endpoint}"),
+        reason,
+    };
+    let Some((link, _)) = endpoint.split_once('/') else {
+        return Err(refuse(
+            "an endpoint is LINK/ADDRESS, for example tcp/127.0.0.1:7447".into(),
+        ));
+    };
+    if cfg!(feature = "all-transports") || LINKS.contains(&link) {
+        return Ok(());
+    }
+    Err(refuse(format!(
+        "this build has no {link:?} link (it has {}); QUIC, UDP and WebSocket come with `cargo build --release --features detrive-bridge/all-transports`",
+        LINKS.join(", ")
+    )))
+}
+
 fn json_list(items: &[String]) -> String {
     let quoted: Vec<String> = items.iter().map(|s| format!("{s:?}")).collect();
     format!("[{}]", quoted.join(","))
@@ -127,6 +161,26 @@ fn json_list(items: &[String]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_endpoint_of_a_missing_link_is_refused_by_name() {
+        let args = |e: &str| ZenohArgs {
+            connect: vec![e.to_owned()],
+            ..ZenohArgs::default()
+        };
+        assert!(args("tcp/127.0.0.1:7447").config().is_ok());
+        assert!(args("tls/lab-router:7447").config().is_ok());
+        let bad = |e: &str| args(e).config().map(|_| ()).unwrap_err().to_string();
+        if cfg!(not(feature = "all-transports")) {
+            for e in ["quic/127.0.0.1:7447", "bogus/127.0.0.1:7447"] {
+                let message = bad(e);
+                assert!(
+                    message.contains(e) && message.contains("all-transports"),
+                    "{message}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn default_is_peer_without_multicast() {
@@ -160,8 +214,11 @@ mod tests {
             connect: vec!["not an endpoint".into()],
             ..ZenohArgs::default()
         };
-        let err = args.config().unwrap_err();
-        assert!(err.to_string().contains("connect/endpoints"), "{err}");
+        let err = args.config().unwrap_err().to_string();
+        assert!(
+            err.contains("--connect not an endpoint") && err.contains("LINK/ADDRESS"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -2,8 +2,7 @@
 //! plain copy of the same bytes. Decoding borrows the pixels, so it should
 //! cost about as much as reading the header, far less than the copy.
 //!
-//! `cargo bench --profile release -p detrive-protocol --bench codec` (as
-//! `make bench` runs it: the release build's dependencies, no copy of its own)
+//! `cargo bench -p detrive-protocol --bench codec`
 
 #![allow(clippy::expect_used, missing_docs)]
 
