@@ -89,9 +89,10 @@ pub struct EvalArgs {
     #[arg(long)]
     policy: String,
     /// An RL expert's deterministic action: its Beta distributions' modes
-    /// (Roach's rule) or their means.
-    #[arg(long, value_enum, default_value = "mode")]
-    expert_action: ExpertAction,
+    /// (Roach's rule, the default) or their means. Only for an RL expert's
+    /// checkpoint.
+    #[arg(long, value_enum)]
+    expert_action: Option<ExpertAction>,
     /// Output directory: results.json, the simulator's summary, logs.
     #[arg(long)]
     out: PathBuf,
@@ -236,6 +237,12 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     let args = EvalArgs { out, ..args };
     let expert = args.policy == "expert";
     let rl_expert = !expert && is_rl_expert(Path::new(&args.policy));
+    if args.expert_action.is_some() && !rl_expert {
+        bail!(
+            "--expert-action is for an RL expert's checkpoint; {} is not one",
+            args.policy
+        );
+    }
     // Loaded before the simulator starts: a bad checkpoint leaves nothing running.
     tch::set_num_threads(args.threads);
     let path = Path::new(&args.policy);
@@ -250,7 +257,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     let rl_policy = if rl_expert {
         let policy =
             ExpertPolicy::load(path).with_context(|| format!("--policy {}", path.display()))?;
-        Some(policy.with_action(args.expert_action))
+        Some(policy.with_action(args.expert_action.unwrap_or_default()))
     } else {
         None
     };

@@ -461,6 +461,22 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     );
     let both = run(&[&one_update[..], &["--init", shipped_s, "--resume"]].concat())?;
     ensure!(both.contains("cannot be used with"), "{both}");
+    // --expert-action is refused for the rule-based expert, before anything starts.
+    let eval_out = out.join("eval");
+    let eval_s = eval_out.to_str().unwrap_or_default();
+    let rule_based = run(&[
+        "eval",
+        "--policy",
+        "expert",
+        "--expert-action",
+        "mean",
+        "--out",
+        eval_s,
+    ])?;
+    ensure!(
+        rule_based.contains("--expert-action is for an RL expert"),
+        "{rule_based}"
+    );
     let _ = std::fs::remove_dir_all(out);
     Ok(())
 }

@@ -164,7 +164,6 @@ impl TrainArgs {
 struct World {
     index: u32,
     name: String,
-    round: u64,
 }
 
 /// How many rounds each world has started, kept in `OUT/rounds.json`: a
@@ -233,18 +232,19 @@ impl Rounds {
 }
 
 impl World {
-    /// Starts round `self.round` of this world: the split (or the chosen
+    /// Starts round `round` of this world: the split (or the chosen
     /// scenarios), each scenario with a seed of its own drawn from the
     /// world's and the round's (`--reseed`), episode numbers that never repeat.
     fn start(
         &self,
+        round: u64,
         args: &TrainArgs,
         root: &Path,
         python: &Path,
         endpoint: &str,
         log: &Path,
     ) -> anyhow::Result<Child> {
-        let seed = args.seed * 7919 + u64::from(self.index) * 1009 + self.round;
+        let seed = args.seed * 7919 + u64::from(self.index) * 1009 + round;
         let mut sim = Command::new(python);
         sim.current_dir(root.join("sim_adapters"))
             .args(["-m", args.sim.module().0, "run", "--world", &self.name])
@@ -253,7 +253,7 @@ impl World {
             .args(["--width", "64", "--height", "64"])
             .args(["--deadline-ms", "600000", "--wait-agents-s", "120"])
             .args(["--reseed", &seed.to_string()])
-            .args(["--first-episode", &(self.round * 1000).to_string()])
+            .args(["--first-episode", &(round * 1000).to_string()])
             .args(["--max-steps", &args.max_episode_steps.to_string()])
             .args(["--deviation-m", &args.deviation_m.to_string()])
             .arg("--end-on-infraction");
@@ -458,17 +458,17 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
             std::thread::Builder::new()
                 .name(format!("world-{index}"))
                 .spawn(move || -> anyhow::Result<()> {
-                    let mut world = World {
+                    let world = World {
                         index,
                         name: format!("rl{index}"),
-                        round: 0,
                     };
                     let log = out.join(format!("world-{index}.log"));
                     while !stopping.load(Ordering::SeqCst) {
-                        world.round = rounds.start(index)?;
+                        let round = rounds.start(index)?;
                         let endpoint = free_endpoint()?;
                         // Stopped when dropped: after this round, or on an error.
-                        let child = Reaped(world.start(&args, &root, &python, &endpoint, &log)?);
+                        let child =
+                            Reaped(world.start(round, &args, &root, &python, &endpoint, &log)?);
                         let mut config = ServeConfig::new(
                             AgentId::new(format!("rl-learner-{index}"))?,
                             WorldId::new(world.name.clone())?,
