@@ -90,25 +90,31 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 T := bench/timed
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	@mkdir -p bench/out && rm -f bench/out/wall.tsv
-	@# Criterion's medians settle in 3 s. Building the benchmark takes about
-	@# 50 s in a fresh clone: the protocol crate alone unifies fewer features
-	@# than the workspace, so serde, syn and the like are compiled again.
-	$(T) codec cargo bench -p detrive-protocol --bench codec -- --warm-up-time 1 --measurement-time 3
+	@# Criterion's medians settle in 2 s; 10,000 bootstrap resamples for the
+	@# intervals instead of its default 100,000 save 7 s. --workspace
+	@# resolves features as the release build did, so the build reuses its
+	@# dependencies (with -p detrive-protocol alone, serde, syn and the like
+	@# were compiled again: 50 s of a fresh clone's bench).
+	$(T) codec cargo bench --workspace --bench codec -- --warm-up-time 1 --measurement-time 2 --nresamples 10000
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
 	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json
-	$(T) models $(PY) agent/tools/bench_models.py --configs compact,cilrs,released-ii --batch 1,8 --iters 10 \
+	@# The compact model is timed in the sweep below. Released-II takes 0.1 s a
+	@# frame: one warm-up iteration and 5 timed ones a point, each side.
+	$(T) models $(PY) agent/tools/bench_models.py --configs cilrs --batch 1,8 --iters 10 \
 	    --json bench/out/models.json
+	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
+	    --json bench/out/models-released.json
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
 	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
-	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --summary-json ../bench/out/sumo.json
+	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --steps 100 --summary-json ../bench/out/sumo.json
 	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
-	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --json bench/out/train-paper.json
+	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --warmup 1 \
+	    --json bench/out/train-paper.json
 	rm -rf bench/out/collect
-	$(T) collect -C sim_adapters ../$(PY) -m detrive_sim.mujoco.collect \
-	    --scenario curve-0 --scenario town-loop-0 --out ../bench/out/collect
+	$(T) collect -C sim_adapters ../$(PY) -m detrive_sim.mujoco.collect --scenario town-loop-0 --out ../bench/out/collect
 	$(PY) bench/report.py
 
 # Every decoder a remote peer reaches: message payloads (decode) and keys

@@ -36,12 +36,14 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--configs", default="compact,released-ii")
     parser.add_argument("--batch", default="1,8")
     parser.add_argument("--iters", type=int, default=20)
+    parser.add_argument("--warmup", type=int, default=3, help="untimed iterations first, each side")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--detrive", type=Path, default=ROOT / "target/release/detrive")
     parser.add_argument("--json", type=Path, help="write the results here")
     parser.add_argument("--train", action="store_true", help="time training steps, not inference")
     args = parser.parse_args(argv)
-    common = ["--batch", args.batch, "--iters", str(args.iters), "--threads", str(args.threads)]
+    common = ["--batch", args.batch, "--iters", str(args.iters), "--warmup", str(args.warmup)]
+    common += ["--threads", str(args.threads)]
     if args.train:
         common.append("--train")
     results = []
