@@ -12,11 +12,11 @@
 //! Zenoh and everything above it a second time: minutes of CI on two cores.
 //!
 //! Both builds' unit graphs (`cargo --unit-graph`, unstable: enabled with
-//! RUSTC_BOOTSTRAP=1, nothing is compiled) are compared here: every
-//! unit that both builds need must be the same unit, its
-//! features, profile and dependencies, recursively. The fix when this fails
-//! is to ask for the listed features in a normal dependency (the workspace
-//! Cargo.toml's `regex-automata` entry is the example).
+//! RUSTC_BOOTSTRAP=1, nothing is compiled) are compared here: every unit
+//! that both builds need must be the same unit, its features, profile and
+//! dependencies, recursively. The fix when this fails is to ask for the
+//! listed features in a normal dependency (the workspace Cargo.toml's
+//! `regex-automata` entry is the example).
 
 use std::collections::{BTreeSet, HashMap};
 use std::hash::{DefaultHasher, Hash, Hasher};
