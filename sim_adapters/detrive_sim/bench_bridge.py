@@ -133,7 +133,9 @@ def _run_bridge(
     detrive: str, width: int, height: int, steps: int, warmup: int, config: Path, metrics: Path
 ) -> tuple[dict[str, float], dict[str, float]]:
     """The round trip's percentiles, and the median of where it goes:
-    ``publish_ms`` (this process: encode the three messages and put them),
+    ``publish_ms`` (this process: make the three messages, encode them and
+    put them; of which ``encode_ms`` encoding and ``put_ms`` the puts, from
+    the runtime's counters),
     ``agent_ms`` (the agent: first part received to action put, its
     ``end_to_end``) and ``assembly_ms`` (first part to last part, in there).
     The first parts arrive while the frame is still being encoded, so only
@@ -201,13 +203,18 @@ def _run_bridge(
                     publish_ms.append((time.perf_counter() - t0) * 1e3)
                 if sim.collect()[spec.vehicle].action is None:
                     raise RuntimeError(f"step {step} got no action")
-            samples = list(sim.counters()[spec.vehicle].round_trip_ms)[warmup:]
+            counters = sim.counters()[spec.vehicle]
+            samples = list(counters.round_trip_ms)[warmup:]
+            encode_ms = list(counters.encode_ms)[warmup:]
+            put_ms = list(counters.put_ms)[warmup:]
     finally:
         session.close()
         agent.wait(30)
     vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
     parts = {
         "publish_ms": statistics.median(publish_ms),
+        "encode_ms": statistics.median(encode_ms),
+        "put_ms": statistics.median(put_ms),
         "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
         "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
     }
@@ -410,7 +417,8 @@ def main(argv: list[str] | None = None) -> int:
         after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]
         rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - after_last  # type: ignore[operator]
         print(
-            f"{name}, median: simulator encodes and puts {where['publish_ms']:.3f} ms; "  # type: ignore[index]
+            f"{name}, median: simulator makes, encodes and puts {where['publish_ms']:.3f} ms "  # type: ignore[index]
+            f"(encoding {where['encode_ms']:.3f}, the puts {where['put_ms']:.3f}); "  # type: ignore[index]
             f"agent, last part to action put {after_last:.3f} ms "
             f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
             f"the rest (transport, delivery) {rest:.3f} ms"

@@ -25,7 +25,7 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import zenoh
 
@@ -51,6 +51,10 @@ class VehicleCounters:
     not_claimed: int = 0
     decode_errors: int = 0
     round_trip_ms: deque = field(default_factory=lambda: deque(maxlen=8192))
+    # Per published step, this process's share: encoding the step's messages,
+    # and putting them into Zenoh (bench_bridge reports both).
+    encode_ms: deque = field(default_factory=lambda: deque(maxlen=8192))
+    put_ms: deque = field(default_factory=lambda: deque(maxlen=8192))
 
 
 @dataclass(frozen=True)
@@ -320,10 +324,21 @@ class Simulator:
         # The small messages first: they reach the agent while the frames
         # are encoded, and the step completes with the last frame
         # (bench_bridge, shared memory off: p50 0.48 -> 0.41 ms, p99 1.78 -> 0.87 ms).
-        self._publishers[keys.speed(w, vid)].put(p.encode(speed))
-        self._publishers[keys.route(w, vid)].put(p.encode(route))
-        for pub, frame in zip(camera_publishers, cameras, strict=True):
-            pub.put(p.encode(frame))
+        outgoing: list[tuple[zenoh.Publisher, Any]] = [
+            (self._publishers[keys.speed(w, vid)], speed),
+            (self._publishers[keys.route(w, vid)], route),
+        ]
+        outgoing += zip(camera_publishers, cameras, strict=True)
+        encode_s = put_s = 0.0
+        for pub, message in outgoing:
+            t0 = time.perf_counter()
+            payload = p.encode(message)
+            t1 = time.perf_counter()
+            pub.put(payload)
+            encode_s += t1 - t0
+            put_s += time.perf_counter() - t1
+        v.counters.encode_ms.append(encode_s * 1e3)
+        v.counters.put_ms.append(put_s * 1e3)
 
     def collect(self) -> dict[p.VehicleId, Applied]:
         """The controls to apply for the current step of every vehicle.

@@ -122,6 +122,10 @@ def test_only_the_current_claimed_action_is_applied(sessions) -> None:
         applied = sim.collect()[EGO]
         assert applied.action is None
         assert not applied.missed_deadline
+        # Each published step left its encoding and put times.
+        c = sim.counters()[EGO]
+        assert len(c.encode_ms) == len(c.put_ms) == 3
+        assert all(ms > 0 for ms in (*c.encode_ms, *c.put_ms))
         pub.undeclare()
     sub.undeclare()
 
