@@ -90,8 +90,9 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 T := bench/timed
 bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
 	@mkdir -p bench/out && rm -f bench/out/wall.tsv
-	@# Criterion's medians settle in 2 s; 10,000 bootstrap resamples for the
-	@# intervals instead of its default 100,000 save 7 s. --workspace
+	@# Criterion's medians settle in 2 s, and 10,000 bootstrap resamples
+	@# (its default: 100,000) serve the intervals: bench/out/wall.tsv's codec
+	@# step, build done, 30 s with 3 s and the default, 20 s so. --workspace
 	@# resolves features as the release build did, so the build reuses its
 	@# dependencies (with -p detrive-protocol alone, serde, syn and the like
 	@# were compiled again: 50 s of a fresh clone's bench).
