@@ -71,8 +71,8 @@ mod learner {
     use detrive_bridge::policy::GroundTruth;
     use detrive_bridge::{Decision, Observation};
     use detrive_protocol::{
-        BirdsEyeView, CollisionTarget, Controls, EgoState, Event, EventKind, Header, NavCommand,
-        Pose3, Route, Speed, VehicleId, WorldId,
+        BirdsEyeView, CollisionTarget, Controls, EgoState, Event, EventKind, ExpertLabel, Header,
+        NavCommand, Pose3, Route, Speed, VehicleId, WorldId,
     };
 
     use super::GENERATOR;
@@ -168,6 +168,7 @@ mod learner {
                     })
                     .collect(),
                 episodes: Vec::new(),
+                expert: None,
             },
             header,
         }
@@ -400,6 +401,67 @@ mod learner {
             assert!((x.throttle - y.throttle).abs() < 1e-4 && (x.brake - y.brake).abs() < 1e-4);
         }
         assert_ne!(together[0].controls, together[1].controls);
+    }
+
+    /// Steps 0..n of vehicles a and b, each labelled with the same expert
+    /// controls: brake 0.5, steer -0.6 (the action (0.25, 0.2)).
+    fn drive_labelled(learner: &Learner, steps: std::ops::Range<u64>) {
+        for step in steps {
+            let batch = ["a", "b"].map(|v| {
+                let mut obs = observation(v, step, Vec::new());
+                obs.ground_truth.expert = Some(ExpertLabel {
+                    header: obs.header.clone(),
+                    expert: "autopilot".to_owned(),
+                    controls: Controls {
+                        steer: -0.6,
+                        throttle: 0.0,
+                        brake: 0.5,
+                    },
+                    waypoints_in_ego_m: Vec::new(),
+                    waypoint_spacing_s: 0.5,
+                    target_speed_mps: 0.0,
+                });
+                obs
+            });
+            learner.act(&batch).unwrap();
+        }
+    }
+
+    #[test]
+    fn imitation_pulls_the_policy_towards_the_experts_labels() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let run = |weight| {
+            let learner = Learner::new(LearnerOptions {
+                imitation_weight: weight,
+                learning_rate: 1e-3,
+                ..options()
+            });
+            // 12 updates of 8 transitions each.
+            drive_labelled(&learner, 0..49);
+            learner.log()
+        };
+        let plain = run(0.0);
+        let imitating = run(5.0);
+        assert_eq!(imitating.len(), 12);
+        for (p, i) in plain.iter().zip(&imitating) {
+            assert_eq!(
+                (p.labelled, i.labelled),
+                (8, 8),
+                "every transition labelled"
+            );
+            assert_eq!(p.imitation_loss, 0.0, "weight 0 adds no term");
+        }
+        // The first update's rollout is the same network's in both runs; the
+        // labels themselves change nothing of it.
+        assert_eq!(plain[0].mean_reward, imitating[0].mean_reward);
+        let nll: Vec<f64> = imitating.iter().map(|l| l.imitation_loss).collect();
+        assert!(nll.iter().all(|x| x.is_finite()), "{nll:?}");
+        assert!(
+            nll[11] < nll[0] - 0.5,
+            "the expert's actions did not grow likelier: {nll:?}"
+        );
     }
 
     #[test]

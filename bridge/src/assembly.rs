@@ -14,8 +14,8 @@
 use std::time::Instant;
 
 use detrive_protocol::{
-    BirdsEyeView, CameraFrame, EgoState, Episode, Event, Header, Privileged, Route, SensorId,
-    SensorSpec, Speed,
+    BirdsEyeView, CameraFrame, EgoState, Episode, Event, ExpertLabel, Header, Privileged, Route,
+    SensorId, SensorSpec, Speed,
 };
 
 use crate::policy::{GroundTruth, Observation};
@@ -38,6 +38,8 @@ pub enum Part {
     Bev(BirdsEyeView<'static>),
     /// The true ego state (ground truth).
     Ego(EgoState),
+    /// The expert's label (ground truth).
+    Expert(ExpertLabel),
 }
 
 impl Part {
@@ -49,6 +51,7 @@ impl Part {
             Self::Route(m) => &m.header,
             Self::Bev(m) => &m.header,
             Self::Ego(m) => &m.header,
+            Self::Expert(m) => &m.header,
         }
     }
 }
@@ -92,6 +95,7 @@ struct Partial {
     route: Option<Route>,
     bev: Option<BirdsEyeView<'static>>,
     ego: Option<EgoState>,
+    expert: Option<ExpertLabel>,
 }
 
 impl Partial {
@@ -101,6 +105,7 @@ impl Partial {
             && self.cameras.iter().all(Option::is_some)
             && (!needs.bev || self.bev.is_some())
             && (!needs.ego || self.ego.is_some())
+            && (!needs.expert || self.expert.is_some())
     }
 }
 
@@ -109,6 +114,7 @@ impl Partial {
 struct Needs {
     bev: bool,
     ego: bool,
+    expert: bool,
 }
 
 /// Assembles the observations of one vehicle.
@@ -147,12 +153,13 @@ impl Assembler {
     }
 
     /// Also waits for these kinds of ground truth in every observation
-    /// (`Bev` and `Ego` are assembled; the other kinds are not part of an
-    /// observation and are ignored).
+    /// (`Bev`, `Ego` and `Expert` are assembled; ground-truth objects are
+    /// not part of an observation and are ignored).
     pub fn requiring(mut self, ground_truth: &[Privileged]) -> Self {
         self.needs = Needs {
             bev: ground_truth.contains(&Privileged::Bev),
             ego: ground_truth.contains(&Privileged::Ego),
+            expert: ground_truth.contains(&Privileged::Expert),
         };
         self
     }
@@ -198,7 +205,7 @@ impl Assembler {
                     return false;
                 }
             },
-            Part::Speed(_) | Part::Route(_) | Part::Bev(_) | Part::Ego(_) => None,
+            Part::Speed(_) | Part::Route(_) | Part::Bev(_) | Part::Ego(_) | Part::Expert(_) => None,
         };
         let partial = match &mut self.partial {
             Some(p) if (p.episode, p.step) == (episode, step) => p,
@@ -219,6 +226,7 @@ impl Assembler {
                     route: None,
                     bev: None,
                     ego: None,
+                    expert: None,
                 })
             }
         };
@@ -232,6 +240,7 @@ impl Assembler {
             Part::Route(route) => partial.route = Some(route),
             Part::Bev(bev) => partial.bev = Some(bev),
             Part::Ego(ego) => partial.ego = Some(ego),
+            Part::Expert(label) => partial.expert = Some(label),
         }
         if !partial.is_complete(self.needs) {
             return false;
@@ -243,6 +252,7 @@ impl Assembler {
             route: Some(route),
             bev,
             ego,
+            expert,
             ..
         }) = self.partial.take()
         else {
@@ -251,6 +261,7 @@ impl Assembler {
         let mut ground_truth = std::mem::take(&mut self.pending);
         ground_truth.bev = bev;
         ground_truth.ego = ego;
+        ground_truth.expert = expert;
         if let Some(old) = self.ready.take() {
             self.counts.superseded += 1;
             // Its events are not lost with it: they come first.
@@ -456,6 +467,36 @@ mod tests {
         }
         let second = a.take_ready().unwrap().observation;
         assert_eq!(second.ground_truth.events, vec![event(0, 1, 3.0)]);
+    }
+
+    fn expert(episode: u64, step: u64, steer: f32) -> Part {
+        Part::Expert(ExpertLabel {
+            header: header(episode, step),
+            expert: "autopilot".to_owned(),
+            controls: detrive_protocol::Controls {
+                steer,
+                throttle: 0.5,
+                brake: 0.0,
+            },
+            waypoints_in_ego_m: Vec::new(),
+            waypoint_spacing_s: 0.5,
+            target_speed_mps: 6.0,
+        })
+    }
+
+    #[test]
+    fn an_expert_label_completes_the_observation_that_asks_for_it() {
+        let mut a = Assembler::new(&sensors()).requiring(&[Privileged::Ego, Privileged::Expert]);
+        let now = Instant::now();
+        for part in [camera(0, 1, "front"), speed(0, 1), route(0, 1), ego(0, 1)] {
+            assert!(!a.push(part, now), "complete without its expert label");
+        }
+        // A label of another step is not this step's.
+        assert!(!a.push(expert(0, 0, 0.9), now));
+        assert!(a.push(expert(0, 1, -0.25), now));
+        let got = a.take_ready().unwrap().observation.ground_truth;
+        assert_eq!(got.expert.unwrap().controls.steer, -0.25);
+        assert_eq!(a.counts().stale_parts, 1);
     }
 
     #[test]

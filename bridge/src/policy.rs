@@ -4,7 +4,8 @@
 use std::time::Duration;
 
 use detrive_protocol::{
-    BirdsEyeView, CameraFrame, Controls, EgoState, Episode, Event, Header, Route, Speed,
+    BirdsEyeView, CameraFrame, Controls, EgoState, Episode, Event, ExpertLabel, Header, Route,
+    Speed,
 };
 
 /// Everything an agent sees of one vehicle at one step: one message from
@@ -33,6 +34,10 @@ pub struct GroundTruth {
     pub bev: Option<BirdsEyeView<'static>>,
     /// The true ego state of the same step, when asked for.
     pub ego: Option<EgoState>,
+    /// The expert's label of the same step (its controls, and waypoints if
+    /// the simulator rolled it out), when asked for: for a learner that
+    /// imitates the expert.
+    pub expert: Option<ExpertLabel>,
     /// The vehicle's events since its previous observation, in arrival
     /// order: what happened during the previous step (collisions, red
     /// lights, progress), when asked for.

@@ -14,8 +14,8 @@ use std::time::{Duration, Instant};
 
 use detrive_protocol::keys::{Key, Pattern};
 use detrive_protocol::{
-    AgentId, BirdsEyeView, CameraFrame, EgoState, Episode, Event, Privileged, Route, Speed,
-    StepMode, VehicleId, WorldId, codec,
+    AgentId, BirdsEyeView, CameraFrame, EgoState, Episode, Event, ExpertLabel, Privileged, Route,
+    Speed, StepMode, VehicleId, WorldId, codec,
 };
 use zenoh::Session;
 use zenoh::pubsub::Publisher;
@@ -57,7 +57,7 @@ pub struct ServeConfig {
     /// agent stops (a link that drops for a moment takes it with it); zero
     /// stops at once.
     pub exit_grace: Duration,
-    /// Ground truth every observation waits for (`Bev`, `Ego`), for a
+    /// Ground truth every observation waits for (`Bev`, `Ego`, `Expert`), for a
     /// learner or an expert; empty for an agent under evaluation.
     pub ground_truth: Vec<Privileged>,
     /// Deliver each vehicle's events and episode messages with its next
@@ -128,6 +128,10 @@ fn decode_part(key: &Key, payload: &[u8]) -> Option<Result<Part, codec::CodecErr
             kind: Privileged::Ego,
             ..
         } => codec::decode::<EgoState>(payload).map(Part::Ego),
+        Key::Privileged {
+            kind: Privileged::Expert,
+            ..
+        } => codec::decode::<ExpertLabel>(payload).map(Part::Expert),
         _ => return None,
     })
 }

@@ -52,7 +52,11 @@ __all__ = [
 
 log = logging.getLogger("detrive_sim.episodes")
 
-PRIVILEGED = ("objects", "bev", "expert", "ego")
+# ``expert-controls`` is the expert's label without its waypoints: the
+# waypoints come from a rollout of the expert on a copy of the world (about
+# 30 ms a step in MuJoCo), which an RL learner imitating the expert's
+# controls does not need. It is published on the ``expert`` key.
+PRIVILEGED = ("objects", "bev", "expert", "expert-controls", "ego")
 
 
 @dataclass
@@ -337,7 +341,8 @@ def add_run_args(run: argparse.ArgumentParser, *, world: str) -> None:
         "--privileged",
         type=parse_privileged,
         default=(),
-        help="comma-separated: objects, bev, expert, ego",
+        help="comma-separated: objects, bev, expert (controls and waypoints from a rollout), "
+        "expert-controls (the same label without the waypoints: no rollout), ego",
     )
     run.add_argument("--wait-agents-s", type=float, default=60.0, help="how long to wait for agents' claims")
     run.add_argument("--max-steps", type=int, help="end each episode after N steps")
@@ -582,4 +587,6 @@ def parse_privileged(value: str) -> tuple[str, ...]:
             raise argparse.ArgumentTypeError(
                 f"unknown privileged topic {v!r}; choose from {', '.join(PRIVILEGED)}"
             )
+    if "expert" in chosen and "expert-controls" in chosen:
+        raise argparse.ArgumentTypeError("expert and expert-controls share the expert key: choose one")
     return chosen

@@ -639,6 +639,24 @@ def test_expert_labels_are_four_waypoints_ahead_half_a_second_apart() -> None:
     assert all(abs(y) < 1.0 for _, y in labels)
 
 
+def test_expert_controls_label_the_step_like_the_full_label_without_its_rollout() -> None:
+    from detrive_sim.mujoco.privileged import Privileged
+
+    world = World(Scenario("t-ctl", "straight", (EgoRoute(("a", "b"), lane=1),), seed=8))
+    drive(world, lambda w: expert.decide_for(w, 0).controls, 40)
+    header = p.Header("w", "ego0", 0, 40, world.time_s, 0)
+    (full,) = Privileged(world, ("expert",)).messages(0, header)
+    (cheap,) = Privileged(world, ("expert-controls",)).messages(0, header)
+    assert (len(full.waypoints_in_ego_m), len(cheap.waypoints_in_ego_m)) == (4, 0)
+    assert cheap.controls == full.controls
+    assert cheap.target_speed_mps == full.target_speed_mps
+    wire = p.encode(cheap)  # valid on the wire without waypoints
+    assert p.encode(p.decode(wire, p.ExpertLabel)) == wire
+    assert episodes.parse_privileged("bev,ego,expert-controls") == ("bev", "ego", "expert-controls")
+    with pytest.raises(argparse.ArgumentTypeError, match="choose one"):
+        episodes.parse_privileged("expert,expert-controls")
+
+
 # --- the expert on the validation suite ----------------------------------------------
 
 

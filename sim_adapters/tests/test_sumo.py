@@ -324,6 +324,10 @@ def test_privileged_messages_encode_and_describe_the_scene(tmp_path) -> None:
         label = messages["ExpertLabel"]
         assert len(label.waypoints_in_ego_m) == 4
         assert all(w[0] >= 0.0 for w in label.waypoints_in_ego_m)  # ahead (x forward)
+        # The controls alone (no rollout): the same decision, no waypoints.
+        (cheap,) = Privileged(world, ("expert-controls",)).messages(0, header)
+        assert cheap.controls == label.controls
+        assert cheap.waypoints_in_ego_m == []
     finally:
         world.close()
 

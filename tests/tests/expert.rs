@@ -120,6 +120,36 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         "seed 6 trained like seed 5"
     );
 
+    // Imitating the rule-based expert: the world labels every step with its
+    // controls, and the update learns them too. The first rollout is the
+    // same network's, so it drives the same; the weights come out otherwise.
+    let i = out_dir("imitate");
+    let progress = train(&i, &["--updates", "2", "--seed", "5", "--imitate", "1"])?;
+    ensure!(
+        progress.contains("imitation NLL"),
+        "no imitation in the progress line:\n{progress}"
+    );
+    let log_i = log(&i)?;
+    for line in &log_i {
+        assert_eq!(
+            line["labelled"], line["samples"],
+            "a step without its label"
+        );
+        ensure!(
+            line["imitation_loss"]
+                .as_f64()
+                .is_some_and(|x| x.is_finite() && x != 0.0)
+        );
+    }
+    for line in &log_a {
+        assert_eq!(line["labelled"], 0, "labels without --imitate");
+    }
+    assert_eq!(log_i[0]["mean_reward"], log_a[0]["mean_reward"]);
+    ensure!(
+        tensor_bytes(&i.join("last.safetensors"))? != ta,
+        "imitation changed nothing"
+    );
+
     // Without --resume an existing run is refused; with it, it goes on.
     let refused = train(&a, &["--updates", "1", "--seed", "5"]);
     let message = format!("{:?}", refused.err());
@@ -443,6 +473,8 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     let one_update = ["expert", "train", "--out", out_s, "--updates", "1"];
     let nothing = run(&[&one_update[..], &["--resume"]].concat())?;
     ensure!(nothing.contains("last.safetensors"), "{nothing}");
+    let negative = run(&[&one_update[..], &["--imitate=-1"]].concat())?;
+    ensure!(negative.contains("weight of 0 or more"), "{negative}");
     let sumo_anywhere =
         run(&[&one_update[..], &["--sim", "sumo", "--start", "anywhere"]].concat())?;
     ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");

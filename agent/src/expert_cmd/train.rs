@@ -86,6 +86,14 @@ pub struct TrainArgs {
     /// Adam's learning rate.
     #[arg(long, default_value_t = 3e-4)]
     lr: f64,
+    /// Also imitate the rule-based expert, with this weight: the worlds
+    /// label every step with the expert's controls (no rollout), and each
+    /// update adds the negative log-likelihood of those actions under the
+    /// policy to PPO's loss. The policy still drives (DAgger's rule: the
+    /// labels are on the states it visits). 0: PPO alone, as Roach; a
+    /// warm start for PPO with, say, 1, then `--init` it at 0.
+    #[arg(long, default_value_t = 0.0, value_name = "WEIGHT")]
+    imitate: f64,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
     /// 192 px view max-pooled 2x), 192 (Roach's) or 48 (tests).
     #[arg(long, default_value = "96", value_parser = ["48", "96", "192"])]
@@ -116,6 +124,7 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         epochs: args.epochs,
         minibatch: args.minibatch,
         learning_rate: args.lr,
+        imitation_weight: args.imitate,
         bev_size: args.bev_size.parse().unwrap_or(96),
         ..LearnerOptions::default()
     }
@@ -164,6 +173,8 @@ impl TrainArgs {
 struct World {
     index: u32,
     name: String,
+    /// Publishes the rule-based expert's label of every step (`--imitate`).
+    labels: bool,
 }
 
 /// How many rounds each world has started, kept in `OUT/rounds.json`: a
@@ -234,7 +245,8 @@ impl Rounds {
 impl World {
     /// Starts round `round` of this world: the split (or the chosen
     /// scenarios), each scenario with a seed of its own drawn from the
-    /// world's and the round's (`--reseed`), episode numbers that never repeat.
+    /// world's and the round's (`--reseed`), episode numbers that never
+    /// repeat.
     fn start(
         &self,
         round: u64,
@@ -248,7 +260,12 @@ impl World {
         let mut sim = Command::new(python);
         sim.current_dir(root.join("sim_adapters"))
             .args(["-m", args.sim.module().0, "run", "--world", &self.name])
-            .args(["--listen", endpoint, "--privileged", "bev,ego"])
+            .args(["--listen", endpoint, "--privileged"])
+            .arg(if self.labels {
+                "bev,ego,expert-controls"
+            } else {
+                "bev,ego"
+            })
             .args(["--vehicles", &args.vehicles.to_string()])
             .args(["--width", "64", "--height", "64"])
             .args(["--deadline-ms", "600000", "--wait-agents-s", "120"])
@@ -288,8 +305,16 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let [collision, red, blocked, other, completed] = line.terminations;
     let elapsed = started.elapsed().as_secs_f64();
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
+    let imitation = if line.labelled > 0 {
+        format!(
+            ", imitation NLL {:.3} ({} labelled)",
+            line.imitation_loss, line.labelled
+        )
+    } else {
+        String::new()
+    };
     format!(
-        "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other} (off the route {}), completed {completed}), KL {:.4}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
+        "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other} (off the route {}), completed {completed}), KL {:.4}{imitation}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
         line.update,
         line.total_steps,
         line.samples as f64 / (line.rollout_s + line.update_s).max(1e-9),
@@ -319,6 +344,9 @@ impl Budget {
 pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
     if args.updates.is_none() && args.minutes.is_none() {
         bail!("give a budget: --updates N and/or --minutes M");
+    }
+    if !(args.imitate.is_finite() && args.imitate >= 0.0) {
+        bail!("--imitate {}: give a weight of 0 or more", args.imitate);
     }
     args.start()?; // refused before anything starts
     let (root, python) = project_python(args.python.clone())?;
@@ -447,6 +475,8 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
         out.display()
     );
     let rounds = Arc::new(Rounds::open(&out, args.resume)?);
+    // The learner's weight, not the flag's: a resumed run keeps its checkpoint's.
+    let labels = learner.options().imitation_weight > 0.0;
     let args = Arc::new(args);
     let mut threads = Vec::new();
     for index in 0..args.worlds {
@@ -461,6 +491,7 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                     let world = World {
                         index,
                         name: format!("rl{index}"),
+                        labels,
                     };
                     let log = out.join(format!("world-{index}.log"));
                     while !stopping.load(Ordering::SeqCst) {
@@ -474,6 +505,9 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                             WorldId::new(world.name.clone())?,
                         );
                         config.ground_truth = vec![Privileged::Bev, Privileged::Ego];
+                        if world.labels {
+                            config.ground_truth.push(Privileged::Expert);
+                        }
                         // A world's vehicles are served together (in lockstep
                         // each has a step every time): served one by one, which
                         // of them acted after an update depended on timing.

@@ -35,7 +35,9 @@ use super::beta::Beta;
 use super::expert::{ADAM_T_KEY, LOG_KEY};
 use super::net::{RoachConfig, RoachPolicy};
 use super::observe::{Outcome, Prepared, STATE_DIM, inputs, prepare};
-use super::ppo::{PpoCoefficients, exploration_loss, exploration_marks, ppo_loss};
+use super::ppo::{
+    PpoCoefficients, expert_action, exploration_loss, exploration_marks, imitation_loss, ppo_loss,
+};
 use super::reward::{RewardConfig, StepState, Termination};
 use super::rng::SplitMix64;
 use crate::model::checkpoint::{self, CheckpointError};
@@ -77,6 +79,12 @@ pub struct LearnerOptions {
     /// The initial policy's mean acceleration (see
     /// [`RoachPolicy::set_initial_action`]).
     pub initial_acceleration: f64,
+    /// Weight of the imitation term (the negative log-likelihood of the
+    /// rule-based expert's actions on the visited states, from the labels
+    /// the simulator publishes beside each observation); 0 is pure PPO,
+    /// Roach's rule.
+    #[serde(default)]
+    pub imitation_weight: f64,
     /// The reward's constants.
     #[serde(skip, default)]
     pub reward: RewardConfig,
@@ -110,6 +118,7 @@ impl Default for LearnerOptions {
             blocked_steps: 200,
             bev_size: 96,
             initial_acceleration: 0.5,
+            imitation_weight: 0.0,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
             wait_timeout: default_wait(),
@@ -138,6 +147,9 @@ struct Open {
     /// episode's speed and position say nothing of how this one ended).
     terms: StepState,
     action: [f32; 2],
+    /// The rule-based expert's action at this step, if the simulator
+    /// labelled it (the imitation term's target).
+    expert: Option<[f32; 2]>,
     log_prob: f32,
     value: f32,
     episode: u64,
@@ -195,6 +207,13 @@ pub struct UpdateLog {
     pub approx_kl: f64,
     /// Mean clip fraction.
     pub clip_fraction: f64,
+    /// The imitation term (negative log-likelihood of the expert's actions),
+    /// averaged over the minibatches run; 0 without imitation.
+    #[serde(default)]
+    pub imitation_loss: f64,
+    /// Transitions with an expert label (0 without imitation).
+    #[serde(default)]
+    pub labelled: usize,
     /// Epochs run (fewer than asked when the KL stopped it).
     pub epochs: usize,
     /// Seconds the rollout took (since the previous update).
@@ -368,6 +387,11 @@ impl Learner {
         self.lock().log.clone()
     }
 
+    /// The settings it trains with.
+    pub fn options(&self) -> &LearnerOptions {
+        &self.options
+    }
+
     /// Updates done.
     pub fn updates(&self) -> u64 {
         self.lock().updates
@@ -472,6 +496,9 @@ impl Learner {
                 state: p.state,
                 terms: p.step,
                 action,
+                expert: batch[i].ground_truth.expert.as_ref().map(|e| {
+                    expert_action(e.controls.throttle, e.controls.brake, e.controls.steer)
+                }),
                 log_prob: log_probs[i],
                 value: values[i],
                 episode: batch[i].header.episode,
@@ -663,9 +690,25 @@ impl State {
                 .view([n as i64, 2])
         };
         let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
+        let labelled = rows.iter().filter(|r| r.open.expert.is_some()).count();
+        let imitate = o.imitation_weight > 0.0 && labelled > 0;
+        let expert = Tensor::from_slice(
+            &rows
+                .iter()
+                .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
+                .collect::<Vec<f32>>(),
+        )
+        .view([n as i64, 2]);
+        let expert_mask = Tensor::from_slice(
+            &rows
+                .iter()
+                .map(|r| f32::from(u8::from(r.open.expert.is_some())))
+                .collect::<Vec<f32>>(),
+        );
         let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
         let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
+        let mut imitation_sum = 0.0;
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
         let mut order: Vec<i64> = (0..n as i64).collect();
         'epochs: for epoch in 0..o.epochs {
@@ -701,7 +744,16 @@ impl State {
                     prior_beta.index_select(0, &idx),
                 );
                 let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
-                let total = &loss.total + o.exploration_weight * explore;
+                let mut total = &loss.total + o.exploration_weight * explore;
+                if imitate {
+                    let imitation = imitation_loss(
+                        &out.dist,
+                        &expert.index_select(0, &idx),
+                        &expert_mask.index_select(0, &idx),
+                    );
+                    imitation_sum += imitation.double_value(&[]);
+                    total += o.imitation_weight * imitation;
+                }
                 self.adam.zero_grad();
                 total.backward();
                 self.adam.step();
@@ -731,6 +783,8 @@ impl State {
             entropy: entropy_sum / m,
             approx_kl,
             clip_fraction: clip_sum / m,
+            imitation_loss: imitation_sum / m,
+            labelled,
             epochs: epochs_run,
             rollout_s,
             update_s: started.elapsed().as_secs_f64(),

@@ -138,6 +138,35 @@ pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
     (kl * mask).sum(Kind::Float) / marked
 }
 
+/// Expert actions are kept this far inside (0, 1) for the imitation term:
+/// a Beta whose concentrations exceed 1 (every distribution of this
+/// policy) has log-density minus infinity on the boundary, so a full brake
+/// or a full steering lock would otherwise give the term an unbounded pull.
+pub const IMITATION_MARGIN: f32 = 0.01;
+
+/// The policy's action for the controls an expert applied: the inverse of
+/// Roach's mapping ([`super::learner::controls`]) with the acceleration
+/// throttle - brake, kept [`IMITATION_MARGIN`] inside (0, 1).
+pub fn expert_action(throttle: f32, brake: f32, steer: f32) -> [f32; 2] {
+    let inside = |x: f32| x.clamp(IMITATION_MARGIN, 1.0 - IMITATION_MARGIN);
+    let acceleration = (throttle - brake).clamp(-1.0, 1.0);
+    [
+        inside((acceleration + 1.0) / 2.0),
+        inside((steer.clamp(-1.0, 1.0) + 1.0) / 2.0),
+    ]
+}
+
+/// The imitation term: the negative log-likelihood of the expert's actions
+/// (`expert`, [n, 2]) under the policy, averaged over the samples `mask`
+/// marks ([n], 1.0 where the simulator labelled the step); zero when none
+/// is marked. Behaviour cloning on the states the policy itself visits,
+/// which is DAgger's rule with the learner always driving.
+pub fn imitation_loss(policy: &Beta, expert: &Tensor, mask: &Tensor) -> Tensor {
+    let nll = -policy.log_prob(expert);
+    let marked = mask.sum(Kind::Float).clamp_min(1.0);
+    (nll * mask).sum(Kind::Float) / marked
+}
+
 /// Roach's exploration prior of a termination, per action dimension
 /// (acceleration, steer): the Beta parameters the steps before it are
 /// pulled towards, `None` for a dimension it says nothing of. Brake before
@@ -303,6 +332,43 @@ mod tests {
         // The steer of row 0 (uniform already) and the acceleration of row 1.
         assert!(close(at([0.0, 1.0, 1.0, 0.0]), 0.0));
         assert!(close(at([0.0; 4]), 0.0));
+    }
+
+    #[test]
+    fn the_imitation_term_is_the_experts_negative_log_likelihood_on_labelled_samples() {
+        // Row 0: acceleration Beta(2, 3), steer uniform; row 1: Beta(3, 2)
+        // for both.
+        let alpha = Tensor::from_slice(&[2.0_f32, 1.0, 3.0, 3.0]).view([2, 2]);
+        let beta = Tensor::from_slice(&[3.0_f32, 1.0, 2.0, 2.0]).view([2, 2]);
+        let policy = Beta::new(alpha, beta);
+        // Beta(2, 3) at 0.4: 12 * 0.4 * 0.6^2 = 1.728; the uniform's density
+        // is 1. Beta(3, 2) at 0.5: 12 * 0.25 * 0.5 = 1.5, twice.
+        let expert = Tensor::from_slice(&[0.4_f32, 0.9, 0.5, 0.5]).view([2, 2]);
+        let at = |mask: [f32; 2]| {
+            imitation_loss(&policy, &expert, &Tensor::from_slice(&mask)).double_value(&[]) as f32
+        };
+        let (row0, row1) = (-(1.728_f32.ln()), -2.0 * 1.5_f32.ln());
+        assert!(close(at([1.0, 0.0]), row0));
+        assert!(close(at([0.0, 1.0]), row1));
+        assert!(close(at([1.0, 1.0]), (row0 + row1) / 2.0));
+        assert!(close(at([0.0, 0.0]), 0.0));
+    }
+
+    #[test]
+    fn expert_controls_map_to_actions_as_roach_kept_inside_the_interval() {
+        let [a, s] = expert_action(0.5, 0.0, -0.5);
+        assert!(close(a, 0.75) && close(s, 0.25), "{a} {s}");
+        // Braking is negative acceleration; the ends stay a margin inside.
+        let [a, s] = expert_action(0.0, 1.0, 1.0);
+        assert!(
+            close(a, IMITATION_MARGIN) && close(s, 1.0 - IMITATION_MARGIN),
+            "{a} {s}"
+        );
+        let [a, _] = expert_action(0.0, 0.3, 0.0);
+        assert!(close(a, 0.35), "{a}");
+        // The round trip through Roach's mapping gives the controls back.
+        let c = super::super::learner::controls(expert_action(0.6, 0.0, 0.2));
+        assert!(close(c.throttle, 0.6) && close(c.brake, 0.0) && close(c.steer, 0.2));
     }
 
     #[test]

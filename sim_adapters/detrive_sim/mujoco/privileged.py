@@ -54,9 +54,10 @@ class Privileged:
             state = groundtruth.ego_state(world, i, header, self.previous_velocity[i])
             self.previous_velocity[i] = np.array(state.velocity_in_ego_mps)
             out.append(state)
-        if "expert" in self.topics:
+        if "expert" in self.topics or "expert-controls" in self.topics:
             decision = expert_mod.decide_for(world, i)
-            waypoints = expert_mod.waypoint_labels(world, i)
+            rollout = "expert" in self.topics
+            waypoints = expert_mod.waypoint_labels(world, i) if rollout else []
             out.append(
                 p.ExpertLabel(
                     header,

@@ -206,14 +206,15 @@ class Privileged:
                     ego.applied,
                 )
             )
-        if "expert" in self.topics:
+        if "expert" in self.topics or "expert-controls" in self.topics:
             decision = expert_mod.decide_for(world, i)
+            rollout = "expert" in self.topics
             out.append(
                 p.ExpertLabel(
                     header,
                     expert_mod.EXPERT_NAME,
                     decision.controls,
-                    expert_mod.waypoint_labels(world, i),
+                    expert_mod.waypoint_labels(world, i) if rollout else [],
                     0.5,
                     decision.target_speed_mps,
                 )
