@@ -130,14 +130,18 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     """The RL expert's training log (``expert_log.json``: one entry per PPO
     update) as three panels over environment steps: mean reward per step
     and the returns of the trajectories that ended; terminations by kind;
-    the KL estimate and the entropy."""
+    the KL estimate and the entropy; and, for a run that imitates the
+    rule-based expert (``expert train --imitate``), a fourth: the imitation
+    term, the expert actions' negative log-likelihood."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     steps = [u["total_steps"] for u in log]
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    imitating = any(u.get("labelled", 0) > 0 for u in log)
+    panels = 4 if imitating else 3
+    fig, axes = plt.subplots(panels, 1, figsize=(8, 3 * panels), sharex=True)
     ax = axes[0]
     ax.plot(steps, [u["mean_reward"] for u in log], "o-", color="tab:blue", label="reward per step")
     ax.set_ylabel("reward per step")
@@ -181,9 +185,15 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     twin = axes[2].twinx()
     twin.plot(steps, [u["entropy"] for u in log], "s-", color="tab:green", label="entropy")
     twin.set_ylabel("entropy")
-    axes[2].set_xlabel("environment steps (all vehicles)")
     axes[2].legend(loc="upper left")
     twin.legend(loc="upper right")
+    if imitating:
+        labelled = [(s, u["imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("labelled")]
+        axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red")
+        axes[3].set_ylabel("imitation NLL")
+        axes[3].set_title("negative log-likelihood of the rule-based expert's actions", fontsize=9)
+        axes[3].grid(alpha=0.3)
+    axes[-1].set_xlabel("environment steps (all vehicles)")
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)

@@ -31,3 +31,27 @@ def test_the_plot_is_a_png_over_the_map(tmp_path) -> None:
     plots.trajectory_png(path, road, route, trace, score)
     assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     assert [f.name for f in path.parent.iterdir()] == ["r.png"], "no partial file left"
+
+
+def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_path) -> None:
+    def entry(update: int, labelled: int) -> dict:
+        return {
+            "total_steps": 1024 * update,
+            "mean_reward": 0.1 * update,
+            "trajectory_returns": [-5.0, 3.0 * update],
+            "terminations": [1, 0, 0, 2, 1],
+            "deviations": 1,
+            "approx_kl": 0.01,
+            "entropy": -1.0,
+            "imitation_loss": 1.0 / update if labelled else 0.0,
+            "labelled": labelled,
+        }
+
+    def height(path) -> int:  # the PNG's IHDR
+        return int.from_bytes(path.read_bytes()[20:24], "big")
+
+    plain, imitating = tmp_path / "plain.png", tmp_path / "imitating.png"
+    plots.reward_curves_png([entry(k, 0) for k in (1, 2, 3)], plain)
+    plots.reward_curves_png([entry(k, 1024) for k in (1, 2, 3)], imitating)
+    # Three panels of 3 inches at 90 dpi, or four.
+    assert (height(plain), height(imitating)) == (810, 1080)
