@@ -432,19 +432,22 @@ mod learner {
         let _turn = GENERATOR
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let run = |weight| {
+        // The imitating run never stops its epochs early (target KL 0).
+        let run = |weight, target_kl| {
             let learner = Learner::new(LearnerOptions {
                 imitation_weight: weight,
                 learning_rate: 1e-3,
+                target_kl,
                 ..options()
             });
             // 12 updates of 8 transitions each.
             drive_labelled(&learner, 0..49);
             learner.log()
         };
-        let plain = run(0.0);
-        let imitating = run(5.0);
+        let plain = run(0.0, LearnerOptions::default().target_kl);
+        let imitating = run(5.0, 0.0);
         assert_eq!(imitating.len(), 12);
+        assert!(imitating.iter().all(|l| l.epochs == 2), "an early stop");
         for (p, i) in plain.iter().zip(&imitating) {
             assert_eq!(
                 (p.labelled, i.labelled),
@@ -456,11 +459,11 @@ mod learner {
         // The first update's rollout is the same network's in both runs; the
         // labels themselves change nothing of it.
         assert_eq!(plain[0].mean_reward, imitating[0].mean_reward);
-        let nll: Vec<f64> = imitating.iter().map(|l| l.imitation_loss).collect();
-        assert!(nll.iter().all(|x| x.is_finite()), "{nll:?}");
+        let l1: Vec<f64> = imitating.iter().map(|l| l.imitation_loss).collect();
+        assert!(l1.iter().all(|x| x.is_finite()), "{l1:?}");
         assert!(
-            nll[11] < nll[0] - 0.5,
-            "the expert's actions did not grow likelier: {nll:?}"
+            l1[11] < l1[0] / 3.0,
+            "the mode did not come nearer the expert's action: {l1:?}"
         );
     }
 

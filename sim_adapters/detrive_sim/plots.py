@@ -132,7 +132,7 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     and the returns of the trajectories that ended; terminations by kind;
     the KL estimate and the entropy; and, for a run that imitates the
     rule-based expert (``expert train --imitate``), a fourth: the imitation
-    term, the expert actions' negative log-likelihood."""
+    term, the L1 distance of the policy's mode to the expert's actions."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -190,8 +190,8 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     if imitating:
         labelled = [(s, u["imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("labelled")]
         axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red")
-        axes[3].set_ylabel("imitation NLL")
-        axes[3].set_title("negative log-likelihood of the rule-based expert's actions", fontsize=9)
+        axes[3].set_ylabel("imitation L1")
+        axes[3].set_title("L1 distance of the policy's mode to the rule-based expert's action", fontsize=9)
         axes[3].grid(alpha=0.3)
     axes[-1].set_xlabel("environment steps (all vehicles)")
     fig.tight_layout()

@@ -126,7 +126,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     let i = out_dir("imitate");
     let progress = train(&i, &["--updates", "2", "--seed", "5", "--imitate", "1"])?;
     ensure!(
-        progress.contains("imitation NLL"),
+        progress.contains("imitation L1"),
         "no imitation in the progress line:\n{progress}"
     );
     let log_i = log(&i)?;
@@ -475,6 +475,8 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     ensure!(nothing.contains("last.safetensors"), "{nothing}");
     let negative = run(&[&one_update[..], &["--imitate=-1"]].concat())?;
     ensure!(negative.contains("weight of 0 or more"), "{negative}");
+    let kl = run(&[&one_update[..], &["--target-kl=-0.1"]].concat())?;
+    ensure!(kl.contains("0 (off) or more"), "{kl}");
     let sumo_anywhere =
         run(&[&one_update[..], &["--sim", "sumo", "--start", "anywhere"]].concat())?;
     ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");

@@ -86,10 +86,16 @@ pub struct TrainArgs {
     /// Adam's learning rate.
     #[arg(long, default_value_t = 3e-4)]
     lr: f64,
+    /// Stop an update's passes once the KL estimate between the rollout's
+    /// policy and the updated one passes 1.5 times this (PPO's early stop);
+    /// 0 never stops early (imitation with a large --imitate changes the
+    /// policy more per update than PPO alone).
+    #[arg(long, default_value_t = 0.03)]
+    target_kl: f64,
     /// Also imitate the rule-based expert, with this weight: the worlds
     /// label every step with the expert's controls (no rollout), and each
-    /// update adds the negative log-likelihood of those actions under the
-    /// policy to PPO's loss. The policy still drives (DAgger's rule: the
+    /// update adds the L1 distance between the policy's mode (the action it
+    /// drives with) and those actions to PPO's loss. The policy still drives (DAgger's rule: the
     /// labels are on the states it visits). 0: PPO alone, as Roach; a
     /// warm start for PPO with, say, 1, then `--init` it at 0.
     #[arg(long, default_value_t = 0.0, value_name = "WEIGHT")]
@@ -125,6 +131,7 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         minibatch: args.minibatch,
         learning_rate: args.lr,
         imitation_weight: args.imitate,
+        target_kl: args.target_kl,
         bev_size: args.bev_size.parse().unwrap_or(96),
         ..LearnerOptions::default()
     }
@@ -307,7 +314,7 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
     let imitation = if line.labelled > 0 {
         format!(
-            ", imitation NLL {:.3} ({} labelled)",
+            ", imitation L1 {:.3} ({} labelled)",
             line.imitation_loss, line.labelled
         )
     } else {
@@ -347,6 +354,9 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
     }
     if !(args.imitate.is_finite() && args.imitate >= 0.0) {
         bail!("--imitate {}: give a weight of 0 or more", args.imitate);
+    }
+    if !(args.target_kl.is_finite() && args.target_kl >= 0.0) {
+        bail!("--target-kl {}: give 0 (off) or more", args.target_kl);
     }
     args.start()?; // refused before anything starts
     let (root, python) = project_python(args.python.clone())?;

@@ -88,6 +88,17 @@ impl Beta {
         interior.where_self(&a_peaks.logical_and(&b_peaks), &one_sided)
     }
 
+    /// The mode as a differentiable function, (a - 1) / (a + b - 2), for
+    /// distributions whose concentrations are at least 1 (Roach's head:
+    /// `1 + softplus`). There it equals [`Beta::mode`], the one-sided cases
+    /// included ((a, 1) peaks at 1, (1, b) at 0), except for the flat
+    /// Beta(1, 1), where it gives 0 instead of the mean.
+    pub fn mode_of_concentrated(&self) -> Tensor {
+        let u: Tensor = (&self.alpha - 1.0).clamp_min(0.0);
+        let v: Tensor = (&self.beta - 1.0).clamp_min(0.0);
+        &u / (&u + &v).clamp_min(1e-6)
+    }
+
     /// One sample per element, X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b)
     /// (libtorch's generator: seed it with `tch::manual_seed` for a
     /// deterministic run).
@@ -141,6 +152,17 @@ mod tests {
         // An asymmetric U (both < 1) gives its mean, not an end.
         let u = scalar(&beta(&[0.5], &[0.8]).mode());
         assert!((u - 0.5 / 1.3).abs() < 1e-6, "{u}");
+    }
+
+    #[test]
+    fn the_differentiable_mode_is_the_mode_of_concentrated_distributions() {
+        let d = beta(&[3.0, 2.0, 1.0, 3.0, 1.5], &[2.0, 5.0, 3.0, 1.0, 1.5]);
+        let got = Vec::<f64>::try_from(d.mode_of_concentrated()).unwrap_or_default();
+        let want = Vec::<f64>::try_from(d.mode()).unwrap_or_default();
+        assert_eq!(got.len(), 5);
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-6, "{got:?} != {want:?}");
+        }
     }
 
     #[test]

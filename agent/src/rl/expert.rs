@@ -154,7 +154,21 @@ impl Policy for ExpertPolicy {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let (bev, state) = inputs(&prepared, self.options.bev_size);
-        let action = tch::no_grad(|| self.action.of(&self.net.forward_each(&bev, &state).dist));
+        let out = tch::no_grad(|| self.net.forward_each(&bev, &state));
+        let action = tch::no_grad(|| self.action.of(&out.dist));
+        if tracing::enabled!(tracing::Level::DEBUG) {
+            let (alpha, beta) = (floats(&out.dist.alpha), floats(&out.dist.beta));
+            for (i, obs) in batch.iter().enumerate() {
+                tracing::debug!(
+                    vehicle = obs.header.vehicle.as_str(),
+                    step = obs.header.step,
+                    state = ?prepared[i].state,
+                    acceleration = ?(alpha[2 * i], beta[2 * i]),
+                    steer = ?(alpha[2 * i + 1], beta[2 * i + 1]),
+                    "the expert's Beta distributions"
+                );
+            }
+        }
         Ok(floats(&action)
             .chunks(2)
             .map(|a| controls([a[0], a[1]]).into())

@@ -63,7 +63,8 @@ pub struct LearnerOptions {
     pub gamma: f32,
     /// GAE's lambda (Roach: 0.9).
     pub lambda: f32,
-    /// Stop an update's epochs once the KL estimate passes 1.5 times this.
+    /// Stop an update's epochs once the KL estimate passes 1.5 times this
+    /// (0: never).
     pub target_kl: f64,
     /// Clip of the gradients' global norm (Roach: 0.5).
     pub max_grad_norm: f64,
@@ -79,8 +80,8 @@ pub struct LearnerOptions {
     /// The initial policy's mean acceleration (see
     /// [`RoachPolicy::set_initial_action`]).
     pub initial_acceleration: f64,
-    /// Weight of the imitation term (the negative log-likelihood of the
-    /// rule-based expert's actions on the visited states, from the labels
+    /// Weight of the imitation term (the L1 distance of the policy's mode to
+    /// the rule-based expert's action on the visited states, from the labels
     /// the simulator publishes beside each observation); 0 is pure PPO,
     /// Roach's rule.
     #[serde(default)]
@@ -207,11 +208,11 @@ pub struct UpdateLog {
     pub approx_kl: f64,
     /// Mean clip fraction.
     pub clip_fraction: f64,
-    /// The imitation term (negative log-likelihood of the expert's actions),
-    /// averaged over the minibatches run; 0 without imitation.
+    /// The imitation term (L1 distance of the mode to the expert's action),
+    /// averaged over the minibatches run; 0 with an imitation weight of 0.
     #[serde(default)]
     pub imitation_loss: f64,
-    /// Transitions with an expert label (0 without imitation).
+    /// Transitions with an expert label (0 when the worlds publish none).
     #[serde(default)]
     pub labelled: usize,
     /// Epochs run (fewer than asked when the KL stopped it).
@@ -763,7 +764,7 @@ impl State {
                 clip_sum += loss.clip_fraction;
                 approx_kl = loss.approx_kl;
                 minibatches += 1;
-                if approx_kl > 1.5 * o.target_kl {
+                if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
                     break 'epochs;
                 }
             }

@@ -138,10 +138,8 @@ pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
     (kl * mask).sum(Kind::Float) / marked
 }
 
-/// Expert actions are kept this far inside (0, 1) for the imitation term:
-/// a Beta whose concentrations exceed 1 (every distribution of this
-/// policy) has log-density minus infinity on the boundary, so a full brake
-/// or a full steering lock would otherwise give the term an unbounded pull.
+/// Expert actions are kept this far inside (0, 1), where the policy's mode
+/// can reach them (a full brake is the mode 0 only for a flat side).
 pub const IMITATION_MARGIN: f32 = 0.01;
 
 /// The policy's action for the controls an expert applied: the inverse of
@@ -156,15 +154,26 @@ pub fn expert_action(throttle: f32, brake: f32, steer: f32) -> [f32; 2] {
     ]
 }
 
-/// The imitation term: the negative log-likelihood of the expert's actions
-/// (`expert`, [n, 2]) under the policy, averaged over the samples `mask`
-/// marks ([n], 1.0 where the simulator labelled the step); zero when none
-/// is marked. Behaviour cloning on the states the policy itself visits,
-/// which is DAgger's rule with the learner always driving.
+/// The imitation term: the L1 distance between the policy's mode (the
+/// action it drives with at evaluation, Roach's rule) and the expert's
+/// action (`expert`, [n, 2]), summed over the two dimensions and averaged
+/// over the samples `mask` marks ([n], 1.0 where the simulator labelled
+/// the step); zero when none is marked. Behaviour cloning on the states
+/// the policy itself visits (DAgger's rule with the learner driving).
+///
+/// Not the expert actions' log-likelihood: the expert's labels are points,
+/// often at an end (a full brake, throttle or coasting), and a Beta's
+/// log-density at an end pulls its concentrations to 1 without bound;
+/// in a first run the acceleration head went flat there (1 + softplus of a
+/// large negative number, whose gradient vanishes) and never came back,
+/// while the steering concentrated to about 1,200. The L1 of the mode
+/// leaves the spread to PPO and its entropy bonus.
 pub fn imitation_loss(policy: &Beta, expert: &Tensor, mask: &Tensor) -> Tensor {
-    let nll = -policy.log_prob(expert);
+    let distance = (policy.mode_of_concentrated() - expert)
+        .abs()
+        .sum_dim_intlist(-1, false, Kind::Float);
     let marked = mask.sum(Kind::Float).clamp_min(1.0);
-    (nll * mask).sum(Kind::Float) / marked
+    (distance * mask).sum(Kind::Float) / marked
 }
 
 /// Roach's exploration prior of a termination, per action dimension
@@ -335,19 +344,18 @@ mod tests {
     }
 
     #[test]
-    fn the_imitation_term_is_the_experts_negative_log_likelihood_on_labelled_samples() {
-        // Row 0: acceleration Beta(2, 3), steer uniform; row 1: Beta(3, 2)
-        // for both.
-        let alpha = Tensor::from_slice(&[2.0_f32, 1.0, 3.0, 3.0]).view([2, 2]);
+    fn the_imitation_term_is_the_l1_distance_of_the_mode_on_labelled_samples() {
+        // Row 0: acceleration Beta(2, 3) (mode 1/3), steer Beta(3, 1)
+        // (mode 1); row 1: Beta(3, 2) for both (mode 2/3).
+        let alpha = Tensor::from_slice(&[2.0_f32, 3.0, 3.0, 3.0]).view([2, 2]);
         let beta = Tensor::from_slice(&[3.0_f32, 1.0, 2.0, 2.0]).view([2, 2]);
         let policy = Beta::new(alpha, beta);
-        // Beta(2, 3) at 0.4: 12 * 0.4 * 0.6^2 = 1.728; the uniform's density
-        // is 1. Beta(3, 2) at 0.5: 12 * 0.25 * 0.5 = 1.5, twice.
-        let expert = Tensor::from_slice(&[0.4_f32, 0.9, 0.5, 0.5]).view([2, 2]);
+        let expert = Tensor::from_slice(&[0.5_f32, 0.9, 0.5, 0.5]).view([2, 2]);
         let at = |mask: [f32; 2]| {
             imitation_loss(&policy, &expert, &Tensor::from_slice(&mask)).double_value(&[]) as f32
         };
-        let (row0, row1) = (-(1.728_f32.ln()), -2.0 * 1.5_f32.ln());
+        let row0 = (0.5 - 1.0 / 3.0) + (1.0 - 0.9);
+        let row1 = 2.0 * (2.0 / 3.0 - 0.5);
         assert!(close(at([1.0, 0.0]), row0));
         assert!(close(at([0.0, 1.0]), row1));
         assert!(close(at([1.0, 1.0]), (row0 + row1) / 2.0));
