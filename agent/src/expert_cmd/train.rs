@@ -94,10 +94,10 @@ pub struct TrainArgs {
     target_kl: f64,
     /// Also imitate the rule-based expert, with this weight: the worlds
     /// label every step with the expert's controls (no rollout), and each
-    /// update adds the L1 distance between the policy's mode (the action it
-    /// drives with) and those actions to PPO's loss. The policy still drives (DAgger's rule: the
-    /// labels are on the states it visits). 0: PPO alone, as Roach; a
-    /// warm start for PPO with, say, 1, then `--init` it at 0.
+    /// update adds the L1 distance between the policy's mode (the action
+    /// it drives with) and those actions to PPO's loss. The policy still
+    /// drives (DAgger's rule: the labels are on the states it visits).
+    /// 0: PPO alone, as Roach. The README's runs: 5, with --target-kl 0.1.
     #[arg(long, default_value_t = 0.0, value_name = "WEIGHT")]
     imitate: f64,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'

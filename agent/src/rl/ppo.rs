@@ -138,8 +138,10 @@ pub fn exploration_loss(policy: &Beta, prior: &Beta, mask: &Tensor) -> Tensor {
     (kl * mask).sum(Kind::Float) / marked
 }
 
-/// Expert actions are kept this far inside (0, 1), where the policy's mode
-/// can reach them (a full brake is the mode 0 only for a flat side).
+/// Expert actions are kept this far inside (0, 1): the policy's mode
+/// reaches an end only as a concentration reaches 1 (the softplus of minus
+/// infinity), so a target on the end would drive the head into the
+/// softplus's flat tail, where its gradient vanishes.
 pub const IMITATION_MARGIN: f32 = 0.01;
 
 /// The policy's action for the controls an expert applied: the inverse of
@@ -164,9 +166,9 @@ pub fn expert_action(throttle: f32, brake: f32, steer: f32) -> [f32; 2] {
 /// Not the expert actions' log-likelihood: the expert's labels are points,
 /// often at an end (a full brake, throttle or coasting), and a Beta's
 /// log-density at an end pulls its concentrations to 1 without bound;
-/// in a first run the acceleration head went flat there (1 + softplus of a
-/// large negative number, whose gradient vanishes) and never came back,
-/// while the steering concentrated to about 1,200. The L1 of the mode
+/// in a run with that term the acceleration head went flat (1 + softplus
+/// of a large negative number, whose gradient vanishes) and never came
+/// back, while the steering concentrated to about 1,200. The L1 of the mode
 /// leaves the spread to PPO and its entropy bonus.
 pub fn imitation_loss(policy: &Beta, expert: &Tensor, mask: &Tensor) -> Tensor {
     let distance = (policy.mode_of_concentrated() - expert)
