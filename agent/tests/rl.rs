@@ -460,6 +460,7 @@ mod learner {
         // labels themselves change nothing of it.
         assert_eq!(plain[0].mean_reward, imitating[0].mean_reward);
         let l1: Vec<f64> = imitating.iter().map(|l| l.imitation_loss).collect();
+        eprintln!("imitation L1 by update: {l1:?}");
         assert!(l1.iter().all(|x| x.is_finite()), "{l1:?}");
         assert!(
             l1[11] < l1[0] / 3.0,

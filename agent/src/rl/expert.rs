@@ -154,8 +154,11 @@ impl Policy for ExpertPolicy {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let (bev, state) = inputs(&prepared, self.options.bev_size);
-        let out = tch::no_grad(|| self.net.forward_each(&bev, &state));
-        let action = tch::no_grad(|| self.action.of(&out.dist));
+        let (out, action) = tch::no_grad(|| {
+            let out = self.net.forward_each(&bev, &state);
+            let action = self.action.of(&out.dist);
+            (out, action)
+        });
         if tracing::enabled!(tracing::Level::DEBUG) {
             let (alpha, beta) = (floats(&out.dist.alpha), floats(&out.dist.beta));
             for (i, obs) in batch.iter().enumerate() {

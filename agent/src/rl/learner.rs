@@ -558,20 +558,21 @@ impl State {
         };
         let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
         let labelled = rows.iter().filter(|r| r.open.expert.is_some()).count();
-        let imitate = o.imitation_weight > 0.0 && labelled > 0;
-        let expert = Tensor::from_slice(
-            &rows
+        // The imitation term's targets and mask, only when it is learnt.
+        let imitation = (o.imitation_weight > 0.0 && labelled > 0).then(|| {
+            let targets = rows
                 .iter()
                 .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
-                .collect::<Vec<f32>>(),
-        )
-        .view([n as i64, 2]);
-        let expert_mask = Tensor::from_slice(
-            &rows
+                .collect::<Vec<f32>>();
+            let mask = rows
                 .iter()
                 .map(|r| f32::from(u8::from(r.open.expert.is_some())))
-                .collect::<Vec<f32>>(),
-        );
+                .collect::<Vec<f32>>();
+            (
+                Tensor::from_slice(&targets).view([n as i64, 2]),
+                Tensor::from_slice(&mask),
+            )
+        });
         let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
         let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
@@ -612,14 +613,14 @@ impl State {
                 );
                 let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
                 let mut total = &loss.total + o.exploration_weight * explore;
-                if imitate {
-                    let imitation = imitation_loss(
+                if let Some((targets, mask)) = &imitation {
+                    let term = imitation_loss(
                         &out.dist,
-                        &expert.index_select(0, &idx),
-                        &expert_mask.index_select(0, &idx),
+                        &targets.index_select(0, &idx),
+                        &mask.index_select(0, &idx),
                     );
-                    imitation_sum += imitation.double_value(&[]);
-                    total += o.imitation_weight * imitation;
+                    imitation_sum += term.double_value(&[]);
+                    total += o.imitation_weight * term;
                 }
                 self.adam.zero_grad();
                 total.backward();
