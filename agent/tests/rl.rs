@@ -66,7 +66,7 @@ mod learner {
     use std::time::Duration;
 
     use detrive_agent::model::checkpoint;
-    use detrive_agent::rl::learner::{Learner, LearnerOptions};
+    use detrive_agent::rl::learner::{Learner, LearnerOptions, UpdateLog};
     use detrive_agent::rl::observe::CHANNELS;
     use detrive_bridge::policy::GroundTruth;
     use detrive_bridge::{Decision, Observation};
@@ -466,6 +466,70 @@ mod learner {
             l1[11] < l1[0] / 3.0,
             "the mode did not come nearer the expert's action: {l1:?}"
         );
+    }
+
+    /// Steps of vehicles a and b with no label.
+    fn drive_unlabelled(learner: &Learner, steps: std::ops::Range<u64>) {
+        for step in steps {
+            let batch = ["a", "b"].map(|v| observation(v, step, Vec::new()));
+            learner.act(&batch).unwrap();
+        }
+    }
+
+    /// Six updates with labels, six without: a memory of 16 states keeps
+    /// the first six updates' labels learnt (DAgger's aggregated dataset),
+    /// without one the term stops with the labels.
+    #[test]
+    fn the_memory_keeps_learning_the_labels_of_past_rollouts() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let run = |memory| {
+            let learner = Learner::new(LearnerOptions {
+                imitation_weight: 5.0,
+                imitation_memory: memory,
+                learning_rate: 1e-3,
+                target_kl: 0.0,
+                ..options()
+            });
+            drive_labelled(&learner, 0..24);
+            drive_unlabelled(&learner, 24..49);
+            learner.log()
+        };
+        let with = run(16);
+        let without = run(0);
+        assert_eq!((with.len(), without.len()), (12, 12));
+        let held: Vec<usize> = with.iter().map(|l| l.memory_states).collect();
+        assert_eq!(held, [0, 8, 16, 16, 16, 16, 16, 16, 16, 16, 16, 16]);
+        let labelled: Vec<usize> = with.iter().map(|l| l.labelled).collect();
+        assert_eq!(labelled, [8, 8, 8, 8, 8, 8, 0, 0, 0, 0, 0, 0]);
+        // The first update has no past: both runs are the same there.
+        assert_eq!(with[0].memory_imitation_loss, 0.0);
+        assert_eq!(with[0].imitation_loss, without[0].imitation_loss);
+        assert!(
+            without
+                .iter()
+                .all(|l| l.memory_states == 0 && l.memory_imitation_loss == 0.0)
+        );
+        assert!(without[6..].iter().all(|l| l.imitation_loss == 0.0));
+        let past: Vec<f64> = with.iter().map(|l| l.memory_imitation_loss).collect();
+        eprintln!("L1 on the memory's states by update: {past:?}");
+        assert!(
+            past[1..].iter().all(|x| x.is_finite() && *x > 0.0),
+            "{past:?}"
+        );
+        assert!(
+            past[11] < 0.8 * past[6],
+            "the labels of past rollouts were not learnt on: {past:?}"
+        );
+        // A seed gives the same draws and the same run.
+        let again = run(16);
+        let loss = |log: &[UpdateLog]| {
+            log.iter()
+                .map(|l| (l.policy_loss, l.memory_imitation_loss))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(loss(&with), loss(&again));
     }
 
     #[test]

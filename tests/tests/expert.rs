@@ -475,6 +475,8 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     ensure!(nothing.contains("last.safetensors"), "{nothing}");
     let negative = run(&[&one_update[..], &["--imitate=-1"]].concat())?;
     ensure!(negative.contains("weight of 0 or more"), "{negative}");
+    let memory = run(&[&one_update[..], &["--imitate-memory", "64"]].concat())?;
+    ensure!(memory.contains("give --imitate too"), "{memory}");
     let kl = run(&[&one_update[..], &["--target-kl=-0.1"]].concat())?;
     ensure!(kl.contains("0 (off) or more"), "{kl}");
     let sumo_anywhere =

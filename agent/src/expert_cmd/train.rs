@@ -100,6 +100,14 @@ pub struct TrainArgs {
     /// 0: PPO alone, as Roach. The README's runs: 5, with --target-kl 0.1.
     #[arg(long, default_value_t = 0.0, value_name = "WEIGHT")]
     imitate: f64,
+    /// With --imitate: also learn the labels of past rollouts, up to this
+    /// many states (DAgger's aggregated dataset; a uniform sample of every
+    /// labelled state seen). Each minibatch draws as many of them as it
+    /// has rows. A state of the 96 px view is 110 KB: 8192 are 0.9 GB.
+    /// Not in the checkpoint: a resumed run starts with an empty memory.
+    /// 0: the current rollout's labels only.
+    #[arg(long, default_value_t = 0, value_name = "STATES")]
+    imitate_memory: usize,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
     /// 192 px view max-pooled 2x), 192 (Roach's) or 48 (tests).
     #[arg(long, default_value = "96", value_parser = ["48", "96", "192"])]
@@ -131,6 +139,7 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         minibatch: args.minibatch,
         learning_rate: args.lr,
         imitation_weight: args.imitate,
+        imitation_memory: args.imitate_memory,
         target_kl: args.target_kl,
         bev_size: args.bev_size.parse().unwrap_or(96),
         ..LearnerOptions::default()
@@ -312,9 +321,17 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let [collision, red, blocked, other, completed] = line.terminations;
     let elapsed = started.elapsed().as_secs_f64();
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
+    let memory = if line.memory_states > 0 {
+        format!(
+            "; past rollouts {:.3} over {} states",
+            line.memory_imitation_loss, line.memory_states
+        )
+    } else {
+        String::new()
+    };
     let imitation = if line.labelled > 0 {
         format!(
-            ", imitation L1 {:.3} ({} labelled)",
+            ", imitation L1 {:.3} ({} labelled{memory})",
             line.imitation_loss, line.labelled
         )
     } else {
@@ -355,6 +372,9 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
     if !(args.imitate.is_finite() && args.imitate >= 0.0) {
         bail!("--imitate {}: give a weight of 0 or more", args.imitate);
     }
+    if args.imitate_memory > 0 && args.imitate == 0.0 {
+        bail!("--imitate-memory is a memory of labels for the imitation term: give --imitate too");
+    }
     if !(args.target_kl.is_finite() && args.target_kl >= 0.0) {
         bail!("--target-kl {}: give 0 (off) or more", args.target_kl);
     }
@@ -377,6 +397,11 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
             eprintln!(
                 "note: --resume trains with the checkpoint's options; ignoring {}",
                 ignored.join(", ")
+            );
+        }
+        if options.imitation_memory > 0 {
+            eprintln!(
+                "note: the memory of past rollouts' labels is not in the checkpoint: it starts empty"
             );
         }
         let learner = Learner::resume(options, &last)

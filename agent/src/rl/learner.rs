@@ -32,6 +32,7 @@ use tch::{Device, Kind, Tensor};
 use super::adam::Adam;
 use super::beta::Beta;
 use super::expert::{ADAM_T_KEY, LOG_KEY};
+use super::memory::ImitationMemory;
 use super::net::{RoachConfig, RoachPolicy};
 use super::observe::{Outcome, Prepared, STATE_DIM, inputs, prepare};
 pub use super::options::{LearnerOptions, UpdateLog};
@@ -116,6 +117,8 @@ struct State {
     terminations: [u32; 5],
     deviations: u32,
     log: Vec<UpdateLog>,
+    /// Labelled states of past rollouts (empty without `imitation_memory`).
+    memory: ImitationMemory,
     /// Called after each update with the new log line (checkpoints, plots).
     on_update: Option<UpdateHook>,
 }
@@ -170,6 +173,10 @@ impl Learner {
                 terminations: [0; 5],
                 deviations: 0,
                 log: Vec::new(),
+                memory: ImitationMemory::new(
+                    options.imitation_memory,
+                    12 * (options.bev_size as usize).pow(2),
+                ),
                 on_update: None,
             }),
             updated: Condvar::new(),
@@ -576,7 +583,10 @@ impl State {
         let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
         let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
-        let mut imitation_sum = 0.0;
+        let (mut imitation_sum, mut memory_sum) = (0.0, 0.0);
+        let memory_states = self.memory.len();
+        // Keyed apart from the minibatch order ("memory", "offer").
+        let mut draws = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6d65_6d6f_7279]);
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
         let mut order: Vec<i64> = (0..n as i64).collect();
         'epochs: for epoch in 0..o.epochs {
@@ -613,14 +623,30 @@ impl State {
                 );
                 let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
                 let mut total = &loss.total + o.exploration_weight * explore;
-                if let Some((targets, mask)) = &imitation {
-                    let term = imitation_loss(
-                        &out.dist,
-                        &targets.index_select(0, &idx),
-                        &mask.index_select(0, &idx),
-                    );
-                    imitation_sum += term.double_value(&[]);
-                    total += o.imitation_weight * term;
+                if o.imitation_weight > 0.0 {
+                    // The mean L1 over the minibatch's labelled rows and as
+                    // many states of past rollouts as it has rows.
+                    let mut parts: Vec<(Tensor, f64)> = Vec::with_capacity(2);
+                    if let Some((targets, mask)) = &imitation {
+                        let mask = mask.index_select(0, &idx);
+                        let term = imitation_loss(&out.dist, &targets.index_select(0, &idx), &mask);
+                        imitation_sum += term.double_value(&[]);
+                        parts.push((term, mask.sum(Kind::Float).double_value(&[])));
+                    }
+                    if let Some(past) = self.memory.draw(chunk.len(), s, &mut draws) {
+                        let k = chunk.len() as f64;
+                        let ones = Tensor::ones([k as i64], (Kind::Float, Device::Cpu));
+                        let dist = self.net.forward(&past.bev, &past.state).dist;
+                        let term = imitation_loss(&dist, &past.expert, &ones);
+                        memory_sum += term.double_value(&[]);
+                        parts.push((term, k));
+                    }
+                    let states: f64 = parts.iter().map(|(_, n)| n).sum();
+                    if states > 0.0 {
+                        for (term, n) in parts {
+                            total += term * (o.imitation_weight * n / states);
+                        }
+                    }
                 }
                 self.adam.zero_grad();
                 total.backward();
@@ -633,6 +659,15 @@ impl State {
                 minibatches += 1;
                 if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
                     break 'epochs;
+                }
+            }
+        }
+        if imitation.is_some() {
+            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6f66_6665_72]);
+            for r in &rows {
+                if let Some(expert) = r.open.expert {
+                    self.memory
+                        .offer(&r.open.bev, &r.open.state, expert, &mut g);
                 }
             }
         }
@@ -653,6 +688,8 @@ impl State {
             clip_fraction: clip_sum / m,
             imitation_loss: imitation_sum / m,
             labelled,
+            memory_imitation_loss: memory_sum / m,
+            memory_states,
             epochs: epochs_run,
             rollout_s,
             update_s: started.elapsed().as_secs_f64(),

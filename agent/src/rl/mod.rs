@@ -6,6 +6,8 @@
 //! * [`ppo`]: generalised advantage estimation, the clipped PPO loss with
 //!   its value and entropy terms, the KL estimate for early stopping, the
 //!   exploration prior's term, the imitation term;
+//! * [`memory`]: the labelled states of past rollouts that the imitation
+//!   term also learns (DAgger's aggregated dataset);
 //! * [`net`]: Roach's actor-critic network (BEV CNN, state MLP, Beta and
 //!   value heads), at Roach's 192 x 192 or a 96 x 96 view for CPU;
 //! * [`reward`]: Roach's reward terms (speed towards a hazard-dependent
@@ -21,6 +23,7 @@ pub mod adam;
 pub mod beta;
 pub mod expert;
 pub mod learner;
+pub mod memory;
 pub mod net;
 pub mod observe;
 pub mod options;

@@ -52,6 +52,11 @@ pub struct LearnerOptions {
     /// Roach's rule.
     #[serde(default)]
     pub imitation_weight: f64,
+    /// Labelled states of past rollouts kept for the imitation term
+    /// (DAgger's aggregated dataset, [`super::memory`]); 0 learns the
+    /// current rollout's labels only.
+    #[serde(default)]
+    pub imitation_memory: usize,
     /// The reward's constants.
     #[serde(skip, default)]
     pub reward: RewardConfig,
@@ -86,6 +91,7 @@ impl Default for LearnerOptions {
             bev_size: 96,
             initial_acceleration: 0.5,
             imitation_weight: 0.0,
+            imitation_memory: 0,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
             wait_timeout: default_wait(),
@@ -130,6 +136,13 @@ pub struct UpdateLog {
     /// Transitions with an expert label (0 when the worlds publish none).
     #[serde(default)]
     pub labelled: usize,
+    /// The imitation term on the states drawn from the memory of past
+    /// rollouts, averaged over the minibatches run (0 without a memory).
+    #[serde(default)]
+    pub memory_imitation_loss: f64,
+    /// States the memory held during the update.
+    #[serde(default)]
+    pub memory_states: usize,
     /// Epochs run (fewer than asked when the KL stopped it).
     pub epochs: usize,
     /// Seconds the rollout took (since the previous update).
