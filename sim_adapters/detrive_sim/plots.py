@@ -132,7 +132,9 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     and the returns of the trajectories that ended; terminations by kind;
     the KL estimate and the entropy; and, for a run that imitates the
     rule-based expert (``expert train --imitate``), a fourth: the imitation
-    term, the L1 distance of the policy's mode to the expert's actions."""
+    term, the L1 distance of the policy's mode to the expert's actions, on
+    the rollout's states and (``--imitate-memory``) on those drawn from the
+    memory of past rollouts."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -189,7 +191,14 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     twin.legend(loc="upper right")
     if imitating:
         labelled = [(s, u["imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("labelled")]
-        axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red")
+        axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red", label="this rollout's states")
+        past = [
+            (s, u["memory_imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("memory_states")
+        ]
+        if past:
+            label = "past rollouts' states (memory)"
+            axes[3].plot(*zip(*past, strict=True), "s-", color="tab:purple", label=label)
+            axes[3].legend(loc="upper right")
         axes[3].set_ylabel("imitation L1")
         axes[3].set_title("L1 distance of the policy's mode to the rule-based expert's action", fontsize=9)
         axes[3].grid(alpha=0.3)

@@ -55,3 +55,13 @@ def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_p
     plots.reward_curves_png([entry(k, 1024) for k in (1, 2, 3)], imitating)
     # Three panels of 3 inches at 90 dpi, or four.
     assert (height(plain), height(imitating)) == (810, 1080)
+
+    # With a memory of past rollouts, the panel gains its line.
+    def remembering(update: int) -> dict:
+        held = 1024 * (update - 1)
+        return entry(update, 1024) | {"memory_states": held, "memory_imitation_loss": 0.5 if held else 0.0}
+
+    memory = tmp_path / "memory.png"
+    plots.reward_curves_png([remembering(k) for k in (1, 2, 3)], memory)
+    assert height(memory) == 1080
+    assert memory.read_bytes() != imitating.read_bytes()
