@@ -2,7 +2,9 @@
 speed, with the planned route and every infraction marked, one PNG per
 route (``run --plots DIR``, which ``detrive eval`` turns on); and the RL
 expert's training curves (``python -m detrive_sim.plots rewards LOG PNG``,
-which ``detrive expert train`` runs after every update).
+which ``detrive expert train`` runs after every update) and its training
+log as a table in blocks of updates (``python -m detrive_sim.plots summary
+LOG --every 10``).
 """
 
 from __future__ import annotations
@@ -208,6 +210,60 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
+def training_summary(log: list[dict], every: int) -> list[dict]:
+    """The RL expert's training log in blocks of ``every`` updates: the
+    mean of the updates' rewards per step, the trajectories that ended and
+    how, and the mean imitation terms (``None`` where no update of the
+    block learnt one)."""
+    if every < 1:
+        raise ValueError(f"blocks of {every} updates")
+    rows = []
+    for start in range(0, len(log), every):
+        block = log[start : start + every]
+        ends = [sum(u["terminations"][k] for u in block) for k in range(5)]
+
+        def mean_of(key: str, present: str, block: list[dict] = block) -> float | None:
+            values = [u[key] for u in block if u.get(present)]
+            return sum(values) / len(values) if values else None
+
+        rows.append(
+            {
+                "updates": (block[0]["update"], block[-1]["update"]),
+                "steps": block[-1]["total_steps"],
+                "reward_per_step": sum(u["mean_reward"] for u in block) / len(block),
+                "ended": sum(len(u["trajectory_returns"]) for u in block),
+                "collisions": ends[0],
+                "red_lights": ends[1],
+                "blocked": ends[2],
+                "off_route": sum(u.get("deviations", 0) for u in block),
+                "completed": ends[4],
+                "imitation_l1": mean_of("imitation_loss", "labelled"),
+                "memory_l1": mean_of("memory_imitation_loss", "memory_states"),
+            }
+        )
+    return rows
+
+
+def summary_table(rows: list[dict]) -> str:
+    """:func:`training_summary`'s rows as a Markdown table."""
+
+    def l1(x: float | None) -> str:
+        return "-" if x is None else f"{x:.3f}"
+
+    lines = [
+        "| updates | steps | reward/step | ended | collisions | red lights | blocked | off route | completed "
+        "| imitation L1 | L1 on the memory |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        first, last = r["updates"]
+        cells = [f"{first}-{last}", r["steps"], f"{r['reward_per_step']:.3f}", r["ended"], r["collisions"]]
+        cells += [r["red_lights"], r["blocked"], r["off_route"], r["completed"]]
+        cells += [l1(r["imitation_l1"]), l1(r["memory_l1"])]
+        lines.append("| " + " | ".join(str(c) for c in cells) + " |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     import argparse
     import json
@@ -217,11 +273,27 @@ def main(argv: list[str] | None = None) -> int:
     rewards = sub.add_parser("rewards", help="the RL expert's training curves from expert_log.json")
     rewards.add_argument("log", type=Path)
     rewards.add_argument("png", type=Path)
+    summary = sub.add_parser(
+        "summary",
+        help="the RL expert's training log as a table, in blocks of --every updates",
+        description="Prints expert_log.json in blocks of updates: mean reward per step, the "
+        "trajectories that ended by kind, the imitation terms (expert train --imitate).",
+    )
+    summary.add_argument("log", type=Path)
+    summary.add_argument("--every", type=int, default=10, help="updates per row (default: 10)")
     args = parser.parse_args(argv)
-    log = json.loads(args.log.read_text())
+    try:
+        log = json.loads(args.log.read_text())
+    except (OSError, ValueError) as e:
+        parser.error(f"{args.log}: {e}")
     if not log:
         parser.error(f"{args.log}: no updates yet")
-    reward_curves_png(log, args.png)
+    if args.command == "summary":
+        if args.every < 1:
+            parser.error(f"--every {args.every}: give 1 or more")
+        print(summary_table(training_summary(log, args.every)))
+    else:
+        reward_curves_png(log, args.png)
     return 0
 
 

@@ -65,3 +65,38 @@ def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_p
     plots.reward_curves_png([remembering(k) for k in (1, 2, 3)], memory)
     assert height(memory) == 1080
     assert memory.read_bytes() != imitating.read_bytes()
+
+
+def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
+    def entry(update: int, memory: int) -> dict:
+        return {
+            "update": update,
+            "total_steps": 1024 * update,
+            "mean_reward": 0.1 * update,
+            "trajectory_returns": [1.0] * update,
+            "terminations": [1, 0, update, 2, 1],
+            "deviations": 1,
+            "imitation_loss": 0.2 * update,
+            "labelled": 1024,
+            "memory_imitation_loss": 0.5 if memory else 0.0,
+            "memory_states": memory,
+        }
+
+    log = [entry(1, 0), entry(2, 1024), entry(3, 2048)]
+    first, second = plots.training_summary(log, 2)
+    assert (first["updates"], second["updates"]) == ((1, 2), (3, 3))
+    assert first["steps"] == 2048
+    assert abs(first["reward_per_step"] - 0.15) < 1e-12
+    assert (first["ended"], first["collisions"], first["blocked"], first["off_route"]) == (3, 2, 3, 2)
+    assert (first["completed"], first["red_lights"]) == (2, 0)
+    assert abs(first["imitation_l1"] - 0.3) < 1e-12
+    # The first update had no memory yet: only the second's term counts.
+    assert first["memory_l1"] == 0.5
+    table = plots.summary_table([first, second]).splitlines()
+    assert len(table) == 4
+    assert table[2].startswith("| 1-2 | 2048 | 0.150 | 3 | 2 | 0 | 3 | 2 | 2 | 0.300 | 0.500 |")
+    # A PPO-only run learnt no imitation term.
+    plain = [entry(1, 0) | {"labelled": 0, "imitation_loss": 0.0}]
+    (row,) = plots.training_summary(plain, 10)
+    assert (row["imitation_l1"], row["memory_l1"]) == (None, None)
+    assert plots.summary_table([row]).endswith("| - | - |")
