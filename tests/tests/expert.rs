@@ -121,15 +121,27 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     );
 
     // Imitating the rule-based expert: the world labels every step with its
-    // controls, and the update learns them too. The first rollout is the
-    // same network's, so it drives the same; the weights come out otherwise.
+    // controls, and the update learns them too, the second also on 16 of
+    // the first rollout's labelled states (the memory). The first rollout
+    // is the same network's, so it drives the same; the weights come out
+    // otherwise.
     let i = out_dir("imitate");
-    let progress = train(&i, &["--updates", "2", "--seed", "5", "--imitate", "1"])?;
+    let flags = ["--updates", "2", "--seed", "5", "--imitate", "1"];
+    let progress = train(&i, &[&flags[..], &["--imitate-memory", "16"]].concat())?;
     ensure!(
-        progress.contains("imitation L1"),
-        "no imitation in the progress line:\n{progress}"
+        progress.contains("imitation L1") && progress.contains("past rollouts"),
+        "no imitation or no memory in the progress line:\n{progress}"
     );
     let log_i = log(&i)?;
+    assert_eq!(log_i[0]["memory_states"], 0);
+    assert_eq!(log_i[1]["memory_states"], 16);
+    ensure!(
+        log_i[1]["memory_imitation_loss"]
+            .as_f64()
+            .is_some_and(|x| x.is_finite() && x > 0.0),
+        "no term on the memory: {}",
+        log_i[1]
+    );
     for line in &log_i {
         assert_eq!(
             line["labelled"], line["samples"],
