@@ -663,7 +663,7 @@ impl State {
             }
         }
         if imitation.is_some() {
-            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6f66_6665_72]);
+            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6f_6666_6572]);
             for r in &rows {
                 if let Some(expert) = r.open.expert {
                     self.memory
