@@ -141,10 +141,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             args.suite
         );
         // 1. The student drives; the expert labels.
-        let port = std::net::TcpListener::bind("127.0.0.1:0")?
-            .local_addr()?
-            .port();
-        let endpoint = format!("tcp/127.0.0.1:{port}");
+        let endpoint = crate::eval_cmd::free_endpoint()?;
         let log = std::fs::File::create(dir.join("collect.log"))?;
         let mut collector = crate::eval_cmd::Reaped(
             Command::new(&python)

@@ -157,6 +157,7 @@ pub fn serve_child_world(
 ) -> anyhow::Result<()> {
     let zenoh = ZenohArgs {
         connect: vec![endpoint.to_owned()],
+        connect_only: true,
         ..ZenohArgs::default()
     };
     // The serving flags' own defaults, with these set: parsed like the command line.

@@ -58,6 +58,14 @@ pub struct ZenohArgs {
     /// which is faster to start and does not leak onto the lab network).
     #[arg(long)]
     pub scouting: bool,
+
+    /// Listen nowhere: a process that only connects (the server of a child
+    /// process's world). Without a `--listen`, Zenoh's peer listens on a
+    /// port of the kernel's choosing, which can be the one just picked for
+    /// the child to listen on (a free port is free until the child binds
+    /// it): the child then cannot listen and the server reaches itself.
+    #[arg(skip)]
+    pub connect_only: bool,
 }
 
 impl ZenohArgs {
@@ -96,6 +104,8 @@ impl ZenohArgs {
         }
         if !self.listen.is_empty() {
             set("listen/endpoints", json_list(&self.listen))?;
+        } else if self.connect_only {
+            set("listen/endpoints", "[]".into())?;
         }
         if self.zenoh_config.is_none() || self.scouting {
             set("scouting/multicast/enabled", self.scouting.to_string())?;
@@ -206,6 +216,25 @@ mod tests {
             config.get_json("connect/endpoints").unwrap(),
             r#"["tcp/127.0.0.1:7447"]"#
         );
+    }
+
+    #[test]
+    fn a_connect_only_session_listens_nowhere() {
+        let connect = vec!["tcp/127.0.0.1:7447".to_owned()];
+        let only = ZenohArgs {
+            connect: connect.clone(),
+            connect_only: true,
+            ..ZenohArgs::default()
+        };
+        let config = only.config().unwrap();
+        assert_eq!(config.get_json("listen/endpoints").unwrap(), "[]");
+        // Zenoh's own default for a peer listens on a port of its choosing.
+        let peer = ZenohArgs {
+            connect,
+            ..ZenohArgs::default()
+        };
+        let default = peer.config().unwrap().get_json("listen/endpoints").unwrap();
+        assert!(default.contains("tcp/[::]:0"), "{default}");
     }
 
     #[test]

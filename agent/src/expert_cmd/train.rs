@@ -553,6 +553,7 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                         config.report_interval = None;
                         let zenoh = ZenohArgs {
                             connect: vec![endpoint.clone()],
+                            connect_only: true,
                             ..ZenohArgs::default()
                         };
                         let mut rx = stop_rx.clone();
