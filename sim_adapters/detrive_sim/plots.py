@@ -213,8 +213,8 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
 def training_summary(log: list[dict], every: int) -> list[dict]:
     """The RL expert's training log in blocks of ``every`` updates: the
     mean of the updates' rewards per step, the trajectories that ended and
-    how, and the mean imitation terms (``None`` where no update of the
-    block learnt one)."""
+    how, the mean imitation terms (``None`` where no update of the block
+    learnt one) and the mean seconds an update took."""
     if every < 1:
         raise ValueError(f"blocks of {every} updates")
     rows = []
@@ -239,6 +239,7 @@ def training_summary(log: list[dict], every: int) -> list[dict]:
                 "completed": ends[4],
                 "imitation_l1": mean_of("imitation_loss", "labelled"),
                 "memory_l1": mean_of("memory_imitation_loss", "memory_states"),
+                "update_s": sum(u.get("update_s", 0.0) for u in block) / len(block),
             }
         )
     return rows
@@ -252,14 +253,14 @@ def summary_table(rows: list[dict]) -> str:
 
     lines = [
         "| updates | steps | reward/step | ended | collisions | red lights | blocked | off route | completed "
-        "| imitation L1 | L1 on the memory |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| imitation L1 | L1 on the memory | update s |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         first, last = r["updates"]
         cells = [f"{first}-{last}", r["steps"], f"{r['reward_per_step']:.3f}", r["ended"], r["collisions"]]
         cells += [r["red_lights"], r["blocked"], r["off_route"], r["completed"]]
-        cells += [l1(r["imitation_l1"]), l1(r["memory_l1"])]
+        cells += [l1(r["imitation_l1"]), l1(r["memory_l1"]), f"{r['update_s']:.1f}"]
         lines.append("| " + " | ".join(str(c) for c in cells) + " |")
     return "\n".join(lines)
 

@@ -80,6 +80,7 @@ def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
             "labelled": 1024,
             "memory_imitation_loss": 0.5 if memory else 0.0,
             "memory_states": memory,
+            "update_s": 2.0 * update,
         }
 
     log = [entry(1, 0), entry(2, 1024), entry(3, 2048)]
@@ -94,9 +95,9 @@ def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
     assert first["memory_l1"] == 0.5
     table = plots.summary_table([first, second]).splitlines()
     assert len(table) == 4
-    assert table[2].startswith("| 1-2 | 2048 | 0.150 | 3 | 2 | 0 | 3 | 2 | 2 | 0.300 | 0.500 |")
+    assert table[2] == "| 1-2 | 2048 | 0.150 | 3 | 2 | 0 | 3 | 2 | 2 | 0.300 | 0.500 | 3.0 |"
     # A PPO-only run learnt no imitation term.
     plain = [entry(1, 0) | {"labelled": 0, "imitation_loss": 0.0}]
     (row,) = plots.training_summary(plain, 10)
     assert (row["imitation_l1"], row["memory_l1"]) == (None, None)
-    assert plots.summary_table([row]).endswith("| - | - |")
+    assert plots.summary_table([row]).endswith("| - | - | 2.0 |")
