@@ -141,7 +141,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
             args.suite
         );
         // 1. The student drives; the expert labels.
-        let endpoint = crate::eval_cmd::free_endpoint()?;
+        let endpoint = crate::eval_cmd::ChildEndpoint::new()?;
         let log = std::fs::File::create(dir.join("collect.log"))?;
         let mut collector = crate::eval_cmd::Reaped(
             Command::new(&python)
@@ -153,7 +153,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
                     "--world",
                     "dagger",
                     "--listen",
-                    &endpoint,
+                    endpoint.locator(),
                 ])
                 .args([
                     "--suite",

@@ -138,25 +138,103 @@ pub fn project_python(python: Option<PathBuf>) -> anyhow::Result<(PathBuf, PathB
     Ok((root, python))
 }
 
-/// A loopback endpoint for a child process to listen on.
-pub fn free_endpoint() -> anyhow::Result<String> {
-    let port = std::net::TcpListener::bind("127.0.0.1:0")?
-        .local_addr()?
-        .port();
-    Ok(format!("tcp/127.0.0.1:{port}"))
+/// A private endpoint for a child simulator to listen on and this process
+/// to connect to: a Unix socket in a directory of its own (mode 0700),
+/// removed when this is dropped.
+///
+/// It replaced a loopback TCP port picked free and released for the child
+/// to bind: between the release and the child's bind the kernel could give
+/// the port to anyone, this process's own Zenoh session included (a `make
+/// test` saw `CONNECTION_TO_SELF`). Nothing else can take a path in a fresh
+/// private directory, and no other user can connect to it.
+#[derive(Debug)]
+pub struct ChildEndpoint {
+    dir: PathBuf,
+    socket: PathBuf,
+    locator: String,
 }
+
+impl ChildEndpoint {
+    /// A fresh socket path under the system's temporary directory.
+    pub fn new() -> anyhow::Result<Self> {
+        use std::os::unix::fs::DirBuilderExt;
+        use std::sync::atomic::{AtomicU64, Ordering};
+        static NEXT: AtomicU64 = AtomicU64::new(0);
+        let base = std::env::temp_dir();
+        let dir = loop {
+            let dir = base.join(format!(
+                "detrive-{}-{}",
+                std::process::id(),
+                NEXT.fetch_add(1, Ordering::Relaxed)
+            ));
+            match std::fs::DirBuilder::new().mode(0o700).create(&dir) {
+                Ok(()) => break dir,
+                // Left by an earlier process of the same id: take the next name.
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => {
+                    return Err(e).with_context(|| format!("creating {}", dir.display()));
+                }
+            }
+        };
+        let socket = dir.join("zenoh.sock");
+        // sun_path holds 108 bytes with its terminating zero.
+        if socket.as_os_str().len() > 100 {
+            let _ = std::fs::remove_dir(&dir);
+            bail!(
+                "the socket path {} is too long for a Unix socket: point TMPDIR at a shorter directory",
+                socket.display()
+            );
+        }
+        Ok(Self {
+            locator: format!("unixsock-stream/{}", socket.display()),
+            socket,
+            dir,
+        })
+    }
+
+    /// Waits until the child listens (its socket exists), at most `limit`:
+    /// a session opened before would log a failed link every half second
+    /// while the child starts. Past the limit the caller goes on and its
+    /// own discovery timeout reports the missing simulator.
+    pub fn wait_listening(&self, limit: Duration) -> bool {
+        let started = std::time::Instant::now();
+        while !self.socket.exists() {
+            if started.elapsed() >= limit || crate::interrupted() {
+                return false;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        true
+    }
+
+    /// The Zenoh endpoint (`unixsock-stream/<path>`).
+    pub fn locator(&self) -> &str {
+        &self.locator
+    }
+}
+
+impl Drop for ChildEndpoint {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// How long a child simulator may take to start listening, and then to
+/// announce its world.
+pub const CHILD_START: Duration = Duration::from_secs(120);
 
 /// Serves `world` at `endpoint` with `model` until the simulator leaves;
 /// writes the agent's final metrics to `report`.
 pub fn serve_child_world(
-    endpoint: &str,
+    endpoint: &ChildEndpoint,
     world: &str,
     policy: impl Policy,
     report: &Path,
     ground_truth: bool,
 ) -> anyhow::Result<()> {
+    endpoint.wait_listening(CHILD_START);
     let zenoh = ZenohArgs {
-        connect: vec![endpoint.to_owned()],
+        connect: vec![endpoint.locator().to_owned()],
         connect_only: true,
         ..ZenohArgs::default()
     };
@@ -172,7 +250,7 @@ pub fn serve_child_world(
         world,
         "--exit-with-world",
         "--wait-s",
-        "120",
+        &CHILD_START.as_secs().to_string(),
         "--report-every-s",
         "60",
     ])?
@@ -262,7 +340,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     } else {
         None
     };
-    let endpoint = free_endpoint()?;
+    let endpoint = ChildEndpoint::new()?;
     let started = std::time::Instant::now();
     let summary = args.out.join("simulator.json");
     let mut sim = Command::new(&python);
@@ -274,7 +352,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             "--world",
             "eval",
             "--listen",
-            &endpoint,
+            endpoint.locator(),
         ])
         .arg("--summary-json")
         .arg(&summary)
@@ -307,7 +385,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         } else {
             "chosen scenarios of the"
         },
-        endpoint,
+        endpoint.locator(),
         args.out.join("simulator.log").display()
     );
     let video_dir = (!args.no_video).then(|| {
@@ -444,5 +522,28 @@ fn print_table(results: &Value) {
                 shown.join(", ")
             }
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+    use std::os::unix::fs::PermissionsExt;
+
+    #[test]
+    fn a_child_endpoint_is_a_private_socket_removed_with_it() {
+        let (a, b) = (ChildEndpoint::new().unwrap(), ChildEndpoint::new().unwrap());
+        assert_ne!(a.locator(), b.locator());
+        let path = PathBuf::from(a.locator().strip_prefix("unixsock-stream/").unwrap());
+        let dir = path.parent().unwrap().to_path_buf();
+        let mode = std::fs::metadata(&dir).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o700, "{}", dir.display());
+        // The path takes a socket (as the child's Zenoh listener binds it).
+        let listener = std::os::unix::net::UnixListener::bind(&path).unwrap();
+        std::os::unix::net::UnixStream::connect(&path).unwrap();
+        drop(listener);
+        drop(a);
+        assert!(!dir.exists(), "{} outlived its endpoint", dir.display());
     }
 }

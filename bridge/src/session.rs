@@ -60,10 +60,11 @@ pub struct ZenohArgs {
     pub scouting: bool,
 
     /// Listen nowhere: a process that only connects (the server of a child
-    /// process's world). Without a `--listen`, Zenoh's peer listens on a
-    /// port of the kernel's choosing, which can be the one just picked for
-    /// the child to listen on (a free port is free until the child binds
-    /// it): the child then cannot listen and the server reaches itself.
+    /// process's world, over the child's private socket). Without a
+    /// `--listen`, Zenoh's peer also listens on a TCP port of the kernel's
+    /// choosing, which such a link does not need; when the child's endpoint
+    /// was a loopback port picked free, the kernel once gave that very port
+    /// to the server, and the child could not listen.
     #[arg(skip)]
     pub connect_only: bool,
 }

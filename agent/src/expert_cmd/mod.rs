@@ -9,7 +9,7 @@ use std::process::{Command, Stdio};
 use anyhow::{Context, bail};
 use detrive_agent::rl::expert::ExpertPolicy;
 
-use crate::eval_cmd::{Reaped, free_endpoint, project_python};
+use crate::eval_cmd::{ChildEndpoint, Reaped, project_python};
 use train::TrainArgs;
 
 /// `detrive expert ...`.
@@ -131,7 +131,7 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
                 out.join(format!("collect-{part}.log")),
             )
         };
-        let endpoint = free_endpoint()?;
+        let endpoint = ChildEndpoint::new()?;
         let log = std::fs::File::create(&log_path)?;
         let mut collector = Command::new(&python);
         collector
@@ -143,7 +143,7 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
                 "--teacher",
                 "agent",
             ])
-            .args(["--world", &world, "--listen", &endpoint])
+            .args(["--world", &world, "--listen", endpoint.locator()])
             .args(["--part", &format!("{part}/{parts}")])
             .args(["--every", &args.every.to_string()])
             .args(["--max-steps", &args.max_steps.to_string()])

@@ -16,7 +16,7 @@ use detrive_agent::train::write_atomically;
 use detrive_bridge::{ServeConfig, ZenohArgs};
 use detrive_protocol::{AgentId, Privileged, WorldId};
 
-use crate::eval_cmd::{Reaped, Sim, free_endpoint, project_python};
+use crate::eval_cmd::{CHILD_START, ChildEndpoint, Reaped, Sim, project_python};
 
 /// Flags of `detrive expert train`.
 #[derive(clap::Args, Debug)]
@@ -531,10 +531,17 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                     let log = out.join(format!("world-{index}.log"));
                     while !stopping.load(Ordering::SeqCst) {
                         let round = rounds.start(index)?;
-                        let endpoint = free_endpoint()?;
+                        let endpoint = ChildEndpoint::new()?;
                         // Stopped when dropped: after this round, or on an error.
-                        let child =
-                            Reaped(world.start(round, &args, &root, &python, &endpoint, &log)?);
+                        let child = Reaped(world.start(
+                            round,
+                            &args,
+                            &root,
+                            &python,
+                            endpoint.locator(),
+                            &log,
+                        )?);
+                        endpoint.wait_listening(CHILD_START);
                         let mut config = ServeConfig::new(
                             AgentId::new(format!("rl-learner-{index}"))?,
                             WorldId::new(world.name.clone())?,
@@ -549,10 +556,10 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                         config.batch_window = Some(WORLD_BATCH_WINDOW);
                         config.events = true;
                         config.exit_with_world = true;
-                        config.discovery_timeout = Duration::from_secs(120);
+                        config.discovery_timeout = CHILD_START;
                         config.report_interval = None;
                         let zenoh = ZenohArgs {
-                            connect: vec![endpoint.clone()],
+                            connect: vec![endpoint.locator().to_owned()],
                             connect_only: true,
                             ..ZenohArgs::default()
                         };
