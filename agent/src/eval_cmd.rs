@@ -192,13 +192,16 @@ impl ChildEndpoint {
         })
     }
 
-    /// Waits until the child listens (its socket exists), at most `limit`:
-    /// a session opened before would log a failed link every half second
-    /// while the child starts. Past the limit the caller goes on and its
-    /// own discovery timeout reports the missing simulator.
+    /// Waits until the child listens (a connection to its socket succeeds;
+    /// the probe closes before any handshake, which Zenoh's listener drops
+    /// without a word), at most `limit`: a session opened before would log
+    /// a failed link every half second while the child starts, and the
+    /// socket's file exists a moment before it accepts. Past the limit the
+    /// caller goes on and its own discovery timeout reports the missing
+    /// simulator.
     pub fn wait_listening(&self, limit: Duration) -> bool {
         let started = std::time::Instant::now();
-        while !self.socket.exists() {
+        while std::os::unix::net::UnixStream::connect(&self.socket).is_err() {
             if started.elapsed() >= limit || crate::interrupted() {
                 return false;
             }
@@ -539,9 +542,10 @@ mod tests {
         let dir = path.parent().unwrap().to_path_buf();
         let mode = std::fs::metadata(&dir).unwrap().permissions().mode();
         assert_eq!(mode & 0o777, 0o700, "{}", dir.display());
+        assert!(!a.wait_listening(Duration::ZERO), "nothing listens yet");
         // The path takes a socket (as the child's Zenoh listener binds it).
         let listener = std::os::unix::net::UnixListener::bind(&path).unwrap();
-        std::os::unix::net::UnixStream::connect(&path).unwrap();
+        assert!(a.wait_listening(Duration::from_secs(5)));
         drop(listener);
         drop(a);
         assert!(!dir.exists(), "{} outlived its endpoint", dir.display());
