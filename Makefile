@@ -59,7 +59,7 @@ SHIPPED_MODEL := models/compact-mujoco.safetensors
 DEMO_ROUTES := --scenario test-town2-0 --scenario test-pedestrian-0
 demo: setup ## The main job: the shipped Detrive model drives MuJoCo test routes over Zenoh, scored.
 	@echo "Detrive demo: the shipped compact Detrive model ($(SHIPPED_MODEL), trained here by imitation"
-	@echo "of the RL expert on MuJoCo plus one DAgger iteration with it) drives two test routes no training saw:"
+	@echo "of the RL expert on MuJoCo plus two DAgger iterations with it) drives two test routes no training saw:"
 	@echo "the simulator (python -m detrive_sim.mujoco) and the agent (detrive) are separate processes"
 	@echo "talking over Zenoh in lockstep; the leaderboard rules score every route."
 	./target/release/detrive eval --policy $(SHIPPED_MODEL) $(DEMO_ROUTES) --out runs/demo-model
