@@ -214,6 +214,18 @@ impl ChildEndpoint {
     pub fn locator(&self) -> &str {
         &self.locator
     }
+
+    /// The session flags of this process's side, once the child listens
+    /// (at most [`CHILD_START`]): connect to the child's socket, listen
+    /// nowhere.
+    pub fn server_session(&self) -> ZenohArgs {
+        self.wait_listening(CHILD_START);
+        ZenohArgs {
+            connect: vec![self.locator.clone()],
+            connect_only: true,
+            ..ZenohArgs::default()
+        }
+    }
 }
 
 impl Drop for ChildEndpoint {
@@ -235,12 +247,7 @@ pub fn serve_child_world(
     report: &Path,
     ground_truth: bool,
 ) -> anyhow::Result<()> {
-    endpoint.wait_listening(CHILD_START);
-    let zenoh = ZenohArgs {
-        connect: vec![endpoint.locator().to_owned()],
-        connect_only: true,
-        ..ZenohArgs::default()
-    };
+    let zenoh = endpoint.server_session();
     // The serving flags' own defaults, with these set: parsed like the command line.
     #[derive(clap::Parser)]
     struct Flags {
@@ -546,6 +553,9 @@ mod tests {
         // The path takes a socket (as the child's Zenoh listener binds it).
         let listener = std::os::unix::net::UnixListener::bind(&path).unwrap();
         assert!(a.wait_listening(Duration::from_secs(5)));
+        let flags = a.server_session();
+        assert_eq!(flags.connect, [a.locator()]);
+        assert!(flags.connect_only && flags.listen.is_empty());
         drop(listener);
         drop(a);
         assert!(!dir.exists(), "{} outlived its endpoint", dir.display());

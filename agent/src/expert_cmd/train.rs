@@ -13,7 +13,7 @@ use anyhow::{Context, bail};
 use detrive_agent::rl::expert::read_options;
 use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog};
 use detrive_agent::train::write_atomically;
-use detrive_bridge::{ServeConfig, ZenohArgs};
+use detrive_bridge::ServeConfig;
 use detrive_protocol::{AgentId, Privileged, WorldId};
 
 use crate::eval_cmd::{CHILD_START, ChildEndpoint, Reaped, Sim, project_python};
@@ -541,7 +541,6 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                             endpoint.locator(),
                             &log,
                         )?);
-                        endpoint.wait_listening(CHILD_START);
                         let mut config = ServeConfig::new(
                             AgentId::new(format!("rl-learner-{index}"))?,
                             WorldId::new(world.name.clone())?,
@@ -558,11 +557,7 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
                         config.exit_with_world = true;
                         config.discovery_timeout = CHILD_START;
                         config.report_interval = None;
-                        let zenoh = ZenohArgs {
-                            connect: vec![endpoint.locator().to_owned()],
-                            connect_only: true,
-                            ..ZenohArgs::default()
-                        };
+                        let zenoh = endpoint.server_session();
                         let mut rx = stop_rx.clone();
                         let shutdown = async move {
                             let _ = rx.wait_for(|stop| *stop).await;
