@@ -66,7 +66,7 @@ mod learner {
     use std::time::Duration;
 
     use detrive_agent::model::checkpoint;
-    use detrive_agent::rl::learner::{Learner, LearnerOptions, UpdateLog};
+    use detrive_agent::rl::learner::{Learner, LearnerOptions, UpdateLog, drives_with_mode};
     use detrive_agent::rl::observe::CHANNELS;
     use detrive_bridge::policy::GroundTruth;
     use detrive_bridge::{Decision, Observation};
@@ -530,6 +530,116 @@ mod learner {
                 .collect::<Vec<_>>()
         };
         assert_eq!(loss(&with), loss(&again));
+    }
+
+    /// Episodes of four steps for vehicles a and b, identical but for the
+    /// vehicle's id; a step is labelled (brake 0.5, steer -0.6) only when
+    /// `label(vehicle, episode)`. Returns each step's decisions.
+    fn drive_episodes(
+        learner: &Learner,
+        episodes: std::ops::Range<u64>,
+        label: impl Fn(&str, u64) -> bool,
+    ) -> Vec<(u64, Vec<Decision>)> {
+        let mut out = Vec::new();
+        for episode in episodes {
+            for step in 0..4 {
+                let batch = ["a", "b"].map(|v| {
+                    let mut obs = observation_at(v, episode, step, 0.5 * step as f32, Vec::new());
+                    if label(v, episode) {
+                        obs.ground_truth.expert = Some(ExpertLabel {
+                            header: obs.header.clone(),
+                            expert: "autopilot".to_owned(),
+                            controls: Controls {
+                                steer: -0.6,
+                                throttle: 0.0,
+                                brake: 0.5,
+                            },
+                            waypoints_in_ego_m: Vec::new(),
+                            waypoint_spacing_s: 0.5,
+                            target_speed_mps: 0.0,
+                        });
+                    }
+                    obs
+                });
+                out.push((episode, learner.act(&batch).unwrap()));
+            }
+        }
+        out
+    }
+
+    /// A mode episode drives with the policy's mode (two vehicles that see
+    /// the same thing act alike, where samples differ), and its labelled
+    /// states teach the imitation term, never PPO: with labels in the mode
+    /// episodes only, PPO's rows carry none and the mode's L1 still falls.
+    #[test]
+    fn mode_episodes_drive_with_the_mode_and_teach_the_imitation_term_only() {
+        let _turn = GENERATOR
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let o = LearnerOptions {
+            imitation_weight: 5.0,
+            mode_episodes: 0.5,
+            learning_rate: 1e-3,
+            target_kl: 0.0,
+            ..options()
+        };
+        let by_mode = |v: &str, e: u64| drives_with_mode(&o, "w", v, e);
+        // About the share asked for, drawn per vehicle and episode.
+        let drawn = (0..400).filter(|&e| by_mode("a", e)).count();
+        assert!((150..250).contains(&drawn), "{drawn} of 400 episodes");
+        let learner = Learner::new(o.clone());
+        let steps = drive_episodes(&learner, 0..40, by_mode);
+        let (mut alike, mut apart) = (0, 0);
+        for (episode, d) in &steps {
+            match (by_mode("a", *episode), by_mode("b", *episode)) {
+                (true, true) => {
+                    assert_eq!(d[0].controls, d[1].controls, "episode {episode}");
+                    alike += 1;
+                }
+                (false, false) => {
+                    assert_ne!(d[0].controls, d[1].controls, "episode {episode}");
+                    apart += 1;
+                }
+                _ => {}
+            }
+        }
+        assert!(alike > 0 && apart > 0, "{alike} alike, {apart} apart");
+        let log = learner.log();
+        assert!(log.len() >= 10, "{} updates", log.len());
+        assert!(log.iter().all(|l| l.labelled == 0), "a label in PPO's rows");
+        // An update whose rollout is all mode episodes has no minibatch to
+        // learn them in (they go to the memory only, none here).
+        let mode: Vec<f64> = log
+            .iter()
+            .filter(|l| l.mode_steps > 0 && l.samples > 0)
+            .map(|l| l.mode_imitation_loss)
+            .collect();
+        eprintln!("L1 on the mode episodes' states by update: {mode:?}");
+        assert!(mode.len() >= 5 && mode.iter().all(|x| x.is_finite() && *x > 0.0));
+        assert!(
+            mode[mode.len() - 1] < mode[0] / 3.0,
+            "the mode episodes' labels were not learnt: {mode:?}"
+        );
+        // Each vehicle-episode gives 3 transitions (its last step is cut by
+        // the next episode); each update takes them into PPO's rows or the
+        // mode episodes', the last few wait for an update that never came.
+        let sampled: usize = log.iter().map(|l| l.samples).sum();
+        let moded: usize = log.iter().map(|l| l.mode_steps).sum();
+        let mode_episodes = (0..40)
+            .map(|e| usize::from(by_mode("a", e)) + usize::from(by_mode("b", e)))
+            .sum::<usize>();
+        assert!(
+            sampled + moded <= 240 && sampled + moded + 16 > 240,
+            "{sampled} + {moded}"
+        );
+        assert!(
+            moded <= 3 * mode_episodes && moded + 8 >= 3 * mode_episodes,
+            "{moded} mode steps of {mode_episodes} mode episodes"
+        );
+        // Without the share nothing is driven by the mode.
+        let plain = Learner::new(options());
+        drive_episodes(&plain, 0..8, |_, _| false);
+        assert!(plain.log().iter().all(|l| l.mode_steps == 0));
     }
 
     #[test]

@@ -108,6 +108,15 @@ pub struct TrainArgs {
     /// 0: the current rollout's labels only.
     #[arg(long, default_value_t = 0, value_name = "STATES")]
     imitate_memory: usize,
+    /// With --imitate: drive this share of the episodes (0 to under 1,
+    /// drawn per vehicle and episode from the seed) with the policy's mode,
+    /// the action evaluation drives with, instead of samples. Their
+    /// labelled states train the imitation term (and go to the memory),
+    /// never PPO: DAgger's rule for the policy that is evaluated, whose
+    /// states the sampled episodes do not reach (with its samples' spread
+    /// the car drives slower than with its mode). 0: every episode sampled.
+    #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
+    mode_episodes: f64,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
     /// 192 px view max-pooled 2x), 192 (Roach's) or 48 (tests).
     #[arg(long, default_value = "96", value_parser = ["48", "96", "192"])]
@@ -140,6 +149,7 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         learning_rate: args.lr,
         imitation_weight: args.imitate,
         imitation_memory: args.imitate_memory,
+        mode_episodes: args.mode_episodes,
         target_kl: args.target_kl,
         bev_size: args.bev_size.parse().unwrap_or(96),
         ..LearnerOptions::default()
@@ -329,9 +339,17 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     } else {
         String::new()
     };
-    let imitation = if line.labelled > 0 {
+    let mode = if line.mode_steps > 0 {
         format!(
-            ", imitation L1 {:.3} ({} labelled{memory})",
+            "; mode episodes {} steps, L1 {:.3}",
+            line.mode_steps, line.mode_imitation_loss
+        )
+    } else {
+        String::new()
+    };
+    let imitation = if line.labelled > 0 || line.mode_steps > 0 {
+        format!(
+            ", imitation L1 {:.3} ({} labelled{memory}{mode})",
             line.imitation_loss, line.labelled
         )
     } else {
@@ -341,7 +359,7 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
         "update {}{of}: {} steps ({:.0} steps/s), reward/step {:.3}, {} trajectories ended (mean return {mean_return}; collisions {collision}, red lights {red}, blocked {blocked}, other {other} (off the route {}), completed {completed}), KL {:.4}{imitation}, {} epochs, rollout {:.0} s + update {:.0} s, {:.1} min",
         line.update,
         line.total_steps,
-        line.samples as f64 / (line.rollout_s + line.update_s).max(1e-9),
+        (line.samples + line.mode_steps) as f64 / (line.rollout_s + line.update_s).max(1e-9),
         line.mean_reward,
         returns.len(),
         line.deviations,
@@ -374,6 +392,15 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
     }
     if args.imitate_memory > 0 && args.imitate == 0.0 {
         bail!("--imitate-memory is a memory of labels for the imitation term: give --imitate too");
+    }
+    if !(0.0..1.0).contains(&args.mode_episodes) {
+        bail!(
+            "--mode-episodes {}: give a share from 0 to under 1 (PPO learns from the sampled episodes only)",
+            args.mode_episodes
+        );
+    }
+    if args.mode_episodes > 0.0 && args.imitate == 0.0 {
+        bail!("--mode-episodes teaches the imitation term only: give --imitate too");
     }
     if !(args.target_kl.is_finite() && args.target_kl >= 0.0) {
         bail!("--target-kl {}: give 0 (off) or more", args.target_kl);

@@ -36,6 +36,8 @@ use super::memory::ImitationMemory;
 use super::net::{RoachConfig, RoachPolicy};
 use super::observe::{Outcome, Prepared, STATE_DIM, inputs, prepare};
 pub use super::options::{LearnerOptions, UpdateLog};
+
+mod update;
 use super::ppo::{expert_action, exploration_loss, exploration_marks, imitation_loss, ppo_loss};
 use super::reward::{StepState, Termination};
 use super::rng::SplitMix64;
@@ -69,6 +71,9 @@ struct Open {
     value: f32,
     episode: u64,
     step: u64,
+    /// Driven with the policy's mode (a mode episode): learnt by the
+    /// imitation term only, not by PPO, whose ratios need sampled actions.
+    by_mode: bool,
 }
 
 /// A finished step.
@@ -90,6 +95,19 @@ struct Track {
     still_steps: u32,
     trajectory_return: f32,
     last_seen: Option<Instant>,
+}
+
+impl Track {
+    /// The trajectory stops here without a termination (truncated, or a
+    /// step missing): its last transition keeps its bootstrapped next value
+    /// but ends the chain, so that no advantage flows back into it from the
+    /// next trajectory's first step.
+    fn cut(&mut self) {
+        self.trajectory_return = 0.0;
+        if let Some(last) = self.closed.last_mut() {
+            last.chain_end = true;
+        }
+    }
 }
 
 fn termination_index(t: Termination) -> usize {
@@ -344,6 +362,22 @@ impl Learner {
         };
         let alpha = floats(&out.dist.alpha);
         let beta = floats(&out.dist.beta);
+        let by_mode: Vec<bool> = batch
+            .iter()
+            .map(|obs| {
+                drives_with_mode(
+                    o,
+                    obs.header.world.as_str(),
+                    obs.header.vehicle.as_str(),
+                    obs.header.episode,
+                )
+            })
+            .collect();
+        let modes = if by_mode.contains(&true) {
+            floats(&out.dist.mode())
+        } else {
+            Vec::new()
+        };
         let mut actions = Vec::with_capacity(2 * batch.len());
         for (i, obs) in batch.iter().enumerate() {
             let mut g = SplitMix64::keyed(&[
@@ -354,7 +388,11 @@ impl Learner {
                 obs.header.step,
             ]);
             for d in 0..2 {
-                let x = g.beta(f64::from(alpha[2 * i + d]), f64::from(beta[2 * i + d]));
+                let x = if by_mode[i] {
+                    f64::from(modes[2 * i + d])
+                } else {
+                    g.beta(f64::from(alpha[2 * i + d]), f64::from(beta[2 * i + d]))
+                };
                 actions.push(x.clamp(1e-4, 1.0 - 1e-4) as f32);
             }
         }
@@ -377,6 +415,7 @@ impl Learner {
                 value: values[i],
                 episode: batch[i].header.episode,
                 step: batch[i].header.step,
+                by_mode: by_mode[i],
             });
             track.last_seen = Some(Instant::now());
             decisions.push(controls(action).into());
@@ -393,6 +432,20 @@ pub(super) fn floats(t: &Tensor) -> Vec<f32> {
     t.copy_data(&mut out, n);
     out
 }
+
+/// Whether a vehicle drives an episode with its policy's mode instead of
+/// samples (`mode_episodes` of them, drawn from the seed, the world, the
+/// vehicle and the episode): the action it is evaluated with, so that the
+/// imitation term sees the states that driving visits (DAgger's rule for
+/// the deterministic policy; sampled actions keep it slower and elsewhere).
+pub fn drives_with_mode(o: &LearnerOptions, world: &str, vehicle: &str, episode: u64) -> bool {
+    o.mode_episodes > 0.0
+        && SplitMix64::keyed(&[o.seed, hash(world), hash(vehicle), episode, MODE_KEY]).uniform()
+            < o.mode_episodes
+}
+
+/// Keys the mode episodes' draw apart from the action samples ("mode").
+const MODE_KEY: u64 = 0x6d6f_6465;
 
 fn hash(s: &str) -> u64 {
     // FNV-1a: stable across runs and platforms (std's hasher is not).
@@ -420,13 +473,13 @@ impl State {
         let mut termination = match p.outcome {
             Outcome::Terminated(t) => Some(t),
             Outcome::Truncated => {
-                track.trajectory_return = 0.0;
+                track.cut();
                 return; // not learnt from
             }
             Outcome::Continues if (open.episode, open.step + 1) != (episode, step) => {
                 // A new episode without the old one's end, or a step that
                 // fell back: cut, not learnt from.
-                track.trajectory_return = 0.0;
+                track.cut();
                 return;
             }
             Outcome::Continues => None,
@@ -498,226 +551,6 @@ impl State {
                 .values()
                 .all(|t| t.closed.len() >= o.steps_per_vehicle)
     }
-
-    /// One PPO update over every closed transition.
-    fn update(&mut self, o: &LearnerOptions) {
-        let started = Instant::now();
-        let mut missing = Vec::new();
-        let mut rows: Vec<Transition> = Vec::new();
-        let (mut advantages, mut returns) = (Vec::new(), Vec::new());
-        let mut priors: Vec<[Option<[f32; 2]>; 2]> = Vec::new();
-        for ((world, vehicle), track) in &mut self.tracks {
-            if track.closed.len() < o.steps_per_vehicle {
-                missing.push(format!("{world}/{vehicle}"));
-            }
-            let closed = std::mem::take(&mut track.closed);
-            // GAE with the chain cut at terminations.
-            let n = closed.len();
-            let mut adv = vec![0f32; n];
-            let mut running = 0f32;
-            for t in (0..n).rev() {
-                let c = &closed[t];
-                let carry = if c.chain_end || t + 1 == n { 0.0 } else { 1.0 };
-                let delta = c.reward + o.gamma * c.next_value - c.open.value;
-                running = delta + o.gamma * o.lambda * carry * running;
-                adv[t] = running;
-            }
-            let ends: Vec<_> = closed
-                .iter()
-                .map(|c| (c.termination, c.chain_end))
-                .collect();
-            let marks = exploration_marks(&ends, o.exploration_steps);
-            for (t, c) in closed.iter().enumerate() {
-                returns.push(adv[t] + c.open.value);
-            }
-            advantages.extend(adv);
-            priors.extend(marks);
-            rows.extend(closed);
-        }
-        let n = rows.len();
-        let rollout_s = self.rollout_started.elapsed().as_secs_f64();
-        let mean_reward = rows.iter().map(|r| f64::from(r.reward)).sum::<f64>() / n.max(1) as f64;
-        let s = i64::from(o.bev_size);
-        let bev = Tensor::from_slice(
-            &rows
-                .iter()
-                .flat_map(|r| r.open.bev.iter().copied())
-                .collect::<Vec<u8>>(),
-        )
-        .view([n as i64, 12, s, s]);
-        let state =
-            Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
-                .view([n as i64, STATE_DIM as i64]);
-        let action = Tensor::from_slice(
-            &rows
-                .iter()
-                .flat_map(|r| r.open.action)
-                .collect::<Vec<f32>>(),
-        )
-        .view([n as i64, 2]);
-        let old_log_prob =
-            Tensor::from_slice(&rows.iter().map(|r| r.open.log_prob).collect::<Vec<f32>>());
-        let advantages = Tensor::from_slice(&advantages);
-        let returns = Tensor::from_slice(&returns);
-        let prior_tensor = |part: fn(&Option<[f32; 2]>) -> f32| {
-            Tensor::from_slice(&priors.iter().flatten().map(part).collect::<Vec<f32>>())
-                .view([n as i64, 2])
-        };
-        let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
-        let labelled = rows.iter().filter(|r| r.open.expert.is_some()).count();
-        // The imitation term's targets and mask, only when it is learnt.
-        let imitation = (o.imitation_weight > 0.0 && labelled > 0).then(|| {
-            let targets = rows
-                .iter()
-                .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
-                .collect::<Vec<f32>>();
-            let mask = rows
-                .iter()
-                .map(|r| f32::from(u8::from(r.open.expert.is_some())))
-                .collect::<Vec<f32>>();
-            (
-                Tensor::from_slice(&targets).view([n as i64, 2]),
-                Tensor::from_slice(&mask),
-            )
-        });
-        let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
-        let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
-        let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
-        let (mut imitation_sum, mut memory_sum) = (0.0, 0.0);
-        let memory_states = self.memory.len();
-        // Keyed apart from the minibatch order ("memory", "offer").
-        let mut draws = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6d65_6d6f_7279]);
-        let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
-        let mut order: Vec<i64> = (0..n as i64).collect();
-        'epochs: for epoch in 0..o.epochs {
-            epochs_run = epoch + 1;
-            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, epoch as u64]);
-            for i in (1..order.len()).rev() {
-                let j = (g.next_u64() % (i as u64 + 1)) as usize;
-                order.swap(i, j);
-            }
-            for chunk in order.chunks(o.minibatch.max(1)) {
-                let idx = Tensor::from_slice(chunk);
-                let out = self
-                    .net
-                    .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
-                let adv = advantages.index_select(0, &idx);
-                let adv = if chunk.len() > 1 {
-                    (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
-                } else {
-                    adv
-                };
-                let a = action.index_select(0, &idx);
-                let loss = ppo_loss(
-                    &out.dist.log_prob(&a),
-                    &old_log_prob.index_select(0, &idx),
-                    &adv,
-                    &out.value,
-                    &returns.index_select(0, &idx),
-                    &out.dist.entropy(),
-                    o.ppo,
-                );
-                let prior = Beta::new(
-                    prior_alpha.index_select(0, &idx),
-                    prior_beta.index_select(0, &idx),
-                );
-                let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
-                let mut total = &loss.total + o.exploration_weight * explore;
-                if o.imitation_weight > 0.0 {
-                    // The mean L1 over the minibatch's labelled rows and as
-                    // many states of past rollouts as it has rows.
-                    let mut parts: Vec<(Tensor, f64)> = Vec::with_capacity(2);
-                    if let Some((targets, mask)) = &imitation {
-                        let mask = mask.index_select(0, &idx);
-                        let term = imitation_loss(&out.dist, &targets.index_select(0, &idx), &mask);
-                        imitation_sum += term.double_value(&[]);
-                        parts.push((term, mask.sum(Kind::Float).double_value(&[])));
-                    }
-                    if let Some(past) = self.memory.draw(chunk.len(), s, &mut draws) {
-                        let k = chunk.len() as f64;
-                        let ones = Tensor::ones([k as i64], (Kind::Float, Device::Cpu));
-                        let dist = self.net.forward(&past.bev, &past.state).dist;
-                        let term = imitation_loss(&dist, &past.expert, &ones);
-                        memory_sum += term.double_value(&[]);
-                        parts.push((term, k));
-                    }
-                    let states: f64 = parts.iter().map(|(_, n)| n).sum();
-                    if states > 0.0 {
-                        for (term, n) in parts {
-                            total += term * (o.imitation_weight * n / states);
-                        }
-                    }
-                }
-                self.adam.zero_grad();
-                total.backward();
-                self.adam.step();
-                policy_sum += loss.policy.double_value(&[]);
-                value_sum += loss.value.double_value(&[]);
-                entropy_sum += loss.entropy.double_value(&[]);
-                clip_sum += loss.clip_fraction;
-                approx_kl = loss.approx_kl;
-                minibatches += 1;
-                if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
-                    break 'epochs;
-                }
-            }
-        }
-        if imitation.is_some() {
-            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6f_6666_6572]);
-            for r in &rows {
-                if let Some(expert) = r.open.expert {
-                    self.memory
-                        .offer(&r.open.bev, &r.open.state, expert, &mut g);
-                }
-            }
-        }
-        self.updates += 1;
-        let m = minibatches.max(1) as f64;
-        let line = UpdateLog {
-            update: self.updates,
-            total_steps: self.total_steps,
-            samples: n,
-            mean_reward,
-            trajectory_returns: std::mem::take(&mut self.finished_returns),
-            terminations: std::mem::take(&mut self.terminations),
-            deviations: std::mem::take(&mut self.deviations),
-            policy_loss: policy_sum / m,
-            value_loss: value_sum / m,
-            entropy: entropy_sum / m,
-            approx_kl,
-            clip_fraction: clip_sum / m,
-            imitation_loss: imitation_sum / m,
-            labelled,
-            memory_imitation_loss: memory_sum / m,
-            memory_states,
-            epochs: epochs_run,
-            rollout_s,
-            update_s: started.elapsed().as_secs_f64(),
-            missing_vehicles: missing,
-        };
-        tracing::info!(
-            update = line.update,
-            steps = line.total_steps,
-            samples = line.samples,
-            mean_reward = format!("{:.3}", line.mean_reward),
-            finished = line.trajectory_returns.len(),
-            kl = format!("{:.4}", line.approx_kl),
-            update_s = format!("{:.1}", line.update_s),
-            "PPO update"
-        );
-        self.log.push(line);
-        if let Some(mut f) = self.on_update.take() {
-            f(&LearnerView {
-                vs: &self.vs,
-                adam: &self.adam,
-                log: &self.log,
-                options: o,
-                config: self.net.config(),
-            });
-            self.on_update = Some(f);
-        }
-        self.rollout_started = Instant::now();
-    }
 }
 
 /// A [`Policy`] handle on a shared learner, one per world.
@@ -743,6 +576,39 @@ mod tests {
         assert_eq!((c.throttle, c.brake, c.steer), (1.0, 0.0, 0.0));
         let c = controls([0.25, 0.0]);
         assert_eq!((c.throttle, c.brake, c.steer), (0.0, 0.5, -1.0));
+    }
+
+    #[test]
+    fn a_cut_ends_the_chain_but_keeps_the_bootstrap() {
+        let mut track = Track::default();
+        track.cut(); // nothing closed yet: nothing to end
+        track.closed.push(Transition {
+            open: Open {
+                bev: Vec::new(),
+                state: [0.0; STATE_DIM],
+                terms: StepState::default(),
+                action: [0.5; 2],
+                expert: None,
+                log_prob: 0.0,
+                value: 1.0,
+                episode: 0,
+                step: 7,
+                by_mode: false,
+            },
+            reward: 0.5,
+            next_value: 2.0,
+            chain_end: false,
+            termination: None,
+        });
+        track.trajectory_return = 3.0;
+        track.cut();
+        let last = &track.closed[0];
+        assert!(
+            last.chain_end,
+            "the next trajectory's advantage would flow in"
+        );
+        assert_eq!((last.next_value, last.termination), (2.0, None));
+        assert_eq!(track.trajectory_return, 0.0);
     }
 
     #[test]

@@ -57,6 +57,14 @@ pub struct LearnerOptions {
     /// current rollout's labels only.
     #[serde(default)]
     pub imitation_memory: usize,
+    /// Share of episodes (0 to 1) each vehicle drives with the policy's
+    /// mode, the action it is evaluated with, instead of samples; their
+    /// labelled states train the imitation term only (and go to the
+    /// memory), never PPO; in an update whose rollout is all mode episodes
+    /// (no minibatch to learn them in) they go to the memory only. 0: every
+    /// episode sampled, Roach's rule.
+    #[serde(default)]
+    pub mode_episodes: f64,
     /// The reward's constants.
     #[serde(skip, default)]
     pub reward: RewardConfig,
@@ -92,6 +100,7 @@ impl Default for LearnerOptions {
             initial_acceleration: 0.5,
             imitation_weight: 0.0,
             imitation_memory: 0,
+            mode_episodes: 0.0,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
             wait_timeout: default_wait(),
@@ -143,6 +152,13 @@ pub struct UpdateLog {
     /// States the memory held during the update.
     #[serde(default)]
     pub memory_states: usize,
+    /// Transitions of mode episodes in this rollout (not in `samples`).
+    #[serde(default)]
+    pub mode_steps: usize,
+    /// The imitation term on the mode episodes' labelled states, averaged
+    /// over the minibatches run (0 without them).
+    #[serde(default)]
+    pub mode_imitation_loss: f64,
     /// Epochs run (fewer than asked when the KL stopped it).
     pub epochs: usize,
     /// Seconds the rollout took (since the previous update).

@@ -1,0 +1,307 @@
+//! One PPO update of the shared learner: GAE over every vehicle's closed
+//! transitions, PPO's clipped loss with the exploration prior, and the
+//! imitation term over the rollout's labels, the mode episodes' labelled
+//! states and the memory of past rollouts.
+
+use super::*;
+
+impl State {
+    /// One PPO update over every closed transition.
+    pub(super) fn update(&mut self, o: &LearnerOptions) {
+        let started = Instant::now();
+        let mut missing = Vec::new();
+        let mut rows: Vec<Transition> = Vec::new();
+        // The mode episodes' transitions: for the imitation term only.
+        let mut by_mode: Vec<Transition> = Vec::new();
+        let (mut advantages, mut returns) = (Vec::new(), Vec::new());
+        let mut priors: Vec<[Option<[f32; 2]>; 2]> = Vec::new();
+        for ((world, vehicle), track) in &mut self.tracks {
+            if track.closed.len() < o.steps_per_vehicle {
+                missing.push(format!("{world}/{vehicle}"));
+            }
+            let closed = std::mem::take(&mut track.closed);
+            // GAE with the chain cut at terminations.
+            let n = closed.len();
+            let mut adv = vec![0f32; n];
+            let mut running = 0f32;
+            for t in (0..n).rev() {
+                let c = &closed[t];
+                let carry = if c.chain_end || t + 1 == n { 0.0 } else { 1.0 };
+                let delta = c.reward + o.gamma * c.next_value - c.open.value;
+                running = delta + o.gamma * o.lambda * carry * running;
+                adv[t] = running;
+            }
+            let ends: Vec<_> = closed
+                .iter()
+                .map(|c| (c.termination, c.chain_end))
+                .collect();
+            let marks = exploration_marks(&ends, o.exploration_steps);
+            // Episodes end chains, so no advantage crosses between a mode
+            // episode and a sampled one.
+            for ((c, a), mark) in closed.into_iter().zip(adv).zip(marks) {
+                if c.open.by_mode {
+                    by_mode.push(c);
+                    continue;
+                }
+                returns.push(a + c.open.value);
+                advantages.push(a);
+                priors.push(mark);
+                rows.push(c);
+            }
+        }
+        let n = rows.len();
+        let mode_steps = by_mode.len();
+        by_mode.retain(|c| c.open.expert.is_some());
+        let mode_labelled = (o.imitation_weight > 0.0 && !by_mode.is_empty())
+            .then(|| LabelledStates::of(&by_mode, o.bev_size));
+        let rollout_s = self.rollout_started.elapsed().as_secs_f64();
+        let mean_reward = rows.iter().map(|r| f64::from(r.reward)).sum::<f64>() / n.max(1) as f64;
+        let s = i64::from(o.bev_size);
+        let bev = Tensor::from_slice(
+            &rows
+                .iter()
+                .flat_map(|r| r.open.bev.iter().copied())
+                .collect::<Vec<u8>>(),
+        )
+        .view([n as i64, 12, s, s]);
+        let state =
+            Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
+                .view([n as i64, STATE_DIM as i64]);
+        let action = Tensor::from_slice(
+            &rows
+                .iter()
+                .flat_map(|r| r.open.action)
+                .collect::<Vec<f32>>(),
+        )
+        .view([n as i64, 2]);
+        let old_log_prob =
+            Tensor::from_slice(&rows.iter().map(|r| r.open.log_prob).collect::<Vec<f32>>());
+        let advantages = Tensor::from_slice(&advantages);
+        let returns = Tensor::from_slice(&returns);
+        let prior_tensor = |part: fn(&Option<[f32; 2]>) -> f32| {
+            Tensor::from_slice(&priors.iter().flatten().map(part).collect::<Vec<f32>>())
+                .view([n as i64, 2])
+        };
+        let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
+        let labelled = rows.iter().filter(|r| r.open.expert.is_some()).count();
+        // The imitation term's targets and mask, only when it is learnt.
+        let imitation = (o.imitation_weight > 0.0 && labelled > 0).then(|| {
+            let targets = rows
+                .iter()
+                .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
+                .collect::<Vec<f32>>();
+            let mask = rows
+                .iter()
+                .map(|r| f32::from(u8::from(r.open.expert.is_some())))
+                .collect::<Vec<f32>>();
+            (
+                Tensor::from_slice(&targets).view([n as i64, 2]),
+                Tensor::from_slice(&mask),
+            )
+        });
+        let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
+        let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
+        let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
+        let (mut imitation_sum, mut memory_sum, mut mode_sum) = (0.0, 0.0, 0.0);
+        let memory_states = self.memory.len();
+        // Keyed apart from the minibatch order ("memory", "offer").
+        let mut draws = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6d65_6d6f_7279]);
+        let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
+        let mut order: Vec<i64> = (0..n as i64).collect();
+        let mut mode_order: Vec<i64> = (0..by_mode.len() as i64).collect();
+        let chunks = n.div_ceil(o.minibatch.max(1));
+        'epochs: for epoch in 0..o.epochs {
+            epochs_run = epoch + 1;
+            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, epoch as u64]);
+            shuffle(&mut order, &mut g);
+            shuffle(&mut mode_order, &mut g);
+            for (c, chunk) in order.chunks(o.minibatch.max(1)).enumerate() {
+                let idx = Tensor::from_slice(chunk);
+                let out = self
+                    .net
+                    .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
+                let adv = advantages.index_select(0, &idx);
+                let adv = if chunk.len() > 1 {
+                    (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
+                } else {
+                    adv
+                };
+                let a = action.index_select(0, &idx);
+                let loss = ppo_loss(
+                    &out.dist.log_prob(&a),
+                    &old_log_prob.index_select(0, &idx),
+                    &adv,
+                    &out.value,
+                    &returns.index_select(0, &idx),
+                    &out.dist.entropy(),
+                    o.ppo,
+                );
+                let prior = Beta::new(
+                    prior_alpha.index_select(0, &idx),
+                    prior_beta.index_select(0, &idx),
+                );
+                let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
+                let mut total = &loss.total + o.exploration_weight * explore;
+                if o.imitation_weight > 0.0 {
+                    // The mean L1 over the minibatch's labelled rows and as
+                    // many states of past rollouts as it has rows.
+                    let mut parts: Vec<(Tensor, f64)> = Vec::with_capacity(2);
+                    if let Some((targets, mask)) = &imitation {
+                        let mask = mask.index_select(0, &idx);
+                        let term = imitation_loss(&out.dist, &targets.index_select(0, &idx), &mask);
+                        imitation_sum += term.double_value(&[]);
+                        parts.push((term, mask.sum(Kind::Float).double_value(&[])));
+                    }
+                    if let Some(states) = &mode_labelled {
+                        // Each mode episode's state once per epoch, spread
+                        // over the epoch's minibatches.
+                        let m = mode_order.len();
+                        let part = &mode_order[c * m / chunks..(c + 1) * m / chunks];
+                        if let Some(term) = states.imitation(&self.net, part) {
+                            mode_sum += term.double_value(&[]);
+                            parts.push((term, part.len() as f64));
+                        }
+                    }
+                    if let Some(past) = self.memory.draw(chunk.len(), s, &mut draws) {
+                        let k = chunk.len() as f64;
+                        let ones = Tensor::ones([k as i64], (Kind::Float, Device::Cpu));
+                        let dist = self.net.forward(&past.bev, &past.state).dist;
+                        let term = imitation_loss(&dist, &past.expert, &ones);
+                        memory_sum += term.double_value(&[]);
+                        parts.push((term, k));
+                    }
+                    let states: f64 = parts.iter().map(|(_, n)| n).sum();
+                    if states > 0.0 {
+                        for (term, n) in parts {
+                            total += term * (o.imitation_weight * n / states);
+                        }
+                    }
+                }
+                self.adam.zero_grad();
+                total.backward();
+                self.adam.step();
+                policy_sum += loss.policy.double_value(&[]);
+                value_sum += loss.value.double_value(&[]);
+                entropy_sum += loss.entropy.double_value(&[]);
+                clip_sum += loss.clip_fraction;
+                approx_kl = loss.approx_kl;
+                minibatches += 1;
+                if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
+                    break 'epochs;
+                }
+            }
+        }
+        if imitation.is_some() || mode_labelled.is_some() {
+            let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6f_6666_6572]);
+            for r in rows.iter().chain(&by_mode) {
+                if let Some(expert) = r.open.expert {
+                    self.memory
+                        .offer(&r.open.bev, &r.open.state, expert, &mut g);
+                }
+            }
+        }
+        self.updates += 1;
+        let m = minibatches.max(1) as f64;
+        let line = UpdateLog {
+            update: self.updates,
+            total_steps: self.total_steps,
+            samples: n,
+            mean_reward,
+            trajectory_returns: std::mem::take(&mut self.finished_returns),
+            terminations: std::mem::take(&mut self.terminations),
+            deviations: std::mem::take(&mut self.deviations),
+            policy_loss: policy_sum / m,
+            value_loss: value_sum / m,
+            entropy: entropy_sum / m,
+            approx_kl,
+            clip_fraction: clip_sum / m,
+            imitation_loss: imitation_sum / m,
+            labelled,
+            memory_imitation_loss: memory_sum / m,
+            memory_states,
+            mode_steps,
+            mode_imitation_loss: mode_sum / m,
+            epochs: epochs_run,
+            rollout_s,
+            update_s: started.elapsed().as_secs_f64(),
+            missing_vehicles: missing,
+        };
+        tracing::info!(
+            update = line.update,
+            steps = line.total_steps,
+            samples = line.samples,
+            mean_reward = format!("{:.3}", line.mean_reward),
+            finished = line.trajectory_returns.len(),
+            kl = format!("{:.4}", line.approx_kl),
+            update_s = format!("{:.1}", line.update_s),
+            "PPO update"
+        );
+        self.log.push(line);
+        if let Some(mut f) = self.on_update.take() {
+            f(&LearnerView {
+                vs: &self.vs,
+                adam: &self.adam,
+                log: &self.log,
+                options: o,
+                config: self.net.config(),
+            });
+            self.on_update = Some(f);
+        }
+        self.rollout_started = Instant::now();
+    }
+}
+
+/// Fisher-Yates with the update's generator.
+fn shuffle(order: &mut [i64], g: &mut SplitMix64) {
+    for i in (1..order.len()).rev() {
+        let j = (g.next_u64() % (i as u64 + 1)) as usize;
+        order.swap(i, j);
+    }
+}
+
+/// Labelled transitions as the imitation term's inputs and targets.
+struct LabelledStates {
+    bev: Tensor,
+    state: Tensor,
+    expert: Tensor,
+}
+
+impl LabelledStates {
+    fn of(rows: &[Transition], bev_size: u32) -> Self {
+        let (n, s) = (rows.len() as i64, i64::from(bev_size));
+        let bev: Vec<u8> = rows
+            .iter()
+            .flat_map(|r| r.open.bev.iter().copied())
+            .collect();
+        let state: Vec<f32> = rows.iter().flat_map(|r| r.open.state).collect();
+        let expert: Vec<f32> = rows
+            .iter()
+            .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
+            .collect();
+        Self {
+            bev: Tensor::from_slice(&bev).view([n, 12, s, s]),
+            state: Tensor::from_slice(&state).view([n, STATE_DIM as i64]),
+            expert: Tensor::from_slice(&expert).view([n, 2]),
+        }
+    }
+
+    /// The imitation term on the states `rows` picks; `None` for none.
+    fn imitation(&self, net: &RoachPolicy, rows: &[i64]) -> Option<Tensor> {
+        if rows.is_empty() {
+            return None;
+        }
+        let idx = Tensor::from_slice(rows);
+        let dist = net
+            .forward(
+                &self.bev.index_select(0, &idx),
+                &self.state.index_select(0, &idx),
+            )
+            .dist;
+        let ones = Tensor::ones([rows.len() as i64], (Kind::Float, Device::Cpu));
+        Some(imitation_loss(
+            &dist,
+            &self.expert.index_select(0, &idx),
+            &ones,
+        ))
+    }
+}
