@@ -36,7 +36,16 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 fn train(out: &Path, extra: &[&str]) -> Result<String> {
+    train_episodes(out, "150", extra)
+}
+
+/// [`train`] with episodes of `steps` steps instead of [`TINY`]'s.
+fn train_episodes(out: &Path, steps: &str, extra: &[&str]) -> Result<String> {
     let mut args = [TRAIN, TINY].concat();
+    let at = args.iter().position(|a| *a == "--max-episode-steps");
+    if let Some(value) = at.and_then(|i| args.get_mut(i + 1)) {
+        *value = steps;
+    }
     let out_s = out.to_str().ok_or_else(|| anyhow!("path"))?;
     args.extend(["--out", out_s]);
     args.extend(extra);
@@ -161,6 +170,41 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         tensor_bytes(&i.join("last.safetensors"))? != ta,
         "imitation changed nothing"
     );
+
+    // Mode episodes: with 20-step episodes some of each update's are
+    // driven with the policy's mode, learnt by the imitation term only.
+    let m = out_dir("mode");
+    let flags = ["--updates", "2", "--seed", "5", "--imitate", "1"];
+    let progress = train_episodes(
+        &m,
+        "20",
+        &[&flags[..], &["--mode-episodes", "0.5"]].concat(),
+    )?;
+    ensure!(
+        progress.contains("mode episodes"),
+        "no mode episodes in the progress line:\n{progress}"
+    );
+    let log_m = log(&m)?;
+    let count = |key: &str| log_m.iter().filter_map(|l| l[key].as_u64()).sum::<u64>();
+    ensure!(
+        count("samples") > 0 && count("mode_steps") > 0,
+        "sampled {} and mode {} steps",
+        count("samples"),
+        count("mode_steps")
+    );
+    for line in &log_m {
+        // Every step is labelled; PPO's rows are the sampled ones.
+        assert_eq!(line["labelled"], line["samples"]);
+        if line["mode_steps"].as_u64() > Some(0) && line["samples"].as_u64() > Some(0) {
+            ensure!(
+                line["mode_imitation_loss"]
+                    .as_f64()
+                    .is_some_and(|x| x.is_finite() && x > 0.0),
+                "no term on the mode episodes: {line}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&m);
 
     // Without --resume an existing run is refused; with it, it goes on.
     let refused = train(&a, &["--updates", "1", "--seed", "5"]);
@@ -489,6 +533,10 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     ensure!(negative.contains("weight of 0 or more"), "{negative}");
     let memory = run(&[&one_update[..], &["--imitate-memory", "64"]].concat())?;
     ensure!(memory.contains("give --imitate too"), "{memory}");
+    let mode = run(&[&one_update[..], &["--mode-episodes", "0.5"]].concat())?;
+    ensure!(mode.contains("give --imitate too"), "{mode}");
+    let all_mode = run(&[&one_update[..], &["--imitate", "1", "--mode-episodes", "1"]].concat())?;
+    ensure!(all_mode.contains("under 1"), "{all_mode}");
     let kl = run(&[&one_update[..], &["--target-kl=-0.1"]].concat())?;
     ensure!(kl.contains("0 (off) or more"), "{kl}");
     let sumo_anywhere =
