@@ -607,11 +607,14 @@ mod learner {
         let log = learner.log();
         assert!(log.len() >= 10, "{} updates", log.len());
         assert!(log.iter().all(|l| l.labelled == 0), "a label in PPO's rows");
-        // An update whose rollout is all mode episodes has no minibatch to
-        // learn them in (they go to the memory only, none here).
+        // An update whose rollout is all mode episodes learns them too.
+        assert!(
+            log.iter().any(|l| l.samples == 0 && l.mode_steps > 0),
+            "no rollout of mode episodes only: the case is not covered"
+        );
         let mode: Vec<f64> = log
             .iter()
-            .filter(|l| l.mode_steps > 0 && l.samples > 0)
+            .filter(|l| l.mode_steps > 0)
             .map(|l| l.mode_imitation_loss)
             .collect();
         eprintln!("L1 on the mode episodes' states by update: {mode:?}");

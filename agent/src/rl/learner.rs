@@ -13,7 +13,9 @@
 //! (logged).
 //!
 //! Determinism: a vehicle's action sample depends only on the seed, its
-//! world, its id, the episode and the step (see [`super::rng`]); an update
+//! world, its id, the episode and the step (see [`super::rng`]), and so
+//! does whether an episode is driven with the mode ([`drives_with_mode`]);
+//! an update
 //! sees the transitions in (world, vehicle, step) order and shuffles them
 //! with a generator keyed by the seed and the update's number. With the
 //! simulators deterministic, one thread for libtorch and every vehicle's
@@ -36,12 +38,12 @@ use super::memory::ImitationMemory;
 use super::net::{RoachConfig, RoachPolicy};
 use super::observe::{Outcome, Prepared, STATE_DIM, inputs, prepare};
 pub use super::options::{LearnerOptions, UpdateLog};
-
-mod update;
 use super::ppo::{expert_action, exploration_loss, exploration_marks, imitation_loss, ppo_loss};
 use super::reward::{StepState, Termination};
 use super::rng::SplitMix64;
 use crate::model::checkpoint::{self, CheckpointError};
+
+mod update;
 
 /// The network's action in [0, 1]^2 (acceleration, steer) as controls:
 /// acceleration 2a - 1 is throttle when positive and brake when negative,

@@ -60,9 +60,9 @@ pub struct LearnerOptions {
     /// Share of episodes (0 to 1) each vehicle drives with the policy's
     /// mode, the action it is evaluated with, instead of samples; their
     /// labelled states train the imitation term only (and go to the
-    /// memory), never PPO; in an update whose rollout is all mode episodes
-    /// (no minibatch to learn them in) they go to the memory only. 0: every
-    /// episode sampled, Roach's rule.
+    /// memory), never PPO (an update whose rollout is all mode episodes
+    /// learns the imitation term alone). 0: every episode sampled, Roach's
+    /// rule.
     #[serde(default)]
     pub mode_episodes: f64,
     /// The reward's constants.

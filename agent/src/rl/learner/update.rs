@@ -109,85 +109,107 @@ impl State {
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
         let mut order: Vec<i64> = (0..n as i64).collect();
         let mut mode_order: Vec<i64> = (0..by_mode.len() as i64).collect();
-        let chunks = n.div_ceil(o.minibatch.max(1));
+        let mb = o.minibatch.max(1);
+        // Minibatches per epoch: PPO's; in a rollout of mode episodes only,
+        // as many as their states fill.
+        let chunks = if n > 0 { n } else { by_mode.len() }.div_ceil(mb);
         'epochs: for epoch in 0..o.epochs {
             epochs_run = epoch + 1;
             let mut g = SplitMix64::keyed(&[o.seed, self.updates + 1, epoch as u64]);
             shuffle(&mut order, &mut g);
             shuffle(&mut mode_order, &mut g);
-            for (c, chunk) in order.chunks(o.minibatch.max(1)).enumerate() {
-                let idx = Tensor::from_slice(chunk);
-                let out = self
-                    .net
-                    .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
-                let adv = advantages.index_select(0, &idx);
-                let adv = if chunk.len() > 1 {
-                    (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
-                } else {
-                    adv
-                };
-                let a = action.index_select(0, &idx);
-                let loss = ppo_loss(
-                    &out.dist.log_prob(&a),
-                    &old_log_prob.index_select(0, &idx),
-                    &adv,
-                    &out.value,
-                    &returns.index_select(0, &idx),
-                    &out.dist.entropy(),
-                    o.ppo,
-                );
-                let prior = Beta::new(
-                    prior_alpha.index_select(0, &idx),
-                    prior_beta.index_select(0, &idx),
-                );
-                let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
-                let mut total = &loss.total + o.exploration_weight * explore;
-                if o.imitation_weight > 0.0 {
-                    // The mean L1 over the minibatch's labelled rows and as
-                    // many states of past rollouts as it has rows.
-                    let mut parts: Vec<(Tensor, f64)> = Vec::with_capacity(2);
+            for c in 0..chunks {
+                let chunk = &order[(c * mb).min(n)..((c + 1) * mb).min(n)];
+                // The imitation terms with the number of states each covers.
+                let mut parts: Vec<(Tensor, f64)> = Vec::with_capacity(3);
+                let mut ppo = None;
+                if !chunk.is_empty() {
+                    let idx = Tensor::from_slice(chunk);
+                    let out = self
+                        .net
+                        .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
+                    let adv = advantages.index_select(0, &idx);
+                    let adv = if chunk.len() > 1 {
+                        (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
+                    } else {
+                        adv
+                    };
+                    let a = action.index_select(0, &idx);
+                    let loss = ppo_loss(
+                        &out.dist.log_prob(&a),
+                        &old_log_prob.index_select(0, &idx),
+                        &adv,
+                        &out.value,
+                        &returns.index_select(0, &idx),
+                        &out.dist.entropy(),
+                        o.ppo,
+                    );
+                    let prior = Beta::new(
+                        prior_alpha.index_select(0, &idx),
+                        prior_beta.index_select(0, &idx),
+                    );
+                    let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
                     if let Some((targets, mask)) = &imitation {
                         let mask = mask.index_select(0, &idx);
                         let term = imitation_loss(&out.dist, &targets.index_select(0, &idx), &mask);
                         imitation_sum += term.double_value(&[]);
                         parts.push((term, mask.sum(Kind::Float).double_value(&[])));
                     }
+                    ppo = Some((&loss.total + o.exploration_weight * explore, loss));
+                }
+                if o.imitation_weight > 0.0 {
+                    // The mean L1 over the minibatch's labelled rows, its
+                    // share of the mode episodes' states (each once per
+                    // epoch) and as many states of past rollouts as it has
+                    // rows (or mode states, in a rollout of those only).
+                    let mut rows = chunk.len();
                     if let Some(states) = &mode_labelled {
-                        // Each mode episode's state once per epoch, spread
-                        // over the epoch's minibatches.
                         let m = mode_order.len();
                         let part = &mode_order[c * m / chunks..(c + 1) * m / chunks];
                         if let Some(term) = states.imitation(&self.net, part) {
                             mode_sum += term.double_value(&[]);
                             parts.push((term, part.len() as f64));
                         }
+                        if chunk.is_empty() {
+                            rows = part.len();
+                        }
                     }
-                    if let Some(past) = self.memory.draw(chunk.len(), s, &mut draws) {
-                        let k = chunk.len() as f64;
+                    if let Some(past) = self.memory.draw(rows, s, &mut draws) {
+                        let k = rows as f64;
                         let ones = Tensor::ones([k as i64], (Kind::Float, Device::Cpu));
                         let dist = self.net.forward(&past.bev, &past.state).dist;
                         let term = imitation_loss(&dist, &past.expert, &ones);
                         memory_sum += term.double_value(&[]);
                         parts.push((term, k));
                     }
-                    let states: f64 = parts.iter().map(|(_, n)| n).sum();
-                    if states > 0.0 {
-                        for (term, n) in parts {
-                            total += term * (o.imitation_weight * n / states);
-                        }
+                }
+                let states: f64 = parts.iter().map(|(_, n)| n).sum();
+                let mut total = ppo.as_ref().map(|(total, _)| total.shallow_clone());
+                if states > 0.0 {
+                    for (term, k) in parts {
+                        let weighted = term * (o.imitation_weight * k / states);
+                        total = Some(match total {
+                            Some(t) => t + weighted,
+                            None => weighted,
+                        });
                     }
                 }
+                let Some(total) = total else {
+                    continue;
+                };
                 self.adam.zero_grad();
                 total.backward();
                 self.adam.step();
-                policy_sum += loss.policy.double_value(&[]);
-                value_sum += loss.value.double_value(&[]);
-                entropy_sum += loss.entropy.double_value(&[]);
-                clip_sum += loss.clip_fraction;
-                approx_kl = loss.approx_kl;
                 minibatches += 1;
-                if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
-                    break 'epochs;
+                if let Some((_, loss)) = ppo {
+                    policy_sum += loss.policy.double_value(&[]);
+                    value_sum += loss.value.double_value(&[]);
+                    entropy_sum += loss.entropy.double_value(&[]);
+                    clip_sum += loss.clip_fraction;
+                    approx_kl = loss.approx_kl;
+                    if o.target_kl > 0.0 && approx_kl > 1.5 * o.target_kl {
+                        break 'epochs;
+                    }
                 }
             }
         }
