@@ -212,9 +212,11 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
 
 def training_summary(log: list[dict], every: int) -> list[dict]:
     """The RL expert's training log in blocks of ``every`` updates: the
-    mean of the updates' rewards per step, the trajectories that ended and
-    how, the mean imitation terms (``None`` where no update of the block
-    learnt one) and the mean seconds an update took."""
+    mean of the updates' rewards per step (over the updates with sampled
+    steps: a rollout of mode episodes only has none), the trajectories that
+    ended and how, the mean imitation terms (``None`` where no update of the
+    block learnt one), the steps of mode episodes (``expert train
+    --mode-episodes``) and the mean seconds an update took."""
     if every < 1:
         raise ValueError(f"blocks of {every} updates")
     rows = []
@@ -226,11 +228,12 @@ def training_summary(log: list[dict], every: int) -> list[dict]:
             values = [u[key] for u in block if u.get(present)]
             return sum(values) / len(values) if values else None
 
+        sampled = [u["mean_reward"] for u in block if u.get("samples", 1) > 0]
         rows.append(
             {
                 "updates": (block[0]["update"], block[-1]["update"]),
                 "steps": block[-1]["total_steps"],
-                "reward_per_step": sum(u["mean_reward"] for u in block) / len(block),
+                "reward_per_step": sum(sampled) / len(sampled) if sampled else None,
                 "ended": sum(len(u["trajectory_returns"]) for u in block),
                 "collisions": ends[0],
                 "red_lights": ends[1],
@@ -239,6 +242,8 @@ def training_summary(log: list[dict], every: int) -> list[dict]:
                 "completed": ends[4],
                 "imitation_l1": mean_of("imitation_loss", "labelled"),
                 "memory_l1": mean_of("memory_imitation_loss", "memory_states"),
+                "mode_steps": sum(u.get("mode_steps", 0) for u in block),
+                "mode_l1": mean_of("mode_imitation_loss", "mode_steps"),
                 "update_s": sum(u.get("update_s", 0.0) for u in block) / len(block),
             }
         )
@@ -253,14 +258,15 @@ def summary_table(rows: list[dict]) -> str:
 
     lines = [
         "| updates | steps | reward/step | ended | collisions | red lights | blocked | off route | completed "
-        "| imitation L1 | L1 on the memory | update s |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| imitation L1 | L1 on the memory | mode steps | L1 on their states | update s |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         first, last = r["updates"]
-        cells = [f"{first}-{last}", r["steps"], f"{r['reward_per_step']:.3f}", r["ended"], r["collisions"]]
+        cells = [f"{first}-{last}", r["steps"], l1(r["reward_per_step"]), r["ended"], r["collisions"]]
         cells += [r["red_lights"], r["blocked"], r["off_route"], r["completed"]]
-        cells += [l1(r["imitation_l1"]), l1(r["memory_l1"]), f"{r['update_s']:.1f}"]
+        cells += [l1(r["imitation_l1"]), l1(r["memory_l1"]), r["mode_steps"], l1(r["mode_l1"])]
+        cells += [f"{r['update_s']:.1f}"]
         lines.append("| " + " | ".join(str(c) for c in cells) + " |")
     return "\n".join(lines)
 

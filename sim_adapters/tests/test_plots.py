@@ -95,9 +95,23 @@ def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
     assert first["memory_l1"] == 0.5
     table = plots.summary_table([first, second]).splitlines()
     assert len(table) == 4
-    assert table[2] == "| 1-2 | 2048 | 0.150 | 3 | 2 | 0 | 3 | 2 | 2 | 0.300 | 0.500 | 3.0 |"
+    assert table[2] == "| 1-2 | 2048 | 0.150 | 3 | 2 | 0 | 3 | 2 | 2 | 0.300 | 0.500 | 0 | - | 3.0 |"
     # A PPO-only run learnt no imitation term.
     plain = [entry(1, 0) | {"labelled": 0, "imitation_loss": 0.0}]
     (row,) = plots.training_summary(plain, 10)
-    assert (row["imitation_l1"], row["memory_l1"]) == (None, None)
-    assert plots.summary_table([row]).endswith("| - | - | 2.0 |")
+    assert (row["imitation_l1"], row["memory_l1"], row["mode_l1"]) == (None, None, None)
+    assert plots.summary_table([row]).endswith("| - | - | 0 | - | 2.0 |")
+    # Mode episodes: their steps are summed and their term averaged over the
+    # updates that had some; a rollout of mode episodes only (no sampled
+    # step) has no reward per step to average.
+    moded = [
+        entry(1, 0) | {"samples": 512, "mode_steps": 512, "mode_imitation_loss": 0.4},
+        entry(2, 0) | {"samples": 0, "mode_steps": 1024, "mode_imitation_loss": 0.2},
+        entry(3, 0) | {"samples": 1024, "mode_steps": 0, "mode_imitation_loss": 0.0},
+    ]
+    (row,) = plots.training_summary(moded, 3)
+    assert row["mode_steps"] == 1536
+    assert abs(row["mode_l1"] - 0.3) < 1e-12
+    assert abs(row["reward_per_step"] - 0.2) < 1e-12  # updates 1 and 3
+    (alone,) = plots.training_summary(moded[1:2], 1)
+    assert alone["reward_per_step"] is None
