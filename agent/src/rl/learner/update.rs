@@ -20,7 +20,8 @@ impl State {
                 missing.push(format!("{world}/{vehicle}"));
             }
             let closed = std::mem::take(&mut track.closed);
-            // GAE with the chain cut at terminations.
+            // GAE with the chain cut where a trajectory ends (a
+            // termination, a truncation or a missing step).
             let n = closed.len();
             let mut adv = vec![0f32; n];
             let mut running = 0f32;
