@@ -403,24 +403,29 @@ mod learner {
         assert_ne!(together[0].controls, together[1].controls);
     }
 
-    /// Steps 0..n of vehicles a and b, each labelled with the same expert
-    /// controls: brake 0.5, steer -0.6 (the action (0.25, 0.2)).
+    /// Labels an observation with the expert controls of these tests:
+    /// brake 0.5, steer -0.6 (the action (0.25, 0.2)).
+    fn label(obs: &mut Observation) {
+        obs.ground_truth.expert = Some(ExpertLabel {
+            header: obs.header.clone(),
+            expert: "autopilot".to_owned(),
+            controls: Controls {
+                steer: -0.6,
+                throttle: 0.0,
+                brake: 0.5,
+            },
+            waypoints_in_ego_m: Vec::new(),
+            waypoint_spacing_s: 0.5,
+            target_speed_mps: 0.0,
+        });
+    }
+
+    /// Steps 0..n of vehicles a and b, each labelled ([`label`]).
     fn drive_labelled(learner: &Learner, steps: std::ops::Range<u64>) {
         for step in steps {
             let batch = ["a", "b"].map(|v| {
                 let mut obs = observation(v, step, Vec::new());
-                obs.ground_truth.expert = Some(ExpertLabel {
-                    header: obs.header.clone(),
-                    expert: "autopilot".to_owned(),
-                    controls: Controls {
-                        steer: -0.6,
-                        throttle: 0.0,
-                        brake: 0.5,
-                    },
-                    waypoints_in_ego_m: Vec::new(),
-                    waypoint_spacing_s: 0.5,
-                    target_speed_mps: 0.0,
-                });
+                label(&mut obs);
                 obs
             });
             learner.act(&batch).unwrap();
@@ -533,31 +538,20 @@ mod learner {
     }
 
     /// Episodes of four steps for vehicles a and b, identical but for the
-    /// vehicle's id; a step is labelled (brake 0.5, steer -0.6) only when
-    /// `label(vehicle, episode)`. Returns each step's decisions.
+    /// vehicle's id; a step is labelled ([`label`]) only when
+    /// `labelled(vehicle, episode)`. Returns each step's decisions.
     fn drive_episodes(
         learner: &Learner,
         episodes: std::ops::Range<u64>,
-        label: impl Fn(&str, u64) -> bool,
+        labelled: impl Fn(&str, u64) -> bool,
     ) -> Vec<(u64, Vec<Decision>)> {
         let mut out = Vec::new();
         for episode in episodes {
             for step in 0..4 {
                 let batch = ["a", "b"].map(|v| {
                     let mut obs = observation_at(v, episode, step, 0.5 * step as f32, Vec::new());
-                    if label(v, episode) {
-                        obs.ground_truth.expert = Some(ExpertLabel {
-                            header: obs.header.clone(),
-                            expert: "autopilot".to_owned(),
-                            controls: Controls {
-                                steer: -0.6,
-                                throttle: 0.0,
-                                brake: 0.5,
-                            },
-                            waypoints_in_ego_m: Vec::new(),
-                            waypoint_spacing_s: 0.5,
-                            target_speed_mps: 0.0,
-                        });
+                    if labelled(v, episode) {
+                        label(&mut obs);
                     }
                     obs
                 });
