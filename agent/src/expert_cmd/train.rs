@@ -113,7 +113,7 @@ pub struct TrainArgs {
     /// the action evaluation drives with, instead of samples. Their
     /// labelled states train the imitation term (and go to the memory),
     /// never PPO: DAgger's rule for the policy that is evaluated, whose
-    /// states the sampled episodes do not reach (with its samples' spread
+    /// states the sampled episodes seldom reach (with its samples' spread
     /// the car drives slower than with its mode). 0: every episode sampled.
     #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
     mode_episodes: f64,
