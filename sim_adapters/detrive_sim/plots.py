@@ -135,19 +135,25 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
     the KL estimate and the entropy; and, for a run that imitates the
     rule-based expert (``expert train --imitate``), a fourth: the imitation
     term, the L1 distance of the policy's mode to the expert's actions, on
-    the rollout's states and (``--imitate-memory``) on those drawn from the
-    memory of past rollouts."""
+    the rollout's states, (``--imitate-memory``) on those drawn from the
+    memory of past rollouts and (``--mode-episodes``) on the states of the
+    episodes driven with the mode. A rollout of mode episodes only has no
+    reward per step, KL or entropy (PPO learnt nothing from it): its
+    update is left out of those curves."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     steps = [u["total_steps"] for u in log]
-    imitating = any(u.get("labelled", 0) > 0 for u in log)
+    imitating = any(u.get("labelled", 0) > 0 or u.get("mode_steps", 0) > 0 for u in log)
+    # The updates PPO learnt from (older logs have no "samples": all).
+    ppo = [(s, u) for u, s in zip(log, steps, strict=True) if u.get("samples", 1) > 0]
+    ppo_steps = [s for s, _ in ppo]
     panels = 4 if imitating else 3
     fig, axes = plt.subplots(panels, 1, figsize=(8, 3 * panels), sharex=True)
     ax = axes[0]
-    ax.plot(steps, [u["mean_reward"] for u in log], "o-", color="tab:blue", label="reward per step")
+    ax.plot(ppo_steps, [u["mean_reward"] for _, u in ppo], "o-", color="tab:blue", label="reward per step")
     ax.set_ylabel("reward per step")
     ax.grid(alpha=0.3)
     twin = ax.twinx()
@@ -184,23 +190,33 @@ def reward_curves_png(log: list[dict], path: Path) -> None:
         bottom += counts
     axes[1].set_ylabel("terminations per update")
     axes[1].legend(fontsize=8, ncol=6)
-    axes[2].plot(steps, [u["approx_kl"] for u in log], "o-", label="KL estimate")
+    axes[2].plot(ppo_steps, [u["approx_kl"] for _, u in ppo], "o-", label="KL estimate")
     axes[2].set_ylabel("KL")
     twin = axes[2].twinx()
-    twin.plot(steps, [u["entropy"] for u in log], "s-", color="tab:green", label="entropy")
+    twin.plot(ppo_steps, [u["entropy"] for _, u in ppo], "s-", color="tab:green", label="entropy")
     twin.set_ylabel("entropy")
     axes[2].legend(loc="upper left")
     twin.legend(loc="upper right")
     if imitating:
-        labelled = [(s, u["imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("labelled")]
-        axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red", label="this rollout's states")
-        past = [
-            (s, u["memory_imitation_loss"]) for u, s in zip(log, steps, strict=True) if u.get("memory_states")
+        # An update learnt the imitation term if PPO had rows or it learnt
+        # the mode episodes' states (an older build learnt nothing from a
+        # rollout of mode episodes only).
+        learnt = [
+            (s, u)
+            for u, s in zip(log, steps, strict=True)
+            if u.get("samples", 1) > 0 or u.get("mode_imitation_loss")
         ]
+        labelled = [(s, u["imitation_loss"]) for s, u in learnt if u.get("labelled")]
+        if labelled:
+            axes[3].plot(*zip(*labelled, strict=True), "o-", color="tab:red", label="this rollout's states")
+        past = [(s, u["memory_imitation_loss"]) for s, u in learnt if u.get("memory_states")]
         if past:
             label = "past rollouts' states (memory)"
             axes[3].plot(*zip(*past, strict=True), "s-", color="tab:purple", label=label)
-            axes[3].legend(loc="upper right")
+        moded = [(s, u["mode_imitation_loss"]) for s, u in learnt if u.get("mode_steps")]
+        if moded:
+            axes[3].plot(*zip(*moded, strict=True), "^-", color="tab:brown", label="mode episodes' states")
+        axes[3].legend(loc="upper right")
         axes[3].set_ylabel("imitation L1")
         axes[3].set_title("L1 distance of the policy's mode to the rule-based expert's action", fontsize=9)
         axes[3].grid(alpha=0.3)

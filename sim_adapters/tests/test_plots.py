@@ -66,6 +66,25 @@ def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_p
     assert height(memory) == 1080
     assert memory.read_bytes() != imitating.read_bytes()
 
+    # Mode episodes draw their own line; a rollout of them only (update 2:
+    # no sampled step, so no reward, KL or entropy of PPO's) is left out of
+    # PPO's curves: whatever those fields hold, the figure is the same.
+    def moded(update: int, samples: int) -> dict:
+        return entry(update, samples) | {
+            "samples": samples,
+            "mode_steps": 512,
+            "mode_imitation_loss": 0.3,
+        }
+
+    with_mode, zeros = tmp_path / "mode.png", tmp_path / "zeros.png"
+    log = [moded(1, 512), moded(2, 0), moded(3, 512)]
+    plots.reward_curves_png(log, with_mode)
+    assert height(with_mode) == 1080
+    log[1] |= {"mean_reward": 0.0, "approx_kl": 0.0, "entropy": 0.0}
+    plots.reward_curves_png(log, zeros)
+    assert with_mode.read_bytes() == zeros.read_bytes()
+    assert with_mode.read_bytes() != memory.read_bytes()
+
 
 def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
     def entry(update: int, memory: int) -> dict:
