@@ -12,6 +12,17 @@ use detrive_agent::model::loss::{Targets, imitation_loss};
 use detrive_agent::model::{Inputs, Model, ModelConfig, Outputs};
 use tch::{Device, Kind, Tensor, nn::OptimizerConfig};
 
+/// libtorch's generator is one per process and these tests run on
+/// parallel threads: each takes its turn, so that a seed gives the same
+/// weights and inputs whatever runs beside it.
+static GENERATOR: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn turn() -> std::sync::MutexGuard<'static, ()> {
+    GENERATOR
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 fn vectors() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/vectors")
 }
@@ -63,6 +74,7 @@ fn model_keys(model: &Model) -> BTreeMap<String, (String, String)> {
 
 #[test]
 fn released_models_carry_the_reference_state_dict_names_and_shapes() {
+    let _turn = turn();
     for (preset, file, entries, parameters) in [
         (
             "released-i",
@@ -96,6 +108,7 @@ fn released_models_carry_the_reference_state_dict_names_and_shapes() {
 
 #[test]
 fn the_config_files_are_the_presets() {
+    let _turn = turn();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
     for name in ModelConfig::PRESETS {
         let preset = ModelConfig::preset(name).unwrap();
@@ -138,6 +151,7 @@ fn all_finite(t: &Tensor) -> bool {
 
 #[test]
 fn every_preset_runs_forward_and_one_training_step() {
+    let _turn = turn();
     for name in ModelConfig::PRESETS {
         let config = ModelConfig::preset(name).unwrap();
         let model = Model::new(config.clone(), Device::Cpu).unwrap();
@@ -214,6 +228,7 @@ fn waypoints(model: &Model, x: &Inputs) -> Tensor {
 
 #[test]
 fn checkpoints_round_trip_and_refuse_other_configs() {
+    let _turn = turn();
     let dir = tempdir();
     let path = dir.join("compact.safetensors");
     tch::manual_seed(3);
@@ -266,7 +281,11 @@ fn perturb_batch_norms(model: &Model, seed: i64) {
     let _guard = tch::no_grad_guard();
     tch::manual_seed(seed);
     let mut touched = 0;
-    for (name, mut var) in model.var_store().variables() {
+    // In name order: the variables come in a hash map's order, which
+    // changes from run to run, and so would each one's draw.
+    let mut variables: Vec<_> = model.var_store().variables().into_iter().collect();
+    variables.sort_by(|a, b| a.0.cmp(&b.0));
+    for (name, mut var) in variables {
         let in_batch_norm =
             name.split('.').any(|part| part.starts_with("bn")) || name.contains("downsample.1.");
         let (lo, hi) = match name.rsplit('.').next() {
@@ -285,8 +304,10 @@ fn perturb_batch_norms(model: &Model, seed: i64) {
 
 #[test]
 fn folded_batch_norms_agree_with_the_unfolded_network() {
+    let _turn = turn();
     for name in ModelConfig::PRESETS {
         let config = ModelConfig::preset(name).unwrap();
+        tch::manual_seed(1);
         let mut model = Model::new(config.clone(), Device::Cpu).unwrap();
         perturb_batch_norms(&model, 3);
         let x = inputs(&config, 3, 11);
@@ -300,6 +321,7 @@ fn folded_batch_norms_agree_with_the_unfolded_network() {
         let folded = waypoints(&model, &x);
         let scale = unfolded.abs().max().double_value(&[]).max(1.0);
         let diff = (&folded - &unfolded).abs().max().double_value(&[]);
+        eprintln!("{name}: folded and unfolded differ by {diff:.3e} (largest value {scale:.1})");
         assert!(
             diff <= 1e-4 * scale,
             "{name}: folded and unfolded differ by {diff} (largest value {scale})"
@@ -315,6 +337,7 @@ fn folded_batch_norms_agree_with_the_unfolded_network() {
 #[test]
 #[should_panic(expected = "for evaluation only")]
 fn a_folded_network_refuses_to_train() {
+    let _turn = turn();
     let config = ModelConfig::preset("compact").unwrap();
     let mut model = Model::new(config.clone(), Device::Cpu).unwrap();
     model.fold_batch_norms();
