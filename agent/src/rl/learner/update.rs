@@ -58,16 +58,8 @@ impl State {
         let rollout_s = self.rollout_started.elapsed().as_secs_f64();
         let mean_reward = rows.iter().map(|r| f64::from(r.reward)).sum::<f64>() / n.max(1) as f64;
         let s = i64::from(o.bev_size);
-        let bev = Tensor::from_slice(
-            &rows
-                .iter()
-                .flat_map(|r| r.open.bev.iter().copied())
-                .collect::<Vec<u8>>(),
-        )
-        .view([n as i64, 12, s, s]);
-        let state =
-            Tensor::from_slice(&rows.iter().flat_map(|r| r.open.state).collect::<Vec<f32>>())
-                .view([n as i64, STATE_DIM as i64]);
+        // The rows' views, states and labels (0.5, 0.5 where unlabelled).
+        let inputs = LabelledStates::of(&rows, o.bev_size);
         let action = Tensor::from_slice(
             &rows
                 .iter()
@@ -85,20 +77,13 @@ impl State {
         };
         let mask = prior_tensor(|p| f32::from(u8::from(p.is_some())));
         let labelled = rows.iter().filter(|r| r.open.expert.is_some()).count();
-        // The imitation term's targets and mask, only when it is learnt.
+        // The imitation term's mask of labelled rows, only when it is learnt.
         let imitation = (o.imitation_weight > 0.0 && labelled > 0).then(|| {
-            let targets = rows
-                .iter()
-                .flat_map(|r| r.open.expert.unwrap_or([0.5, 0.5]))
-                .collect::<Vec<f32>>();
             let mask = rows
                 .iter()
                 .map(|r| f32::from(u8::from(r.open.expert.is_some())))
                 .collect::<Vec<f32>>();
-            (
-                Tensor::from_slice(&targets).view([n as i64, 2]),
-                Tensor::from_slice(&mask),
-            )
+            Tensor::from_slice(&mask)
         });
         let prior_alpha = prior_tensor(|p| p.map_or(1.0, |ab| ab[0]));
         let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
@@ -126,9 +111,10 @@ impl State {
                 let mut ppo = None;
                 if !chunk.is_empty() {
                     let idx = Tensor::from_slice(chunk);
-                    let out = self
-                        .net
-                        .forward(&bev.index_select(0, &idx), &state.index_select(0, &idx));
+                    let out = self.net.forward(
+                        &inputs.bev.index_select(0, &idx),
+                        &inputs.state.index_select(0, &idx),
+                    );
                     let adv = advantages.index_select(0, &idx);
                     let adv = if chunk.len() > 1 {
                         (&adv - adv.mean(Kind::Float)) / (adv.std(true) + 1e-8)
@@ -150,9 +136,10 @@ impl State {
                         prior_beta.index_select(0, &idx),
                     );
                     let explore = exploration_loss(&out.dist, &prior, &mask.index_select(0, &idx));
-                    if let Some((targets, mask)) = &imitation {
+                    if let Some(mask) = &imitation {
                         let mask = mask.index_select(0, &idx);
-                        let term = imitation_loss(&out.dist, &targets.index_select(0, &idx), &mask);
+                        let targets = inputs.expert.index_select(0, &idx);
+                        let term = imitation_loss(&out.dist, &targets, &mask);
                         imitation_sum += term.double_value(&[]);
                         parts.push((term, mask.sum(Kind::Float).double_value(&[])));
                     }
@@ -176,12 +163,9 @@ impl State {
                         }
                     }
                     if let Some(past) = self.memory.draw(rows, s, &mut draws) {
-                        let k = rows as f64;
-                        let ones = Tensor::ones([k as i64], (Kind::Float, Device::Cpu));
-                        let dist = self.net.forward(&past.bev, &past.state).dist;
-                        let term = imitation_loss(&dist, &past.expert, &ones);
+                        let term = imitation_on(&self.net, &past.bev, &past.state, &past.expert);
                         memory_sum += term.double_value(&[]);
-                        parts.push((term, k));
+                        parts.push((term, rows as f64));
                     }
                 }
                 let states: f64 = parts.iter().map(|(_, n)| n).sum();
@@ -282,7 +266,8 @@ fn shuffle(order: &mut [i64], g: &mut SplitMix64) {
     }
 }
 
-/// Labelled transitions as the imitation term's inputs and targets.
+/// Transitions as network inputs and imitation targets (an unlabelled
+/// row's target is (0.5, 0.5), for a mask to leave out).
 struct LabelledStates {
     bev: Tensor,
     state: Tensor,
@@ -314,17 +299,17 @@ impl LabelledStates {
             return None;
         }
         let idx = Tensor::from_slice(rows);
-        let dist = net
-            .forward(
-                &self.bev.index_select(0, &idx),
-                &self.state.index_select(0, &idx),
-            )
-            .dist;
-        let ones = Tensor::ones([rows.len() as i64], (Kind::Float, Device::Cpu));
-        Some(imitation_loss(
-            &dist,
+        Some(imitation_on(
+            net,
+            &self.bev.index_select(0, &idx),
+            &self.state.index_select(0, &idx),
             &self.expert.index_select(0, &idx),
-            &ones,
         ))
     }
+}
+
+/// The imitation term on states whose every row is labelled.
+fn imitation_on(net: &RoachPolicy, bev: &Tensor, state: &Tensor, expert: &Tensor) -> Tensor {
+    let ones = Tensor::ones([expert.size()[0]], (Kind::Float, Device::Cpu));
+    imitation_loss(&net.forward(bev, state).dist, expert, &ones)
 }
