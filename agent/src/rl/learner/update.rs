@@ -150,7 +150,7 @@ impl State {
                     // share of the mode episodes' states (each once per
                     // epoch) and as many states of past rollouts as it has
                     // rows (or mode states, in a rollout of those only).
-                    let mut rows = chunk.len();
+                    let mut recalled = chunk.len();
                     if let Some(states) = &mode_labelled {
                         let m = mode_order.len();
                         let part = &mode_order[c * m / chunks..(c + 1) * m / chunks];
@@ -159,13 +159,13 @@ impl State {
                             parts.push((term, part.len() as f64));
                         }
                         if chunk.is_empty() {
-                            rows = part.len();
+                            recalled = part.len();
                         }
                     }
-                    if let Some(past) = self.memory.draw(rows, s, &mut draws) {
+                    if let Some(past) = self.memory.draw(recalled, s, &mut draws) {
                         let term = imitation_on(&self.net, &past.bev, &past.state, &past.expert);
                         memory_sum += term.double_value(&[]);
-                        parts.push((term, rows as f64));
+                        parts.push((term, recalled as f64));
                     }
                 }
                 let states: f64 = parts.iter().map(|(_, n)| n).sum();
