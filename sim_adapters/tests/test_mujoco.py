@@ -187,8 +187,30 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     straight = suites.with_seed(suites.scenario("straight-lanes-0"), 5)
     anywhere = World(straight, start="anywhere").egos[0]
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
-    with pytest.raises(ValueError, match="start: expected one of route, anywhere, turns"):
+    with pytest.raises(ValueError, match="start: expected one of route, anywhere, turns, mixed"):
         World(town, start="junction")
+
+
+def test_a_mixed_start_draws_each_kind_a_third_of_the_time() -> None:
+    def start_s(sc: Scenario) -> float:
+        ego = World(sc, start="mixed").egos[0]
+        return float(ego.route.s[ego.monitor.index])
+
+    town = suites.scenario("town-cross-0")
+    route = World(town).egos[0].route
+    own = float(route.s[World(town).egos[0].monitor.index])
+    turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
+    firsts = [float(route.s[k]) for k in np.flatnonzero(turning & ~np.r_[False, turning[:-1]])]
+    seeds = range(60)
+    drawn = [start_s(suites.with_seed(town, seed)) for seed in seeds]
+    assert drawn == [start_s(suites.with_seed(town, seed)) for seed in seeds]  # seeded
+    at_start = sum(s == own for s in drawn)
+    lo, hi = TURN_START_M[0] - 1.0, TURN_START_M[1] + 1.0
+    before_turn = sum(any(lo <= t - s <= hi for t in firsts) for s in drawn if s != own)
+    # A third at the route's own start (18 of 60); the turns' third lies before a turn, and by
+    # chance about a sixth of the anywhere third does too (28 in all), the rest elsewhere.
+    assert 12 <= at_start <= 28, at_start
+    assert 12 <= before_turn <= 60 - at_start - 5, (at_start, before_turn)
 
 
 def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:

@@ -547,6 +547,11 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
         sumo_turns.contains("--start turns is MuJoCo only"),
         "{sumo_turns}"
     );
+    let sumo_mixed = run(&[&one_update[..], &["--sim", "sumo", "--start", "mixed"]].concat())?;
+    ensure!(
+        sumo_mixed.contains("--start mixed is MuJoCo only"),
+        "{sumo_mixed}"
+    );
     // The shipped expert's network is 96 px: a 48 px run cannot start from it.
     let shipped = detrive_tests::repo_root().join("models/expert-rl-mujoco.safetensors");
     let shipped_s = shipped.to_str().unwrap_or_default();

@@ -62,9 +62,10 @@ pub struct TrainArgs {
     /// world's seed, up to 60 m before the route's end, as Roach spawns
     /// anywhere: the junctions deep into a route get driven too), `turns`
     /// (5-35 m before one of the route's turns, drawn; a route without a
-    /// turn starts anywhere: a curriculum for the turns) or `route-start`.
-    /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
-    /// start.
+    /// turn starts anywhere: a curriculum for the turns), `route-start`, or
+    /// `mixed` (one of those three drawn per route and round, each a third
+    /// of the time: evaluation's starts and the turns in one run). Default:
+    /// anywhere with MuJoCo; SUMO's worlds can only start at the start.
     #[arg(long, value_enum)]
     start: Option<Start>,
     /// Stop after this many updates.
@@ -166,6 +167,8 @@ pub enum Start {
     /// The route's own start, as evaluation does.
     #[value(name = "route-start")]
     Route,
+    /// One of the three drawn per route and round.
+    Mixed,
 }
 
 impl Start {
@@ -175,6 +178,7 @@ impl Start {
             Start::Anywhere => "anywhere",
             Start::Turns => "turns",
             Start::Route => "route",
+            Start::Mixed => "mixed",
         }
     }
 }
@@ -183,7 +187,7 @@ impl TrainArgs {
     /// `--start`, defaulted for the simulator; an error where the simulator cannot.
     fn start(&self) -> anyhow::Result<Start> {
         match (self.sim, self.start) {
-            (Sim::Sumo, Some(start @ (Start::Anywhere | Start::Turns))) => {
+            (Sim::Sumo, Some(start @ (Start::Anywhere | Start::Turns | Start::Mixed))) => {
                 bail!(
                     "--start {} is MuJoCo only: SUMO's worlds start at the route's start",
                     start.flag()

@@ -148,7 +148,7 @@ def parser() -> argparse.ArgumentParser:
         help="where each route starts: its own start (the suites' episodes), or, for RL "
         "training, a point drawn from the scenario's seed: anywhere up to 60 m before its end "
         "(as Roach spawns anywhere) or 5-35 m before one of its turns (a route without one: "
-        "anywhere)",
+        "anywhere); mixed: one of those three drawn per route, each a third of the time",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

@@ -216,7 +216,9 @@ def _base() -> list[Scenario]:
 
 SCENARIOS = {sc.name: sc for sc in _base()}
 SUITES = ("train", "validation", "test")
-STARTS = ("route", "anywhere", "turns")
+MIXED_STARTS = ("route", "anywhere", "turns")
+"""The starts ``mixed`` draws from, one per route and seed."""
+STARTS = (*MIXED_STARTS, "mixed")
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 
 

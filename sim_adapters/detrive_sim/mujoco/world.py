@@ -26,7 +26,7 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import STARTS, Scenario
+from .suites import MIXED_STARTS, STARTS, Scenario
 from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
 
 __all__ = ["CONTROL_DT_S", "Actor", "Ego", "World", "WorldState"]
@@ -100,9 +100,11 @@ def _start_shift(route: Route, start_m: float, ahead_m: float, start: str, seed:
     """How far past ``start_m`` a route's first ego starts (``World``'s
     ``start``), drawn from a generator of its own (the scenario's draws the
     traffic). ``ahead_m``: the queue of egos behind it on the route."""
+    rng = np.random.default_rng(seed)
+    if start == "mixed":
+        start = MIXED_STARTS[int(rng.integers(len(MIXED_STARTS)))]
     if start == "route":
         return 0.0
-    rng = np.random.default_rng(seed)
     room = max(0.0, route.length_m - RANDOM_START_ROOM_M - start_m - ahead_m)
     turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
     # The first point of each turn the ego could reach from the route's start.
@@ -121,7 +123,8 @@ class World:
     moves each route's start to a point drawn from the scenario's seed:
     ``anywhere`` at least ``RANDOM_START_ROOM_M`` before its end, ``turns``
     ``TURN_START_M`` before one of its turns (a route without one: anywhere);
-    ``route`` keeps the route's own start."""
+    ``route`` keeps the route's own start; ``mixed`` draws one of those
+    three for the route, each a third of the time."""
 
     def __init__(
         self,
