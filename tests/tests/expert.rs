@@ -533,6 +533,25 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     ensure!(negative.contains("weight of 0 or more"), "{negative}");
     let memory = run(&[&one_update[..], &["--imitate-memory", "64"]].concat())?;
     ensure!(memory.contains("give --imitate too"), "{memory}");
+    let braking = run(&[
+        &one_update[..],
+        &["--imitate", "1", "--imitate-braking", "0.25"],
+    ]
+    .concat())?;
+    ensure!(braking.contains("give --imitate-memory too"), "{braking}");
+    let over = run(&[
+        &one_update[..],
+        &[
+            "--imitate",
+            "1",
+            "--imitate-memory",
+            "64",
+            "--imitate-braking",
+            "2",
+        ],
+    ]
+    .concat())?;
+    ensure!(over.contains("from 0 to 1"), "{over}");
     let mode = run(&[&one_update[..], &["--mode-episodes", "0.5"]].concat())?;
     ensure!(mode.contains("give --imitate too"), "{mode}");
     let all_mode = run(&[&one_update[..], &["--imitate", "1", "--mode-episodes", "1"]].concat())?;

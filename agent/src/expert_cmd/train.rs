@@ -109,6 +109,14 @@ pub struct TrainArgs {
     /// 0: the current rollout's labels only.
     #[arg(long, default_value_t = 0, value_name = "STATES")]
     imitate_memory: usize,
+    /// With --imitate-memory: take this share (0 to 1) of every memory
+    /// draw from the states the rule-based expert brakes in (kept in a
+    /// reservoir of their own, as many as the memory), the rest uniformly.
+    /// Braking is rare in the labels (about 1.4 % of the expert's steps on
+    /// the training routes), so a uniform memory teaches it little. 0:
+    /// uniform draws.
+    #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
+    imitate_braking: f64,
     /// With --imitate: drive this share of the episodes (0 to under 1,
     /// drawn per vehicle and episode from the seed) with the policy's mode,
     /// the action evaluation drives with, instead of samples. Their
@@ -150,6 +158,7 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         learning_rate: args.lr,
         imitation_weight: args.imitate,
         imitation_memory: args.imitate_memory,
+        imitation_braking: args.imitate_braking,
         mode_episodes: args.mode_episodes,
         target_kl: args.target_kl,
         bev_size: args.bev_size.parse().unwrap_or(96),
@@ -336,8 +345,13 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let elapsed = started.elapsed().as_secs_f64();
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
     let memory = if line.memory_states > 0 {
+        let braking = if line.memory_braking_states > 0 {
+            format!(" and {} braking", line.memory_braking_states)
+        } else {
+            String::new()
+        };
         format!(
-            "; past rollouts {:.3} over {} states",
+            "; past rollouts {:.3} over {} states{braking}",
             line.memory_imitation_loss, line.memory_states
         )
     } else {
@@ -396,6 +410,15 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
     }
     if args.imitate_memory > 0 && args.imitate == 0.0 {
         bail!("--imitate-memory is a memory of labels for the imitation term: give --imitate too");
+    }
+    if !(0.0..=1.0).contains(&args.imitate_braking) {
+        bail!(
+            "--imitate-braking {}: give a share from 0 to 1",
+            args.imitate_braking
+        );
+    }
+    if args.imitate_braking > 0.0 && args.imitate_memory == 0 {
+        bail!("--imitate-braking draws from the memory of labels: give --imitate-memory too");
     }
     if !(0.0..1.0).contains(&args.mode_episodes) {
         bail!(

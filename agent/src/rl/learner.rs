@@ -196,6 +196,7 @@ impl Learner {
                 memory: ImitationMemory::new(
                     options.imitation_memory,
                     12 * (options.bev_size as usize).pow(2),
+                    options.imitation_braking,
                 ),
                 on_update: None,
             }),

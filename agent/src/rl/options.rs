@@ -57,6 +57,11 @@ pub struct LearnerOptions {
     /// current rollout's labels only.
     #[serde(default)]
     pub imitation_memory: usize,
+    /// Share (0 to 1) of every memory draw taken from the states the
+    /// expert brakes in, kept in a reservoir of their own
+    /// ([`super::memory`]); 0: uniform draws.
+    #[serde(default)]
+    pub imitation_braking: f64,
     /// Share of episodes (0 to 1) each vehicle drives with the policy's
     /// mode, the action it is evaluated with, instead of samples; their
     /// labelled states train the imitation term only (and go to the
@@ -100,6 +105,7 @@ impl Default for LearnerOptions {
             initial_acceleration: 0.5,
             imitation_weight: 0.0,
             imitation_memory: 0,
+            imitation_braking: 0.0,
             mode_episodes: 0.0,
             reward: RewardConfig::default(),
             ppo: PpoCoefficients::default(),
@@ -152,6 +158,10 @@ pub struct UpdateLog {
     /// States the memory held during the update.
     #[serde(default)]
     pub memory_states: usize,
+    /// Braking states in the memory's own reservoir for them (0 without a
+    /// braking share).
+    #[serde(default)]
+    pub memory_braking_states: usize,
     /// Transitions of mode episodes in this rollout (not in `samples`).
     #[serde(default)]
     pub mode_steps: usize,

@@ -89,7 +89,7 @@ impl State {
         let prior_beta = prior_tensor(|p| p.map_or(1.0, |ab| ab[1]));
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
         let (mut imitation_sum, mut memory_sum, mut mode_sum) = (0.0, 0.0, 0.0);
-        let memory_states = self.memory.len();
+        let (memory_states, memory_braking_states) = (self.memory.len(), self.memory.braking_len());
         // Keyed apart from the minibatch order ("memory", "offer").
         let mut draws = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6d65_6d6f_7279]);
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
@@ -226,6 +226,7 @@ impl State {
             labelled,
             memory_imitation_loss: memory_sum / m,
             memory_states,
+            memory_braking_states,
             mode_steps,
             mode_imitation_loss: mode_sum / m,
             epochs: epochs_run,
