@@ -311,7 +311,7 @@ mod tests {
     /// draw, and the uniform reservoir is the same as without the share.
     #[test]
     fn a_braking_share_draws_that_share_from_the_braking_states() {
-        let label = |i: u32| if i % 100 == 0 { [0.2, 0.5] } else { [0.9, 0.5] };
+        let label = |i: u32| if i.is_multiple_of(100) { [0.2, 0.5] } else { [0.9, 0.5] };
         let fill = |share: f64| {
             let mut g = SplitMix64::new(5);
             let mut m = ImitationMemory::new(1_000, BEV, share);
