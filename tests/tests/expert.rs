@@ -145,6 +145,13 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     assert_eq!(log_i[0]["memory_states"], 0);
     assert_eq!(log_i[1]["memory_states"], 16);
     ensure!(
+        log_i[1]["memory_braking_share"]
+            .as_f64()
+            .is_some_and(|x| (0.0..=1.0).contains(&x)),
+        "no braking share: {}",
+        log_i[1]
+    );
+    ensure!(
         log_i[1]["memory_imitation_loss"]
             .as_f64()
             .is_some_and(|x| x.is_finite() && x > 0.0),

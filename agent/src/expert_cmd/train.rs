@@ -111,10 +111,10 @@ pub struct TrainArgs {
     imitate_memory: usize,
     /// With --imitate-memory: take this share (0 to 1) of every memory
     /// draw from the states the rule-based expert brakes in (kept in a
-    /// reservoir of their own, as many as the memory), the rest uniformly.
-    /// Braking is rare in the labels (about 1.4 % of the expert's steps on
-    /// the training routes), so a uniform memory teaches it little. 0:
-    /// uniform draws.
+    /// reservoir of their own, as many as the memory), the rest uniformly:
+    /// braking is a minority of the labels (the progress line gives its
+    /// share of the labels seen), and a uniform memory teaches it less
+    /// than driving on. 0: uniform draws.
     #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
     imitate_braking: f64,
     /// With --imitate: drive this share of the episodes (0 to under 1,
@@ -345,14 +345,16 @@ fn progress_line(line: &UpdateLog, budget: &Budget, started: Instant) -> String 
     let elapsed = started.elapsed().as_secs_f64();
     let of = budget.updates.map_or(String::new(), |n| format!("/{n}"));
     let memory = if line.memory_states > 0 {
-        let braking = if line.memory_braking_states > 0 {
-            format!(" and {} braking", line.memory_braking_states)
+        let reservoir = if line.memory_braking_states > 0 {
+            format!(", {} in their own reservoir", line.memory_braking_states)
         } else {
             String::new()
         };
         format!(
-            "; past rollouts {:.3} over {} states{braking}",
-            line.memory_imitation_loss, line.memory_states
+            "; past rollouts {:.3} over {} states (braking {:.1} % of the labels seen{reservoir})",
+            line.memory_imitation_loss,
+            line.memory_states,
+            100.0 * line.memory_braking_share
         )
     } else {
         String::new()

@@ -10,11 +10,11 @@
 //! offers each offered state is in the memory with probability `N / n`),
 //! because a 96 x 96 view is 110 KB.
 //!
-//! Braking is rare in those labels (the rule-based expert brakes in about
-//! 1.4 % of its steps on the training routes), so a uniform sample teaches
-//! it little. With a braking share (`--imitate-braking S`) the states the
-//! expert brakes in are also kept in a reservoir of their own, of the same
-//! capacity, and that share of every draw comes from it.
+//! Braking is a minority of those labels (the training log counts the
+//! share), so a uniform sample teaches it less than driving on. With a
+//! braking share (`--imitate-braking S`) the states the expert brakes in
+//! are also kept in a reservoir of their own, of the same capacity, and
+//! that share of every draw comes from it.
 //!
 //! The memory is not written into the checkpoint (8,192 states are about
 //! 0.9 GB): a resumed run starts with an empty one.
@@ -110,6 +110,8 @@ pub struct ImitationMemory {
     all: Reservoir,
     braking: Reservoir,
     braking_share: f64,
+    /// Braking states offered so far (counted with or without a share).
+    braking_seen: u64,
 }
 
 /// States drawn from the memory, as the network's inputs and the labels.
@@ -139,6 +141,7 @@ impl ImitationMemory {
             all: Reservoir::new(capacity, bev_len),
             braking: Reservoir::new(braking, bev_len),
             braking_share,
+            braking_seen: 0,
         }
     }
 
@@ -162,6 +165,11 @@ impl ImitationMemory {
         self.all.seen
     }
 
+    /// Of the states offered so far, those the expert brakes in.
+    pub fn braking_seen(&self) -> u64 {
+        self.braking_seen
+    }
+
     /// Offers one labelled state: to the uniform reservoir, and to the
     /// braking one if the expert brakes there.
     ///
@@ -176,8 +184,11 @@ impl ImitationMemory {
     ) {
         assert_eq!(bev.len(), self.bev_len, "a view of another size");
         self.all.offer(bev, state, expert, g);
-        if self.braking.capacity > 0 && brakes(expert) {
-            self.braking.offer(bev, state, expert, g);
+        if brakes(expert) {
+            self.braking_seen += 1;
+            if self.braking.capacity > 0 {
+                self.braking.offer(bev, state, expert, g);
+            }
         }
     }
 
@@ -311,7 +322,13 @@ mod tests {
     /// draw, and the uniform reservoir is the same as without the share.
     #[test]
     fn a_braking_share_draws_that_share_from_the_braking_states() {
-        let label = |i: u32| if i.is_multiple_of(100) { [0.2, 0.5] } else { [0.9, 0.5] };
+        let label = |i: u32| {
+            if i.is_multiple_of(100) {
+                [0.2, 0.5]
+            } else {
+                [0.9, 0.5]
+            }
+        };
         let fill = |share: f64| {
             let mut g = SplitMix64::new(5);
             let mut m = ImitationMemory::new(1_000, BEV, share);
@@ -328,8 +345,8 @@ mod tests {
             expert.chunks(2).filter(|e| brakes([e[0], e[1]])).count()
         };
         let (plain, shared) = (fill(0.0), fill(0.25));
-        assert_eq!(plain.braking_len(), 0);
-        assert_eq!(shared.braking_len(), 20); // all 20 braking states fit
+        assert_eq!((plain.braking_len(), plain.braking_seen()), (0, 20));
+        assert_eq!((shared.braking_len(), shared.braking_seen()), (20, 20)); // all fit
         assert_eq!((shared.len(), shared.seen()), (1_000, 2_000));
         assert_eq!(plain.all.expert, shared.all.expert);
         let held = plain

@@ -162,6 +162,10 @@ pub struct UpdateLog {
     /// braking share).
     #[serde(default)]
     pub memory_braking_states: usize,
+    /// Share of the labelled states offered to the memory so far in which
+    /// the expert brakes (0 without a memory).
+    #[serde(default)]
+    pub memory_braking_share: f64,
     /// Transitions of mode episodes in this rollout (not in `samples`).
     #[serde(default)]
     pub mode_steps: usize,

@@ -90,6 +90,8 @@ impl State {
         let (mut policy_sum, mut value_sum, mut entropy_sum, mut clip_sum) = (0.0, 0.0, 0.0, 0.0);
         let (mut imitation_sum, mut memory_sum, mut mode_sum) = (0.0, 0.0, 0.0);
         let (memory_states, memory_braking_states) = (self.memory.len(), self.memory.braking_len());
+        let memory_braking_share =
+            self.memory.braking_seen() as f64 / self.memory.seen().max(1) as f64;
         // Keyed apart from the minibatch order ("memory", "offer").
         let mut draws = SplitMix64::keyed(&[o.seed, self.updates + 1, 0x6d65_6d6f_7279]);
         let (mut minibatches, mut approx_kl, mut epochs_run) = (0usize, 0.0, 0);
@@ -227,6 +229,7 @@ impl State {
             memory_imitation_loss: memory_sum / m,
             memory_states,
             memory_braking_states,
+            memory_braking_share,
             mode_steps,
             mode_imitation_loss: mode_sum / m,
             epochs: epochs_run,
