@@ -1,0 +1,95 @@
+"""Where RL training's MuJoCo worlds start their routes (``World(start=...)``,
+the simulator's ``--start``) and the seed each scenario gets per round
+(``--reseed``)."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import pytest
+
+from detrive_sim import episodes
+from detrive_sim import protocol as p
+from detrive_sim.mujoco import suites
+from detrive_sim.mujoco.suites import Scenario
+from detrive_sim.mujoco.world import TURN_START_M, World
+
+
+def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
+    town = suites.scenario("town-cross-0")  # a long route through five junctions
+    assert World(town).egos[0].monitor.index == World(town, start="route").egos[0].monitor.index
+
+    def starts(sc: Scenario, vehicles: int = 1) -> list[float]:
+        world = World(sc, vehicles=vehicles, start="anywhere")
+        return [float(e.route.s[e.monitor.index]) for e in world.egos]
+
+    spec = town.routes[0]
+    drawn = [starts(suites.with_seed(town, seed))[0] for seed in range(8)]
+    length = World(town).egos[0].route.length_m
+    assert drawn == [starts(suites.with_seed(town, seed))[0] for seed in range(8)]  # seeded
+    assert len(set(drawn)) == 8
+    assert all(spec.start_m - 1.0 <= s <= length - 60.0 + 1.0 for s in drawn), (drawn, length)
+    assert max(drawn) > length / 2  # deep into the route, past junctions the route start never reaches
+    # Two egos on the one route: one draw for the route, the queue 14 m apart, room ahead of the first.
+    front, behind = starts(suites.with_seed(town, 3), vehicles=2)
+    assert front - behind == pytest.approx(14.0, abs=1.0)
+    assert front <= length - 60.0 + 1.0
+
+
+def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None:
+    def start_s(sc: Scenario) -> float:
+        ego = World(sc, start="turns").egos[0]
+        return float(ego.route.s[ego.monitor.index])
+
+    town = suites.scenario("town-cross-0")  # four turns
+    route = World(town).egos[0].route
+    turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
+    firsts = [float(route.s[k]) for k in np.flatnonzero(turning & ~np.r_[False, turning[:-1]])]
+    assert len(firsts) == 4
+    drawn = [start_s(suites.with_seed(town, seed)) for seed in range(16)]
+    assert drawn == [start_s(suites.with_seed(town, seed)) for seed in range(16)]  # seeded
+    before = [min(t - s for t in firsts if t >= s) for s in drawn]
+    assert all(TURN_START_M[0] - 1.0 <= b <= TURN_START_M[1] + 1.0 for b in before), before
+    # Each turn gets its starts, not only the first.
+    assert len({min(t for t in firsts if t >= s) for s in drawn}) == 4
+    # A route without a turn starts anywhere, as with start="anywhere".
+    straight = suites.with_seed(suites.scenario("straight-lanes-0"), 5)
+    anywhere = World(straight, start="anywhere").egos[0]
+    assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
+    with pytest.raises(ValueError, match="start: expected one of route, anywhere, turns, mixed"):
+        World(town, start="junction")
+
+
+def test_a_mixed_start_draws_each_kind_a_third_of_the_time() -> None:
+    def start_s(sc: Scenario) -> float:
+        ego = World(sc, start="mixed").egos[0]
+        return float(ego.route.s[ego.monitor.index])
+
+    town = suites.scenario("town-cross-0")
+    route = World(town).egos[0].route
+    own = float(route.s[World(town).egos[0].monitor.index])
+    turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
+    firsts = [float(route.s[k]) for k in np.flatnonzero(turning & ~np.r_[False, turning[:-1]])]
+    seeds = range(60)
+    drawn = [start_s(suites.with_seed(town, seed)) for seed in seeds]
+    assert drawn == [start_s(suites.with_seed(town, seed)) for seed in seeds]  # seeded
+    at_start = sum(s == own for s in drawn)
+    lo, hi = TURN_START_M[0] - 1.0, TURN_START_M[1] + 1.0
+    before_turn = sum(any(lo <= t - s <= hi for t in firsts) for s in drawn if s != own)
+    # A third at the route's own start (18 of 60); the turns' third lies before a turn, and by
+    # chance about a sixth of the anywhere third does too (28 in all), the rest elsewhere.
+    assert 12 <= at_start <= 28, at_start
+    assert 12 <= before_turn <= 60 - at_start - 5, (at_start, before_turn)
+
+
+def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:
+    train = suites.suite("train")
+    args = argparse.Namespace(scenario=None, suite="train", seed=None, reseed=3, limit=None)
+    seeds = [sc.seed for sc in episodes.chosen_scenarios(args, suites)]
+    assert len(set(seeds)) == len(train)  # --seed 3 gives all 72 one seed; their own: 32 seeds
+    assert seeds == [episodes.reseeded(sc, 3) for sc in train]
+    assert seeds != [
+        sc.seed for sc in episodes.chosen_scenarios(argparse.Namespace(**{**vars(args), "reseed": 4}), suites)
+    ]
+    assert all(0 <= s < 2**31 for s in seeds)
