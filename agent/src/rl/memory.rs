@@ -106,7 +106,6 @@ struct Rows {
 /// Labelled states of past rollouts: a uniform reservoir of all of them
 /// and, with a braking share, one of the states the expert brakes in.
 pub struct ImitationMemory {
-    bev_len: usize,
     all: Reservoir,
     braking: Reservoir,
     braking_share: f64,
@@ -126,7 +125,7 @@ pub struct Drawn {
 
 /// Whether an expert action (acceleration mapped to [0, 1], 0.5 coasting)
 /// brakes.
-pub fn brakes(expert: [f32; 2]) -> bool {
+fn brakes(expert: [f32; 2]) -> bool {
     expert[0] < 0.5
 }
 
@@ -137,7 +136,6 @@ impl ImitationMemory {
     pub fn new(capacity: usize, bev_len: usize, braking_share: f64) -> Self {
         let braking = if braking_share > 0.0 { capacity } else { 0 };
         Self {
-            bev_len,
             all: Reservoir::new(capacity, bev_len),
             braking: Reservoir::new(braking, bev_len),
             braking_share,
@@ -182,7 +180,7 @@ impl ImitationMemory {
         expert: [f32; 2],
         g: &mut SplitMix64,
     ) {
-        assert_eq!(bev.len(), self.bev_len, "a view of another size");
+        assert_eq!(bev.len(), self.all.bev_len, "a view of another size");
         self.all.offer(bev, state, expert, g);
         if brakes(expert) {
             self.braking_seen += 1;
@@ -211,7 +209,7 @@ impl ImitationMemory {
         }
         let braking = self.braking_rows(k);
         let mut rows = Rows {
-            bev: Vec::with_capacity(k * self.bev_len),
+            bev: Vec::with_capacity(k * self.all.bev_len),
             state: Vec::with_capacity(k * STATE_DIM),
             expert: Vec::with_capacity(k * 2),
         };
