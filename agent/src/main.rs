@@ -128,13 +128,30 @@ enum Command {
     ///   detrive record --world W --out run.mcap --exit-with-world ...
     ///
     ///   detrive dataset --recording run.mcap --out data/recorded
+    ///
+    /// With --describe, prints what the labels of existing shards hold instead,
+    /// per scenario family (a shard's name without its trailing -<number>)
+    /// and in all: the speed's 5th, 50th and 95th percentiles; the shares
+    /// standing still (below 0.5 m/s), whose plan stops (the last waypoint
+    /// within 2 m), whose plan slows (moving at 1 m/s or more and the last
+    /// step between waypoints under half the first), in which the expert
+    /// brakes, and with a pedestrian's box in the image. A student learns to
+    /// stop only from labels that stop: compare teachers' data here.
+    ///
+    ///   detrive dataset --describe data/mujoco-train [--json]
     Dataset {
         /// MCAP recordings (repeatable).
-        #[arg(long, required = true)]
+        #[arg(long, required_unless_present = "describe")]
         recording: Vec<PathBuf>,
         /// Directory of the shards.
-        #[arg(long)]
-        out: PathBuf,
+        #[arg(long, required_unless_present = "describe")]
+        out: Option<PathBuf>,
+        /// Describe these shards or directories of shards (repeatable) instead of building any.
+        #[arg(long, conflicts_with_all = ["recording", "out"])]
+        describe: Vec<PathBuf>,
+        /// With --describe: print JSON instead of the table.
+        #[arg(long, requires = "describe")]
+        json: bool,
         /// The model the images are sized for (preset or config JSON).
         #[arg(long, default_value = "compact")]
         config: String,
@@ -595,12 +612,28 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             model_cmd::run(command)?;
             Ok(ExitCode::SUCCESS)
         }
+        Command::Dataset { describe, json, .. } if !describe.is_empty() => {
+            let paths = detrive_agent::train::dataset::shard_paths(&describe)?;
+            if paths.is_empty() {
+                let shown: Vec<String> = describe.iter().map(|p| p.display().to_string()).collect();
+                anyhow::bail!("no .safetensors shards in {}", shown.join(", "));
+            }
+            let description = detrive_agent::train::describe::describe(&paths)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&description)?);
+            } else {
+                print!("{}", description.table());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Dataset {
             recording,
             out,
             config,
             every,
+            ..
         } => {
+            let out = out.ok_or_else(|| anyhow::anyhow!("--out is required"))?;
             let image = model_cmd::parse_config(&config)?.image;
             let mut reports = Vec::new();
             for path in &recording {

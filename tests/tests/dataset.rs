@@ -72,6 +72,58 @@ fn a_recorded_expert_drive_becomes_a_shard_that_trains_with_boxes() -> Result<()
     assert_eq!(report["boxes"], true, "{report:#}");
     assert_eq!(report["undecodable"], 0);
 
+    // What its labels hold: the expert starts from rest and drives off.
+    let described = Command::new(&detrive)
+        .args(["dataset", "--json", "--describe"])
+        .arg(&data)
+        .output()?;
+    ensure!(
+        described.status.success(),
+        "{}",
+        String::from_utf8_lossy(&described.stderr)
+    );
+    let description: Value = serde_json::from_slice(&described.stdout)?;
+    let all = &description["all"];
+    assert_eq!(all["samples"], 30, "{description:#}");
+    assert_eq!(all["shards"], 1);
+    assert_eq!(
+        description["families"]["drive"], *all,
+        "one family, named by the shard"
+    );
+    let speeds: Vec<f64> = all["speed_percentiles_mps"]
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_f64).collect())
+        .unwrap_or_default();
+    assert_eq!(speeds.len(), 5, "{all:#}");
+    assert!(speeds.windows(2).all(|w| w[0] <= w[1]), "{speeds:?}");
+    assert!(
+        speeds[0] < 0.5 && speeds[4] > 1.0,
+        "from rest, then moving: {speeds:?}"
+    );
+    let still = all["still"].as_f64().unwrap_or(-1.0);
+    assert!(still > 0.0 && still < 0.5, "{all:#}");
+    assert!(
+        all["pedestrian_in_view"].is_f64(),
+        "the boxes were recorded: {all:#}"
+    );
+    let table = Command::new(&detrive)
+        .args(["dataset", "--describe"])
+        .arg(&data)
+        .output()?;
+    let table = String::from_utf8_lossy(&table.stdout);
+    ensure!(
+        table.lines().any(|l| l.starts_with("drive "))
+            && table.lines().any(|l| l.starts_with("all ")),
+        "{table}"
+    );
+    let both = Command::new(&detrive)
+        .args(["dataset", "--describe"])
+        .arg(&data)
+        .arg("--recording")
+        .arg(&recording)
+        .output()?;
+    ensure!(!both.status.success(), "--describe builds nothing");
+
     let train = Command::new(&detrive)
         .args([
             "train",

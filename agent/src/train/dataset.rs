@@ -67,6 +67,9 @@ pub struct Dataset {
     pub shards: Vec<String>,
 }
 
+/// Waypoints per label in a shard.
+pub const SHARD_WAYPOINTS: usize = 4;
+
 const FIELDS: [(&str, Kind); 6] = [
     ("images", Kind::Uint8),
     ("speed_mps", Kind::Float),
@@ -99,10 +102,12 @@ pub fn shard_paths(sources: &[PathBuf]) -> Result<Vec<PathBuf>, DatasetError> {
     Ok(paths)
 }
 
-/// One shard's tensors: the six fields, and the detection targets if it has them.
-type Shard = ([Tensor; 6], Option<(Tensor, Tensor)>);
+/// One shard's tensors: the six fields (in the order of `FIELDS`), and the
+/// detection targets if it has them.
+pub(crate) type Shard = ([Tensor; 6], Option<(Tensor, Tensor)>);
 
-fn read_shard(path: &Path, image_hw: (i64, i64)) -> Result<Shard, DatasetError> {
+/// Reads one shard; `image_hw` the image size it must have (`None`: any).
+pub(crate) fn read_shard(path: &Path, image_hw: Option<(i64, i64)>) -> Result<Shard, DatasetError> {
     let tensors: std::collections::HashMap<String, Tensor> = Tensor::read_safetensors(path)
         .map_err(|e| DatasetError::Corrupt {
             path: path.to_owned(),
@@ -128,12 +133,19 @@ fn read_shard(path: &Path, image_hw: (i64, i64)) -> Result<Shard, DatasetError> 
         out.push(t.shallow_clone());
     }
     let n = out[0].size()[0];
+    let image_hw = image_hw.unwrap_or_else(|| {
+        let size = out[0].size();
+        (
+            size.get(2).copied().unwrap_or(0),
+            size.get(3).copied().unwrap_or(0),
+        )
+    });
     let shapes: [Vec<i64>; 6] = [
         vec![n, 3, image_hw.0, image_hw.1],
         vec![n],
         vec![n],
         vec![n, 2],
-        vec![n, 4, 2],
+        vec![n, SHARD_WAYPOINTS as i64, 2],
         vec![n, 3],
     ];
     for ((name, _), (t, want)) in FIELDS.iter().zip(out.iter().zip(shapes.iter())) {
@@ -186,7 +198,7 @@ impl Dataset {
         let mut shard_without_boxes = None;
         let mut shards = Vec::new();
         for path in paths {
-            let (shard, detection) = read_shard(path, image_hw)?;
+            let (shard, detection) = read_shard(path, Some(image_hw))?;
             match detection {
                 Some((b, c)) => {
                     if let Some(first) = classes.first().map(|t: &Tensor| t.size()[1])

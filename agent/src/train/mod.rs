@@ -9,6 +9,7 @@
 //! `randperm` from the seeded generator, and dropout draws from it too.
 
 pub mod dataset;
+pub mod describe;
 pub mod plot;
 pub mod recording;
 
