@@ -19,7 +19,7 @@ pub const STILL_BELOW_MPS: f32 = 0.5;
 /// A plan whose last waypoint is nearer than this plans to stop, m.
 pub const STOP_WITHIN_M: f32 = 2.0;
 /// A plan slows when its last step is shorter than this share of its first.
-pub const SLOW_STEP_RATIO: f32 = 0.5;
+pub const SLOW_STEP_RATIO: f32 = 0.75;
 /// Only a vehicle at least this fast can plan to slow, m/s.
 pub const SLOW_FROM_MPS: f32 = 1.0;
 /// The detection class of pedestrians (the protocol's `ObjectClass`).
@@ -295,9 +295,9 @@ mod tests {
         // plan cannot slow from standing.
         let standing = sample(0.1, [0.2, 0.1, 0.05, 0.0], 1.0);
         assert!(standing.still() && standing.plans_to_stop() && !standing.plans_to_slow());
-        // The last step just at half the first is not slowing.
-        assert!(!sample(4.0, [2.0, 2.0, 1.5, 1.0], 0.0).plans_to_slow());
-        assert!(sample(4.0, [2.0, 2.0, 1.5, 0.99], 0.0).plans_to_slow());
+        // The last step just at three quarters of the first is not slowing.
+        assert!(!sample(4.0, [2.0, 2.0, 1.8, 1.5], 0.0).plans_to_slow());
+        assert!(sample(4.0, [2.0, 2.0, 1.8, 1.49], 0.0).plans_to_slow());
     }
 
     #[test]
