@@ -12,8 +12,9 @@ import pytest
 from detrive_sim import episodes
 from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
+from detrive_sim.mujoco.route import stops
 from detrive_sim.mujoco.suites import Scenario
-from detrive_sim.mujoco.world import TURN_START_M, World
+from detrive_sim.mujoco.world import LIGHT_START_M, TURN_START_M, World
 
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
@@ -57,7 +58,8 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     straight = suites.with_seed(suites.scenario("straight-lanes-0"), 5)
     anywhere = World(straight, start="anywhere").egos[0]
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
-    with pytest.raises(ValueError, match="start: expected one of route, anywhere, turns, mixed"):
+    expected = "start: expected one of route, anywhere, turns, lights, mixed, mixed-lights"
+    with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
 
 
@@ -93,3 +95,60 @@ def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:
         sc.seed for sc in episodes.chosen_scenarios(argparse.Namespace(**{**vars(args), "reseed": 4}), suites)
     ]
     assert all(0 <= s < 2**31 for s in seeds)
+
+
+def _next_stop_line(world: World) -> tuple[float, int]:
+    """How far ahead of the first ego the next signalled stop line lies, and its light."""
+    ego = world.egos[0]
+    s = float(ego.route.s[ego.monitor.index])
+    lines = stops(world.layout, ego.route)
+    return min((float(ego.route.s[k]) - s, light) for k, light in lines if ego.route.s[k] >= s)
+
+
+def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red() -> None:
+    town = suites.scenario("town-cross-0")  # through the signalled centre junction once
+    worlds = [World(suites.with_seed(town, seed), start="lights") for seed in range(24)]
+    try:
+        lines = [_next_stop_line(w) for w in worlds]
+        assert all(LIGHT_START_M[0] - 1.0 <= d <= LIGHT_START_M[1] + 1.0 for d, _ in lines), lines
+        again = World(suites.with_seed(town, 5), start="lights")
+        assert _next_stop_line(again) == lines[5]  # seeded
+        assert again.lights.offset_s == worlds[5].lights.offset_s
+        again.close()
+        # Its light is red from 3 s on (a car from rest is still short of the line) to 11 s;
+        # at the start it is drawn late in its green, yellow or red.
+        red = p.TrafficLightState.RED
+        pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
+        assert all(w.lights.state(light, t) == red for w, light in pairs for t in (3.0, 11.0))
+        assert {w.lights.state(light, 0.0) for w, light in pairs} == {
+            p.TrafficLightState.GREEN,
+            p.TrafficLightState.YELLOW,
+            red,
+        }
+    finally:
+        for w in worlds:
+            w.close()
+    # A route without a signalled junction starts anywhere, with the scenario's signals.
+    curve = suites.with_seed(suites.scenario("curve-0"), 5)
+    lights, anywhere = World(curve, start="lights"), World(curve, start="anywhere")
+    assert lights.egos[0].monitor.index == anywhere.egos[0].monitor.index
+    assert lights.lights.offset_s == curve.lights_offset_s
+    lights.close()
+    anywhere.close()
+
+
+def test_a_mixed_lights_start_draws_the_lights_start_a_quarter_of_the_time() -> None:
+    town = suites.scenario("town-cross-0")
+    own = World(town).egos[0].monitor.index
+    kinds = []
+    for seed in range(48):
+        sc = suites.with_seed(town, seed)
+        world = World(sc, start="mixed-lights")
+        at_start = world.egos[0].monitor.index == own
+        signals_set = world.lights.offset_s != sc.lights_offset_s
+        kinds.append("route" if at_start else "lights" if signals_set else "other")
+        world.close()
+    # 12 of 48 expected of each of route and lights; anywhere and turns share the rest.
+    assert 5 <= kinds.count("route") <= 20, kinds
+    assert 5 <= kinds.count("lights") <= 20, kinds
+    assert kinds.count("other") >= 14, kinds

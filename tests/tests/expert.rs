@@ -578,6 +578,15 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
         sumo_mixed.contains("--start mixed is MuJoCo only"),
         "{sumo_mixed}"
     );
+    let sumo_lights = run(&[
+        &one_update[..],
+        &["--sim", "sumo", "--start", "mixed-lights"],
+    ]
+    .concat())?;
+    ensure!(
+        sumo_lights.contains("--start mixed-lights is MuJoCo only"),
+        "{sumo_lights}"
+    );
     // The shipped expert's network is 96 px: a 48 px run cannot start from it.
     let shipped = detrive_tests::repo_root().join("models/expert-rl-mujoco.safetensors");
     let shipped_s = shipped.to_str().unwrap_or_default();

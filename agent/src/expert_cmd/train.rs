@@ -62,10 +62,15 @@ pub struct TrainArgs {
     /// world's seed, up to 60 m before the route's end, as Roach spawns
     /// anywhere: the junctions deep into a route get driven too), `turns`
     /// (5-35 m before one of the route's turns, drawn; a route without a
-    /// turn starts anywhere: a curriculum for the turns), `route-start`, or
-    /// `mixed` (one of those three drawn per route and round, each a third
-    /// of the time: evaluation's starts and the turns in one run). Default:
-    /// anywhere with MuJoCo; SUMO's worlds can only start at the start.
+    /// turn starts anywhere: a curriculum for the turns), `lights` (10-40 m
+    /// before one of the route's signalled stop lines, with that light
+    /// turning red or red as the car arrives: a curriculum for stopping at
+    /// red lights; a route without one starts anywhere), `route-start`,
+    /// `mixed` (anywhere, turns or route-start drawn per route and round,
+    /// each a third of the time: evaluation's starts and the turns in one
+    /// run), or `mixed-lights` (one of those or lights, each a quarter).
+    /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
+    /// start.
     #[arg(long, value_enum)]
     start: Option<Start>,
     /// Stop after this many updates.
@@ -176,8 +181,13 @@ pub enum Start {
     /// The route's own start, as evaluation does.
     #[value(name = "route-start")]
     Route,
-    /// One of the three drawn per route and round.
+    /// A seeded point shortly before one of the route's signalled stop
+    /// lines, that light turning red as the car arrives.
+    Lights,
+    /// Anywhere, turns or the route's start, drawn per route and round.
     Mixed,
+    /// Anywhere, turns, lights or the route's start, drawn per route and round.
+    MixedLights,
 }
 
 impl Start {
@@ -187,7 +197,9 @@ impl Start {
             Start::Anywhere => "anywhere",
             Start::Turns => "turns",
             Start::Route => "route",
+            Start::Lights => "lights",
             Start::Mixed => "mixed",
+            Start::MixedLights => "mixed-lights",
         }
     }
 }
@@ -196,7 +208,7 @@ impl TrainArgs {
     /// `--start`, defaulted for the simulator; an error where the simulator cannot.
     fn start(&self) -> anyhow::Result<Start> {
         match (self.sim, self.start) {
-            (Sim::Sumo, Some(start @ (Start::Anywhere | Start::Turns | Start::Mixed))) => {
+            (Sim::Sumo, Some(start)) if start != Start::Route => {
                 bail!(
                     "--start {} is MuJoCo only: SUMO's worlds start at the route's start",
                     start.flag()

@@ -147,8 +147,10 @@ def parser() -> argparse.ArgumentParser:
         default="route",
         help="where each route starts: its own start (the suites' episodes), or, for RL "
         "training, a point drawn from the scenario's seed: anywhere up to 60 m before its end "
-        "(as Roach spawns anywhere) or 5-35 m before one of its turns (a route without one: "
-        "anywhere); mixed: one of those three drawn per route, each a third of the time",
+        "(as Roach spawns anywhere), 5-35 m before one of its turns, or 10-40 m before one of "
+        "its signalled stop lines with that light turning red (lights; a route without a turn "
+        "or a light: anywhere); mixed: route, anywhere or turns drawn per route, each a third "
+        "of the time; mixed-lights: one of those or lights, each a quarter",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

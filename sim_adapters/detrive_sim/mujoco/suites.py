@@ -218,7 +218,9 @@ SCENARIOS = {sc.name: sc for sc in _base()}
 SUITES = ("train", "validation", "test")
 MIXED_STARTS = ("route", "anywhere", "turns")
 """The starts ``mixed`` draws from, one per route and seed."""
-STARTS = (*MIXED_STARTS, "mixed")
+DRAWN_STARTS = {"mixed": MIXED_STARTS, "mixed-lights": (*MIXED_STARTS, "lights")}
+"""The starts that draw one of others per route and seed, and what they draw from."""
+STARTS = (*MIXED_STARTS, "lights", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 
 

@@ -26,8 +26,18 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import MIXED_STARTS, STARTS, Scenario
-from .traffic import Lights, Pedestrian, TrafficCar, crossing_at, idm_acceleration, random_path
+from .suites import DRAWN_STARTS, STARTS, Scenario
+from .traffic import (
+    ALL_RED_S,
+    GREEN_S,
+    YELLOW_S,
+    Lights,
+    Pedestrian,
+    TrafficCar,
+    crossing_at,
+    idm_acceleration,
+    random_path,
+)
 
 __all__ = ["CONTROL_DT_S", "Actor", "Ego", "World", "WorldState"]
 
@@ -39,6 +49,13 @@ RANDOM_START_ROOM_M = 60.0
 """A random start (RL training) leaves at least this much of the route ahead."""
 TURN_START_M = (5.0, 35.0)
 """A start before a turn (RL training) lies this far before the turn's first point."""
+LIGHT_START_M = (10.0, 40.0)
+"""A start before a light (RL training) lies this far before the light's stop line."""
+LIGHT_PHASE_S = (GREEN_S - 1.0, GREEN_S + YELLOW_S + 3.0)
+"""At a start before a light, that light is this far into its cycle (green
+from 0 s, yellow from ``GREEN_S``, red from ``GREEN_S + YELLOW_S`` for 14 s):
+from its last second of green to its third of red, so that it is yellow or
+red when the ego, starting from rest, arrives, and red for seconds after."""
 
 
 @dataclass
@@ -96,25 +113,44 @@ _STEPPED = ("time_s", "step_index", "rng", "cars", "pedestrians", "egos")
 """The world's attributes a step changes (beside the MuJoCo data)."""
 
 
-def _start_shift(route: Route, start_m: float, ahead_m: float, start: str, seed: list[int]) -> float:
+def _start_shift(
+    layout: layout_mod.Layout, route: Route, start_m: float, ahead_m: float, start: str, seed: list[int]
+) -> tuple[float, float | None]:
     """How far past ``start_m`` a route's first ego starts (``World``'s
     ``start``), drawn from a generator of its own (the scenario's draws the
-    traffic). ``ahead_m``: the queue of egos behind it on the route."""
+    traffic), and for a start before a light the signal offset that puts
+    that light at its drawn phase (else ``None``). ``ahead_m``: the queue of
+    egos behind it on the route."""
     rng = np.random.default_rng(seed)
-    if start == "mixed":
-        start = MIXED_STARTS[int(rng.integers(len(MIXED_STARTS)))]
+    if start in DRAWN_STARTS:
+        kinds = DRAWN_STARTS[start]
+        start = kinds[int(rng.integers(len(kinds)))]
     if start == "route":
-        return 0.0
+        return 0.0, None
     room = max(0.0, route.length_m - RANDOM_START_ROOM_M - start_m - ahead_m)
+    if start == "lights":
+        lines = [
+            (float(route.s[k]), light)
+            for k, light in stops(layout, route)
+            if route.s[k] - LIGHT_START_M[0] >= start_m + ahead_m
+        ]
+        if lines:
+            s_line, light = lines[int(rng.integers(len(lines)))]
+            before = float(rng.uniform(*LIGHT_START_M))
+            phase_s = float(rng.uniform(*LIGHT_PHASE_S))
+            half_s = GREEN_S + YELLOW_S + ALL_RED_S  # group 1 runs half a cycle behind group 0
+            offset_s = (phase_s - layout.lights[light].group * half_s) % (2 * half_s)
+            return float(np.clip(s_line - before - start_m - ahead_m, 0.0, None)), offset_s
+        return float(rng.uniform(0.0, room)), None
     turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
     # The first point of each turn the ego could reach from the route's start.
     first = np.flatnonzero(turning & ~np.concatenate([[False], turning[:-1]]))
     turns = [float(route.s[k]) for k in first if route.s[k] - TURN_START_M[0] >= start_m + ahead_m]
     if start == "anywhere" or not turns:
-        return float(rng.uniform(0.0, room))
+        return float(rng.uniform(0.0, room)), None
     turn = turns[int(rng.integers(len(turns)))]
     before = float(rng.uniform(*TURN_START_M))
-    return float(np.clip(turn - before - start_m - ahead_m, 0.0, None))
+    return float(np.clip(turn - before - start_m - ahead_m, 0.0, None)), None
 
 
 class World:
@@ -123,8 +159,13 @@ class World:
     moves each route's start to a point drawn from the scenario's seed:
     ``anywhere`` at least ``RANDOM_START_ROOM_M`` before its end, ``turns``
     ``TURN_START_M`` before one of its turns (a route without one: anywhere);
-    ``route`` keeps the route's own start; ``mixed`` draws one of those
-    three for the route, each a third of the time."""
+    ``lights`` ``LIGHT_START_M`` before one of its signalled stop lines,
+    with the signals set so that this light is at a phase drawn from
+    ``LIGHT_PHASE_S`` (turning red; a route without one: anywhere; the
+    first route to draw one sets the world's signals);
+    ``route`` keeps the route's own start; ``mixed`` draws one of route,
+    anywhere and turns for the route, each a third of the time, and
+    ``mixed-lights`` one of those and lights, each a quarter."""
 
     def __init__(
         self,
@@ -145,6 +186,8 @@ class World:
         routes, starts = [], []
         n = len(sc.routes)
         shifts: list[float] = []
+        lights_offset_s = sc.lights_offset_s
+        signals_set = False
         for i in range(vehicles):
             spec = sc.routes[i % n]
             route = plan(
@@ -155,7 +198,11 @@ class World:
             )
             ahead_m = 14.0 * (vehicles // n - 1 - i // n)  # egos of one route start one behind the other
             if i < n:  # the first ego of each route is the one furthest ahead
-                shifts.append(_start_shift(route, spec.start_m, ahead_m, start, [sc.seed, 7, i]))
+                draws = [sc.seed, 7, i]
+                shift, offset_s = _start_shift(self.layout, route, spec.start_m, ahead_m, start, draws)
+                shifts.append(shift)
+                if offset_s is not None and not signals_set:
+                    lights_offset_s, signals_set = offset_s, True
             start_m = spec.start_m + shifts[i % n] + ahead_m
             k = int(np.searchsorted(route.s, start_m))
             routes.append(route)
@@ -173,7 +220,7 @@ class World:
         )
         self.model = mujoco.MjModel.from_xml_string(self.scene.xml)
         self.data = mujoco.MjData(self.model)
-        self.lights = Lights(self.layout, sc.lights_offset_s)
+        self.lights = Lights(self.layout, lights_offset_s)
         self.time_s = 0.0
         self.step_index = 0
         m = self.model
