@@ -105,9 +105,10 @@ def _next_stop_line(world: World) -> tuple[float, int]:
     return min((float(ego.route.s[k]) - s, light) for k, light in lines if ego.route.s[k] >= s)
 
 
-def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red() -> None:
-    town = suites.scenario("town-cross-0")  # through the signalled centre junction once
-    worlds = [World(suites.with_seed(town, seed), start="lights") for seed in range(24)]
+@pytest.mark.parametrize(("name", "group"), [("town-cross-0", 1), ("intersection-straight-0", 0)])
+def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red(name: str, group: int) -> None:
+    town = suites.scenario(name)
+    worlds = [World(suites.with_seed(town, seed), start="lights") for seed in range(20)]
     try:
         lines = [_next_stop_line(w) for w in worlds]
         assert all(LIGHT_START_M[0] - 1.0 <= d <= LIGHT_START_M[1] + 1.0 for d, _ in lines), lines
@@ -119,6 +120,8 @@ def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red() -
         # at the start it is drawn late in its green, yellow or red.
         red = p.TrafficLightState.RED
         pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
+        # The light is of the phase group named (group 1 runs half a cycle behind group 0).
+        assert {w.layout.lights[light].group for w, light in pairs} == {group}
         assert all(w.lights.state(light, t) == red for w, light in pairs for t in (3.0, 11.0))
         assert {w.lights.state(light, 0.0) for w, light in pairs} == {
             p.TrafficLightState.GREEN,
