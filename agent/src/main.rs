@@ -129,14 +129,15 @@ enum Command {
     ///
     ///   detrive dataset --recording run.mcap --out data/recorded
     ///
-    /// With --describe, prints what the labels of existing shards hold instead,
-    /// per scenario family (a shard's name without its trailing -<number>)
-    /// and in all: the speed's 5th, 50th and 95th percentiles; the shares
-    /// standing still (below 0.5 m/s), whose plan stops (the last waypoint
-    /// within 2 m), whose plan slows (moving at 1 m/s or more and the last
-    /// step between waypoints under three quarters of the first), in which the expert
-    /// brakes, and with a pedestrian's box in the image. A student learns to
-    /// stop only from labels that stop: compare teachers' data here.
+    /// With --describe, prints what the labels of existing shards hold
+    /// instead, per scenario family (a shard's name without its trailing
+    /// -<number>) and in all: the speed's 5th, 50th and 95th percentiles;
+    /// the shares standing still (below 0.5 m/s), whose plan stops (the last
+    /// waypoint within 2 m), whose plan slows (moving at 1 m/s or more and
+    /// the last step between waypoints under three quarters of the first),
+    /// in which the expert brakes, and with a pedestrian's box in the image.
+    /// A student learns to stop only from labels that stop: compare
+    /// teachers' data here.
     ///
     ///   detrive dataset --describe data/mujoco-train [--json]
     Dataset {

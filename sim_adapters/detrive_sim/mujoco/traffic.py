@@ -41,6 +41,13 @@ class Lights:
             return p.TrafficLightState.YELLOW
         return p.TrafficLightState.RED
 
+    def offset_for(self, light_id: int, phase_s: float) -> float:
+        """The ``offset_s`` that puts light ``light_id`` ``phase_s`` into its
+        cycle at time 0 (as :meth:`state` counts it: green from 0 s)."""
+        half = GREEN_S + YELLOW_S + ALL_RED_S
+        behind = half if self.layout.lights[light_id].group == 1 else 0.0
+        return (phase_s - behind) % self.cycle_s
+
 
 TRAFFIC_IDM = Idm(a_max=1.5, b=2.5, s0=2.5, headway_s=1.3)
 """The MuJoCo traffic's (and expert's) car following."""

@@ -28,7 +28,6 @@ from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
 from .suites import DRAWN_STARTS, STARTS, Scenario
 from .traffic import (
-    ALL_RED_S,
     GREEN_S,
     YELLOW_S,
     Lights,
@@ -54,8 +53,9 @@ LIGHT_START_M = (10.0, 40.0)
 LIGHT_PHASE_S = (GREEN_S - 1.0, GREEN_S + YELLOW_S + 3.0)
 """At a start before a light, that light is this far into its cycle (green
 from 0 s, yellow from ``GREEN_S``, red from ``GREEN_S + YELLOW_S`` for 14 s):
-from its last second of green to its third of red, so that it is yellow or
-red when the ego, starting from rest, arrives, and red for seconds after."""
+from its last second of green to the end of its third second of red, so
+that it is yellow or red when the ego, starting from rest, arrives, and red
+for seconds after."""
 
 
 @dataclass
@@ -137,9 +137,7 @@ def _start_shift(
         if lines:
             s_line, light = lines[int(rng.integers(len(lines)))]
             before = float(rng.uniform(*LIGHT_START_M))
-            phase_s = float(rng.uniform(*LIGHT_PHASE_S))
-            half_s = GREEN_S + YELLOW_S + ALL_RED_S  # group 1 runs half a cycle behind group 0
-            offset_s = (phase_s - layout.lights[light].group * half_s) % (2 * half_s)
+            offset_s = Lights(layout).offset_for(light, float(rng.uniform(*LIGHT_PHASE_S)))
             return float(np.clip(s_line - before - start_m - ahead_m, 0.0, None)), offset_s
         return float(rng.uniform(0.0, room)), None
     turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
