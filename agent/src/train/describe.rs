@@ -228,7 +228,7 @@ impl Description {
     pub fn table(&self) -> String {
         let pct = |x: f64| format!("{:.1}", 100.0 * x);
         let mut out = format!(
-            "{:<24} {:>6} {:>8} {:>16} {:>7} {:>7} {:>7} {:>7} {:>10}\n",
+            "{:<24} {:>6} {:>8} {:>16} {:>7} {:>7} {:>7} {:>7} {:>11}\n",
             "family",
             "shards",
             "samples",
@@ -237,7 +237,7 @@ impl Description {
             "stops%",
             "slows%",
             "brakes%",
-            "pedestrn%"
+            "pedestrian%"
         );
         let rows = self
             .families
@@ -247,7 +247,7 @@ impl Description {
         for (name, s) in rows {
             let [p5, _, p50, _, p95] = s.speed_percentiles_mps;
             out += &format!(
-                "{:<24} {:>6} {:>8} {:>16} {:>7} {:>7} {:>7} {:>7} {:>10}\n",
+                "{:<24} {:>6} {:>8} {:>16} {:>7} {:>7} {:>7} {:>7} {:>11}\n",
                 name,
                 s.shards,
                 s.samples,
