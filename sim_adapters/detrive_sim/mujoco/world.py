@@ -139,7 +139,7 @@ def _start_shift(
             before = float(rng.uniform(*LIGHT_START_M))
             offset_s = Lights(layout).offset_for(light, float(rng.uniform(*LIGHT_PHASE_S)))
             return float(np.clip(s_line - before - start_m - ahead_m, 0.0, None)), offset_s
-        return float(rng.uniform(0.0, room)), None
+        start = "anywhere"  # no signalled stop line ahead
     turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
     # The first point of each turn the ego could reach from the route's start.
     first = np.flatnonzero(turning & ~np.concatenate([[False], turning[:-1]]))
@@ -184,8 +184,7 @@ class World:
         routes, starts = [], []
         n = len(sc.routes)
         shifts: list[float] = []
-        lights_offset_s = sc.lights_offset_s
-        signals_set = False
+        lights_offset_s: float | None = None  # set by the first route that starts before a light
         for i in range(vehicles):
             spec = sc.routes[i % n]
             route = plan(
@@ -199,8 +198,8 @@ class World:
                 draws = [sc.seed, 7, i]
                 shift, offset_s = _start_shift(self.layout, route, spec.start_m, ahead_m, start, draws)
                 shifts.append(shift)
-                if offset_s is not None and not signals_set:
-                    lights_offset_s, signals_set = offset_s, True
+                if lights_offset_s is None:
+                    lights_offset_s = offset_s
             start_m = spec.start_m + shifts[i % n] + ahead_m
             k = int(np.searchsorted(route.s, start_m))
             routes.append(route)
@@ -218,7 +217,7 @@ class World:
         )
         self.model = mujoco.MjModel.from_xml_string(self.scene.xml)
         self.data = mujoco.MjData(self.model)
-        self.lights = Lights(self.layout, lights_offset_s)
+        self.lights = Lights(self.layout, sc.lights_offset_s if lights_offset_s is None else lights_offset_s)
         self.time_s = 0.0
         self.step_index = 0
         m = self.model
