@@ -74,7 +74,9 @@ class RunOptions:
     pace: bool = False
     """Real-time mode only: no faster than 20 Hz in wall time."""
     plots: str | None = None
-    """Directory of trajectory plots (one PNG per route), or none."""
+    """Directory of each route's trajectory plot, timeline plot and
+    step-by-step CSV (``<route>.png``, ``<route>-timeline.png``,
+    ``<route>.csv``), or none."""
     deviation_m: float | None = None
     """End a route this far from it (default: the leaderboard's 30 m)."""
     blocked_s: float | None = None
@@ -137,6 +139,7 @@ class EpisodeWorld(Protocol):
     def expert_controls(self, index: int) -> p.Controls: ...
     def privileged(self, topics: tuple[str, ...]) -> PrivilegedSource: ...
     def step(self) -> dict[int, list[p.EventKind]]: ...
+    def light_state(self, light: int) -> p.TrafficLightState: ...
     def road_map(self) -> plots.RoadMap: ...
     def close(self) -> None: ...
 
@@ -233,7 +236,15 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
             last_xy[i] = xy
             events[i].extend(kinds)
             if traces is not None and (i in live or kinds):
-                traces[i].add(xy, world.speed(i), kinds)
+                stop = monitor.next_stop()
+                traces[i].add(
+                    xy,
+                    world.speed(i),
+                    kinds,
+                    time_s=world.time_s,
+                    controls=world.egos[i].applied,
+                    stop=None if stop is None else (stop[0], world.light_state(stop[1])),
+                )
             if sim is not None:
                 for kind in kinds:
                     sim.publish_event(headers[i], kind)
@@ -261,8 +272,11 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
             _publish_end(sim, world, world_id, ids[i], i, episode, step)
         if traces is not None and opts.plots:
             road = road or world.road_map()  # once per episode
-            plot = Path(opts.plots) / f"{name.replace('/', '-')}.png"
-            plots.trajectory_png(plot, road, ego.route.points, traces[i], scores[-1])
+            stem = name.replace("/", "-")
+            out = Path(opts.plots)
+            plots.trajectory_png(out / f"{stem}.png", road, ego.route.points, traces[i], scores[-1])
+            plots.timeline_png(out / f"{stem}-timeline.png", traces[i], scores[-1])
+            traces[i].write_csv(out / f"{stem}.csv")
     notable = {
         e.name: [repr(k) for k in events[i] if not isinstance(k, p.RouteProgress | p.OutsideRouteLanes)][:50]
         for i, e in enumerate(world.egos)

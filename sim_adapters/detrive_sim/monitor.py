@@ -109,6 +109,14 @@ class Monitor:
             self.ended = p.EndReason.ROUTE_TIMEOUT
         return events
 
+    def next_stop(self) -> tuple[float, int] | None:
+        """The first stop line ahead of the route point reached: its distance
+        along the route (m) and its light; ``None`` past the last one."""
+        for stop, light in self.stops:
+            if stop > self.index:
+                return float(self.route.s[stop] - self.route.s[self.index]), light
+        return None
+
     @property
     def completion(self) -> float:
         if self.ended == p.EndReason.ROUTE_COMPLETED:

@@ -1,6 +1,9 @@
 """Plots of driven routes: the ego's trajectory over the map, coloured by
 speed, with the planned route and every infraction marked, one PNG per
-route (``run --plots DIR``, which ``detrive eval`` turns on); and the RL
+route (``run --plots DIR``, which ``detrive eval`` turns on), beside it the
+route's timeline (speed, controls, the next stop line and its light over
+time, ``<route>-timeline.png``) and the same step by step as CSV
+(``<route>.csv``); and the RL
 expert's training curves (``python -m detrive_sim.plots rewards LOG PNG``,
 which ``detrive expert train`` runs after every update) and its training
 log as a table in blocks of updates (``python -m detrive_sim.plots summary
@@ -9,6 +12,7 @@ LOG --every 10``).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,7 +21,7 @@ import numpy as np
 from . import protocol as p
 from . import scoring
 
-__all__ = ["RoadMap", "Trace", "reward_curves_png", "trajectory_png"]
+__all__ = ["RoadMap", "Trace", "reward_curves_png", "timeline_png", "trajectory_png"]
 
 
 @dataclass
@@ -39,19 +43,66 @@ class RoadMap:
 
 @dataclass
 class Trace:
-    """What one ego did during an episode."""
+    """What one ego did during an episode, step by step."""
 
     xy: list[tuple[float, float]] = field(default_factory=list)
     speed_mps: list[float] = field(default_factory=list)
-    events: list[tuple[float, float, str]] = field(default_factory=list)
-    """(x, y, kind name) of each infraction."""
+    time_s: list[float] = field(default_factory=list)
+    controls: list[tuple[float, float, float]] = field(default_factory=list)
+    """(steer, throttle, brake) applied in the step."""
+    stop_m: list[float] = field(default_factory=list)
+    """Distance along the route to the next stop line, m (NaN: none ahead)."""
+    light: list[str] = field(default_factory=list)
+    """That stop line's light state (``red``, ``yellow``, ``green``; ``""``: none ahead)."""
+    events: list[tuple[float, float, float, str]] = field(default_factory=list)
+    """(time, x, y, kind name) of each infraction."""
 
-    def add(self, xy: np.ndarray, speed_mps: float, kinds: list[p.EventKind]) -> None:
+    def add(
+        self,
+        xy: np.ndarray,
+        speed_mps: float,
+        kinds: list[p.EventKind],
+        *,
+        time_s: float,
+        controls: p.Controls,
+        stop: tuple[float, p.TrafficLightState] | None,
+    ) -> None:
+        """One step: where the ego is after it, its speed, the step's events,
+        the simulation time, the controls applied and the next stop line
+        (distance, light state) after it."""
         self.xy.append((float(xy[0]), float(xy[1])))
         self.speed_mps.append(float(speed_mps))
+        self.time_s.append(float(time_s))
+        self.controls.append((float(controls.steer), float(controls.throttle), float(controls.brake)))
+        self.stop_m.append(math.nan if stop is None else float(stop[0]))
+        self.light.append("" if stop is None else stop[1].name.lower())
         for kind in kinds:
             if not isinstance(kind, p.RouteProgress | p.OutsideRouteLanes):
-                self.events.append((float(xy[0]), float(xy[1]), _label(kind)))
+                self.events.append((float(time_s), float(xy[0]), float(xy[1]), _label(kind)))
+
+    def write_csv(self, path: Path) -> None:
+        """The trace as CSV, one row a step (atomically): ``time_s, x_m, y_m,
+        speed_mps, steer, throttle, brake, stop_line_m, light, events``."""
+        rows = ["time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,events"]
+        by_time: dict[float, list[str]] = {}
+        for t, _, _, label in self.events:
+            by_time.setdefault(t, []).append(label)
+        for k, t in enumerate(self.time_s):
+            x, y = self.xy[k]
+            steer, throttle, brake = self.controls[k]
+            stop = "" if math.isnan(self.stop_m[k]) else f"{self.stop_m[k]:.2f}"
+            cells = [f"{t:.2f}", f"{x:.3f}", f"{y:.3f}", f"{self.speed_mps[k]:.3f}"]
+            cells += [f"{steer:.4f}", f"{throttle:.4f}", f"{brake:.4f}", stop, self.light[k]]
+            cells.append("; ".join(by_time.pop(t, [])))
+            rows.append(",".join(cells))
+        _write_atomically(path, ("\n".join(rows) + "\n").encode())
+
+
+def _write_atomically(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_bytes(data)
+    partial.replace(path)
 
 
 def _label(kind: p.EventKind) -> str:
@@ -90,7 +141,7 @@ def trajectory_png(
             ax.plot(*driven[0], "o", color="white", mec="black", ms=8, label="start", zorder=4)
             ax.plot(*driven[-1], "s", color="white", mec="black", ms=8, label="end", zorder=4)
         seen: set[str] = set()
-        for x, y, label in trace.events:
+        for _, x, y, label in trace.events:
             ax.plot(
                 x,
                 y,
@@ -123,6 +174,88 @@ def trajectory_png(
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_suffix(".partial.png")
         fig.savefig(partial, bbox_inches="tight")
+        partial.replace(path)
+    finally:
+        plt.close(fig)
+
+
+LIGHT_COLOURS = {"red": "#e8143c", "yellow": "#f0b400", "green": "#1aa34a"}
+STOP_LINE_VIEW_M = 60.0
+"""The timeline shows a stop line from this far ahead."""
+
+
+def timeline_png(path: Path, trace: Trace, score: scoring.RouteScore) -> None:
+    """Writes one route's timeline (atomically): the speed; the steer,
+    throttle and brake applied; and the distance to the next stop line
+    coloured by its light's state; every infraction a vertical line across
+    the three panels. Where the trajectory plot shows where, this shows
+    when, and what the driver did about it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = np.array(trace.time_s, dtype=float)
+    fig, axes = plt.subplots(3, 1, figsize=(9.0, 7.5), sharex=True, dpi=100)
+    try:
+        speed, controls, stops = axes
+        speed.plot(t, trace.speed_mps, color="tab:blue", lw=1.4)
+        speed.set_ylabel("speed (m/s)")
+        speed.set_ylim(bottom=0.0)
+        c = np.array(trace.controls, dtype=float).reshape(-1, 3)
+        controls.plot(t, c[:, 1], color="tab:green", lw=1.2, label="throttle")
+        controls.plot(t, c[:, 2], color="tab:red", lw=1.2, label="brake")
+        controls.plot(t, c[:, 0], color="tab:purple", lw=0.9, alpha=0.7, label="steer")
+        controls.set_ylim(-1.05, 1.05)
+        controls.set_ylabel("controls")
+        controls.legend(loc="upper right", fontsize=8, ncol=3, framealpha=0.85)
+        d = np.array(trace.stop_m, dtype=float)
+        shown = ~np.isnan(d) & (d <= STOP_LINE_VIEW_M)
+        for state, colour in LIGHT_COLOURS.items():
+            mask = shown & np.array([s == state for s in trace.light], dtype=bool)
+            if mask.any():
+                stops.scatter(t[mask], d[mask], s=4, color=colour, label=state)
+        if shown.any():
+            stops.legend(loc="upper right", fontsize=8, ncol=3, framealpha=0.85, markerscale=3)
+        else:
+            stops.text(
+                0.5,
+                0.5,
+                f"no stop line within {STOP_LINE_VIEW_M:.0f} m",
+                transform=stops.transAxes,
+                ha="center",
+                va="center",
+                color="0.4",
+            )
+        stops.set_ylim(0.0, STOP_LINE_VIEW_M)
+        stops.set_ylabel("next stop line (m)")
+        stops.set_xlabel("simulated time (s)")
+        seen: set[str] = set()
+        for when, _, _, label in trace.events:
+            for ax in axes:
+                ax.axvline(when, color="#e8143c", lw=0.9, ls="--", alpha=0.8)
+            if label not in seen:
+                speed.annotate(
+                    label,
+                    (when, 1.0),
+                    xycoords=("data", "axes fraction"),
+                    xytext=(3, -12),
+                    textcoords="offset points",
+                    fontsize=8,
+                    color="#e8143c",
+                )
+            seen.add(label)
+        for ax in axes:
+            ax.grid(alpha=0.3)
+        speed.set_title(
+            f"{score.name}: DS {score.driving_score:.1f}, RC {100 * score.completion:.1f} %, "
+            f"IP {score.penalty:.2f} ({score.end})",
+            fontsize=10,
+        )
+        fig.tight_layout()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(".partial.png")
+        fig.savefig(partial)
         partial.replace(path)
     finally:
         plt.close(fig)

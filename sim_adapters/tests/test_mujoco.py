@@ -273,6 +273,38 @@ def test_the_expert_waits_at_red_and_crosses_on_green() -> None:
     assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
 
 
+def test_the_route_trace_shows_the_expert_standing_before_the_red_line(tmp_path) -> None:
+    world = World(
+        Scenario("t-light", "intersection", (EgoRoute(("s", "x", "n")),), seed=1, lights_offset_s=0.0)
+    )
+    result = run_episode(None, world, 0, RunOptions(driver="expert", plots=str(tmp_path)))
+    assert sorted(f.name for f in tmp_path.iterdir()) == [
+        "t-light-timeline.png",
+        "t-light.csv",
+        "t-light.png",
+    ]
+    header, *lines = (tmp_path / "t-light.csv").read_text().splitlines()
+    assert header.split(",")[7:9] == ["stop_line_m", "light"]
+    rows = [line.split(",") for line in lines]
+    assert len(rows) == result.steps
+    assert [float(r[0]) for r in rows[:2]] == [0.05, 0.1]
+    stop = [float(r[7]) if r[7] else None for r in rows]
+    ahead = [d for d in stop if d is not None]
+    assert ahead, "the route has a signalled stop line"
+    assert all(a >= b for a, b in itertools.pairwise(ahead)), "progress never goes back"
+    assert stop[-1] is None, "the line is behind at the end"
+    # Once moving, it stood (below 0.1 m/s) with the light red, a few metres before its line.
+    moved = next(k for k, r in enumerate(rows) if float(r[3]) > 1.0)
+    waiting = [
+        (d, r) for d, r in zip(stop[moved:], rows[moved:], strict=True) if r[8] == "red" and float(r[3]) < 0.1
+    ]
+    assert len(waiting) > 20, "a second or more"
+    assert all(2.0 < d < 8.0 for d, _ in waiting), [d for d, _ in waiting]
+    # The controls' columns show it giving no throttle meanwhile.
+    assert all(float(r[5]) == 0.0 for _, r in waiting)
+    assert not any(r[9] for r in rows), "no infraction"
+
+
 def expert_steer_only(world: World, throttle: float) -> p.Controls:
     """The expert's steering with a fixed throttle: follows the route, ignores everything."""
     return p.Controls(expert.decide_for(world, 0).controls.steer, throttle, 0.0)

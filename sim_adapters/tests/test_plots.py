@@ -7,30 +7,85 @@ import numpy as np
 from detrive_sim import plots, scoring
 from detrive_sim import protocol as p
 
+GO = p.Controls(0.1, 0.5, 0.0)
+
 
 def test_a_trace_marks_infractions_but_not_progress_or_lane_keeping() -> None:
     trace = plots.Trace()
-    trace.add(np.array([1.0, 2.0]), 3.0, [p.RouteProgress(0.1, 1.0), p.OutsideRouteLanes(0.5)])
-    trace.add(np.array([2.0, 2.0]), 4.0, [p.Collision(p.CollisionTarget.PEDESTRIAN, 7, 100.0)])
+    red = (12.5, p.TrafficLightState.RED)
+    trace.add(
+        np.array([1.0, 2.0]),
+        3.0,
+        [p.RouteProgress(0.1, 1.0), p.OutsideRouteLanes(0.5)],
+        time_s=0.05,
+        controls=GO,
+        stop=red,
+    )
+    kinds = [p.Collision(p.CollisionTarget.PEDESTRIAN, 7, 100.0)]
+    trace.add(np.array([2.0, 2.0]), 4.0, kinds, time_s=0.1, controls=p.Controls.BRAKE, stop=None)
     assert trace.xy == [(1.0, 2.0), (2.0, 2.0)]
     assert trace.speed_mps == [3.0, 4.0]
-    assert trace.events == [(2.0, 2.0, "collision (pedestrian)")]
+    assert trace.time_s == [0.05, 0.1]
+    assert trace.controls == [(0.1, 0.5, 0.0), (0.0, 0.0, 1.0)]
+    assert trace.stop_m[0] == 12.5
+    assert np.isnan(trace.stop_m[1])
+    assert trace.light == ["red", ""]
+    assert trace.events == [(0.1, 2.0, 2.0, "collision (pedestrian)")]
+
+
+def test_the_csv_has_a_row_per_step_with_its_events(tmp_path) -> None:
+    trace = plots.Trace()
+    for k in range(3):
+        stop = (30.0 - 10 * k, p.TrafficLightState.YELLOW) if k < 2 else None
+        kinds = [p.RedLight(3), p.Collision(p.CollisionTarget.STATIC, None, 5.0)] if k == 1 else []
+        trace.add(np.array([k, 0.0]), 2.0 * k, kinds, time_s=0.05 * (k + 1), controls=GO, stop=stop)
+    path = tmp_path / "r.csv"
+    trace.write_csv(path)
+    lines = path.read_text().splitlines()
+    assert lines[0] == "time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,events"
+    assert lines[1] == "0.05,0.000,0.000,0.000,0.1000,0.5000,0.0000,30.00,yellow,"
+    assert lines[2].endswith(",20.00,yellow,red light; collision (static)")
+    assert lines[3].endswith(",0.0000,,,")
+    assert [f.name for f in tmp_path.iterdir()] == ["r.csv"], "no partial file left"
+
+
+def _driven(with_stop: bool) -> tuple[plots.Trace, scoring.RouteScore]:
+    trace = plots.Trace()
+    for k in range(20):
+        stop = (20.0 - k, p.TrafficLightState.RED if k > 5 else p.TrafficLightState.GREEN)
+        trace.add(
+            np.array([k * 0.5, 0.0]),
+            5.0,
+            [p.RedLight(3)] if k == 10 else [],
+            time_s=0.05 * (k + 1),
+            controls=GO,
+            stop=stop if with_stop else None,
+        )
+    score = scoring.score_route(
+        "r", [p.RedLight(3)], route_length_m=15.0, driven_m=9.5, end=p.EndReason.ROUTE_COMPLETED
+    )
+    return trace, score
 
 
 def test_the_plot_is_a_png_over_the_map(tmp_path) -> None:
     road = plots.RoadMap(np.full((40, 60, 3), 90, np.uint8), (-10.0, 10.0), 2.0)
     assert road.extent() == (-10.0, 20.0, -10.0, 10.0)
-    trace = plots.Trace()
-    for k in range(20):
-        trace.add(np.array([k * 0.5, 0.0]), 5.0, [p.RedLight(3)] if k == 10 else [])
+    trace, score = _driven(True)
     route = np.stack([np.linspace(0, 15, 30), np.zeros(30)], axis=1)
-    score = scoring.score_route(
-        "r", [p.RedLight(3)], route_length_m=15.0, driven_m=9.5, end=p.EndReason.ROUTE_COMPLETED
-    )
     path = tmp_path / "deep" / "r.png"
     plots.trajectory_png(path, road, route, trace, score)
     assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     assert [f.name for f in path.parent.iterdir()] == ["r.png"], "no partial file left"
+
+
+def test_the_timeline_draws_the_stop_line_and_its_light(tmp_path) -> None:
+    with_stop, without = tmp_path / "deep" / "stop.png", tmp_path / "deep" / "none.png"
+    plots.timeline_png(with_stop, *_driven(True))
+    plots.timeline_png(without, *_driven(False))
+    for path in (with_stop, without):
+        assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    assert sorted(f.name for f in with_stop.parent.iterdir()) == ["none.png", "stop.png"]
+    assert with_stop.read_bytes() != without.read_bytes()
 
 
 def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_path) -> None:

@@ -67,6 +67,12 @@ fn the_expert_scores_a_route_into_results_json() -> Result<()> {
         plot.starts_with(b"\x89PNG\r\n\x1a\n"),
         "the trajectory plot is a PNG"
     );
+    let timeline = std::fs::read(out.join("plots/val-straight-0-timeline.png"))?;
+    assert!(timeline.starts_with(b"\x89PNG\r\n\x1a\n"), "and its timeline");
+    // The step-by-step trace: a header and a row per simulated step.
+    let csv = std::fs::read_to_string(out.join("plots/val-straight-0.csv"))?;
+    assert!(csv.starts_with("time_s,x_m,y_m,speed_mps,steer,throttle,brake,"));
+    assert_eq!(Some(csv.lines().count() as u64 - 1), results["steps"].as_u64());
     assert!(
         !out.join("video").exists(),
         "the expert has no predictions to film"
@@ -134,6 +140,20 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
     assert_eq!(results["sim"], "sumo", "{results:#}");
     assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
     assert_eq!(results["routes"][0]["route"], "sumo-test-grid4-0");
+    // SUMO's signals reach the trace: a stop line ahead and its light's state.
+    let csv = std::fs::read_to_string(out.join("plots/sumo-test-grid4-0.csv"))?;
+    let lights: std::collections::BTreeSet<&str> = csv
+        .lines()
+        .skip(1)
+        .filter_map(|row| row.split(',').nth(8))
+        .filter(|light| !light.is_empty())
+        .collect();
+    assert!(!lights.is_empty(), "no stop line ahead on the whole route");
+    assert!(
+        lights.iter().all(|l| ["red", "yellow", "green"].contains(l)),
+        "{lights:?}"
+    );
+    assert!(out.join("plots/sumo-test-grid4-0-timeline.png").is_file());
     Ok(())
 }
 

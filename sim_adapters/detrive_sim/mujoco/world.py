@@ -348,9 +348,13 @@ class World:
                 xy=xy,
                 speed_mps=self.speed(i),
                 contacts=contacts.get(i, []),
-                light_state=lambda light: self.lights.state(light, self.time_s),
+                light_state=self.light_state,
             )
         return events
+
+    def light_state(self, light: int) -> p.TrafficLightState:
+        """A traffic light's state now."""
+        return self.lights.state(light, self.time_s)
 
     def _step_traffic(self, egos_xy: list[np.ndarray]) -> None:
         dt = CONTROL_DT_S
