@@ -203,6 +203,7 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                 for i in live:
                     for message in privileged.messages(i, headers[i]):
                         sim.publish_privileged(message)
+        teacher: dict[int, p.Controls] = {}
         if opts.driver == "expert":
             if sim is not None:
                 sim.collect()  # nobody claims in expert runs; keeps the counters honest
@@ -210,6 +211,8 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                 world.apply(i, world.expert_controls(i))
         else:
             assert sim is not None
+            # What the rule-based expert would do in each state, for the trace.
+            teacher = {i: world.expert_controls(i) for i in live} if traces is not None else {}
             applied = sim.collect()
             for i in live:  # an ego whose route ended gets no more observations nor actions
                 a = applied[ids[i]]
@@ -244,6 +247,7 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                     time_s=world.time_s,
                     controls=world.egos[i].applied,
                     stop=None if stop is None else (stop[0], world.light_state(stop[1])),
+                    teacher=teacher.get(i),
                 )
             if sim is not None:
                 for kind in kinds:

@@ -50,6 +50,9 @@ class Trace:
     time_s: list[float] = field(default_factory=list)
     controls: list[tuple[float, float, float]] = field(default_factory=list)
     """(steer, throttle, brake) applied in the step."""
+    teacher: list[tuple[float, float, float]] = field(default_factory=list)
+    """(steer, throttle, brake) the rule-based expert would have applied in
+    the step's state (NaN where the expert drove or it was not asked)."""
     stop_m: list[float] = field(default_factory=list)
     """Distance along the route to the next stop line, m (NaN: none ahead)."""
     light: list[str] = field(default_factory=list)
@@ -66,14 +69,18 @@ class Trace:
         time_s: float,
         controls: p.Controls,
         stop: tuple[float, p.TrafficLightState] | None,
+        teacher: p.Controls | None = None,
     ) -> None:
         """One step: where the ego is after it, its speed, the step's events,
-        the simulation time, the controls applied and the next stop line
-        (distance, light state) after it."""
+        the simulation time, the controls applied, the next stop line
+        (distance, light state) after it and what the rule-based expert
+        would have done instead (``teacher``)."""
         self.xy.append((float(xy[0]), float(xy[1])))
         self.speed_mps.append(float(speed_mps))
         self.time_s.append(float(time_s))
         self.controls.append((float(controls.steer), float(controls.throttle), float(controls.brake)))
+        t = (math.nan,) * 3 if teacher is None else (teacher.steer, teacher.throttle, teacher.brake)
+        self.teacher.append((float(t[0]), float(t[1]), float(t[2])))
         self.stop_m.append(math.nan if stop is None else float(stop[0]))
         self.light.append("" if stop is None else stop[1].name.lower())
         for kind in kinds:
@@ -82,8 +89,13 @@ class Trace:
 
     def write_csv(self, path: Path) -> None:
         """The trace as CSV, one row a step (atomically): ``time_s, x_m, y_m,
-        speed_mps, steer, throttle, brake, stop_line_m, light, events``."""
-        rows = ["time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,events"]
+        speed_mps, steer, throttle, brake, stop_line_m, light, expert_steer,
+        expert_throttle, expert_brake, events`` (the ``expert_`` columns
+        empty where the expert drove)."""
+        rows = [
+            "time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,"
+            "expert_steer,expert_throttle,expert_brake,events"
+        ]
         by_time: dict[float, list[str]] = {}
         for t, _, _, label in self.events:
             by_time.setdefault(t, []).append(label)
@@ -93,6 +105,7 @@ class Trace:
             stop = "" if math.isnan(self.stop_m[k]) else f"{self.stop_m[k]:.2f}"
             cells = [f"{t:.2f}", f"{x:.3f}", f"{y:.3f}", f"{self.speed_mps[k]:.3f}"]
             cells += [f"{steer:.4f}", f"{throttle:.4f}", f"{brake:.4f}", stop, self.light[k]]
+            cells += ["" if math.isnan(v) else f"{v:.4f}" for v in self.teacher[k]]
             cells.append("; ".join(by_time.pop(t, [])))
             rows.append(",".join(cells))
         _write_atomically(path, ("\n".join(rows) + "\n").encode())
@@ -186,7 +199,8 @@ STOP_LINE_VIEW_M = 60.0
 
 def timeline_png(path: Path, trace: Trace, score: scoring.RouteScore) -> None:
     """Writes one route's timeline (atomically): the speed; the steer,
-    throttle and brake applied; and the distance to the next stop line
+    throttle and brake applied (and, where another driver drove, the
+    rule-based expert's throttle minus brake in the same states); and the distance to the next stop line
     coloured by its light's state; every infraction a vertical line across
     the three panels. Where the trajectory plot shows where, this shows
     when, and what the driver did about it."""
@@ -206,9 +220,13 @@ def timeline_png(path: Path, trace: Trace, score: scoring.RouteScore) -> None:
         controls.plot(t, c[:, 1], color="tab:green", lw=1.2, label="throttle")
         controls.plot(t, c[:, 2], color="tab:red", lw=1.2, label="brake")
         controls.plot(t, c[:, 0], color="tab:purple", lw=0.9, alpha=0.7, label="steer")
+        e = np.array(trace.teacher, dtype=float).reshape(-1, 3)
+        if (~np.isnan(e[:, 1])).any():
+            label = "rule-based expert: throttle - brake"
+            controls.plot(t, e[:, 1] - e[:, 2], ":", color="black", lw=1.0, label=label)
         controls.set_ylim(-1.05, 1.05)
         controls.set_ylabel("controls")
-        controls.legend(loc="upper right", fontsize=8, ncol=3, framealpha=0.85)
+        controls.legend(loc="lower right", fontsize=8, ncol=4, framealpha=0.85)
         d = np.array(trace.stop_m, dtype=float)
         shown = ~np.isnan(d) & (d <= STOP_LINE_VIEW_M)
         for state, colour in LIGHT_COLOURS.items():

@@ -302,7 +302,8 @@ def test_the_route_trace_shows_the_expert_standing_before_the_red_line(tmp_path)
     assert all(2.0 < d < 8.0 for d, _ in waiting), [d for d, _ in waiting]
     # The controls' columns show it giving no throttle meanwhile.
     assert all(float(r[5]) == 0.0 for _, r in waiting)
-    assert not any(r[9] for r in rows), "no infraction"
+    assert not any(r[12] for r in rows), "no infraction"
+    assert not any(r[9] or r[10] or r[11] for r in rows), "the expert drove: no teacher's columns"
 
 
 def expert_steer_only(world: World, throttle: float) -> p.Controls:

@@ -38,14 +38,20 @@ def test_the_csv_has_a_row_per_step_with_its_events(tmp_path) -> None:
     for k in range(3):
         stop = (30.0 - 10 * k, p.TrafficLightState.YELLOW) if k < 2 else None
         kinds = [p.RedLight(3), p.Collision(p.CollisionTarget.STATIC, None, 5.0)] if k == 1 else []
-        trace.add(np.array([k, 0.0]), 2.0 * k, kinds, time_s=0.05 * (k + 1), controls=GO, stop=stop)
+        teacher = p.Controls(-0.2, 0.0, 0.8) if k < 2 else None
+        trace.add(
+            np.array([k, 0.0]), 2.0 * k, kinds, time_s=0.05 * (k + 1), controls=GO, stop=stop, teacher=teacher
+        )
     path = tmp_path / "r.csv"
     trace.write_csv(path)
     lines = path.read_text().splitlines()
-    assert lines[0] == "time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,events"
-    assert lines[1] == "0.05,0.000,0.000,0.000,0.1000,0.5000,0.0000,30.00,yellow,"
-    assert lines[2].endswith(",20.00,yellow,red light; collision (static)")
-    assert lines[3].endswith(",0.0000,,,")
+    assert lines[0] == (
+        "time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,"
+        "expert_steer,expert_throttle,expert_brake,events"
+    )
+    assert lines[1] == "0.05,0.000,0.000,0.000,0.1000,0.5000,0.0000,30.00,yellow,-0.2000,0.0000,0.8000,"
+    assert lines[2].endswith(",20.00,yellow,-0.2000,0.0000,0.8000,red light; collision (static)")
+    assert lines[3].endswith(",0.0000,,,,,,")
     assert [f.name for f in tmp_path.iterdir()] == ["r.csv"], "no partial file left"
 
 
@@ -86,6 +92,12 @@ def test_the_timeline_draws_the_stop_line_and_its_light(tmp_path) -> None:
         assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     assert sorted(f.name for f in with_stop.parent.iterdir()) == ["none.png", "stop.png"]
     assert with_stop.read_bytes() != without.read_bytes()
+    # Where another driver drove, the rule-based expert's line is drawn too.
+    trace, score = _driven(True)
+    trace.teacher = [(0.0, 0.0, 1.0)] * len(trace.time_s)
+    taught = tmp_path / "deep" / "taught.png"
+    plots.timeline_png(taught, trace, score)
+    assert taught.read_bytes() != with_stop.read_bytes()
 
 
 def test_the_reward_curves_add_the_imitation_panel_for_a_run_that_imitates(tmp_path) -> None:

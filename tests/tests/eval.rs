@@ -68,11 +68,17 @@ fn the_expert_scores_a_route_into_results_json() -> Result<()> {
         "the trajectory plot is a PNG"
     );
     let timeline = std::fs::read(out.join("plots/val-straight-0-timeline.png"))?;
-    assert!(timeline.starts_with(b"\x89PNG\r\n\x1a\n"), "and its timeline");
+    assert!(
+        timeline.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "and its timeline"
+    );
     // The step-by-step trace: a header and a row per simulated step.
     let csv = std::fs::read_to_string(out.join("plots/val-straight-0.csv"))?;
     assert!(csv.starts_with("time_s,x_m,y_m,speed_mps,steer,throttle,brake,"));
-    assert_eq!(Some(csv.lines().count() as u64 - 1), results["steps"].as_u64());
+    assert_eq!(
+        Some(csv.lines().count() as u64 - 1),
+        results["steps"].as_u64()
+    );
     assert!(
         !out.join("video").exists(),
         "the expert has no predictions to film"
@@ -106,6 +112,18 @@ fn a_checkpoint_drives_over_the_bridge_with_every_step_answered() -> Result<()> 
         gif.len()
     );
     assert!(out.join("plots/val-intersection-left-0.png").is_file());
+    // The model drove: each row says what the rule-based expert would have done.
+    let csv = std::fs::read_to_string(out.join("plots/val-intersection-left-0.csv"))?;
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|r| r.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 40);
+    for row in &rows {
+        let brake: f64 = row[11].parse()?;
+        assert!((0.0..=1.0).contains(&brake), "{row:?}");
+    }
     Ok(())
 }
 
@@ -150,7 +168,9 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
         .collect();
     assert!(!lights.is_empty(), "no stop line ahead on the whole route");
     assert!(
-        lights.iter().all(|l| ["red", "yellow", "green"].contains(l)),
+        lights
+            .iter()
+            .all(|l| ["red", "yellow", "green"].contains(l)),
         "{lights:?}"
     );
     assert!(out.join("plots/sumo-test-grid4-0-timeline.png").is_file());

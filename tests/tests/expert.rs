@@ -565,6 +565,8 @@ fn bad_invocations_say_what_is_wrong() -> Result<()> {
     ensure!(all_mode.contains("under 1"), "{all_mode}");
     let kl = run(&[&one_update[..], &["--target-kl=-0.1"]].concat())?;
     ensure!(kl.contains("0 (off) or more"), "{kl}");
+    let decel = run(&[&one_update[..], &["--red-light-decel=-1"]].concat())?;
+    ensure!(decel.contains("0 m/s^2 or more"), "{decel}");
     let sumo_anywhere =
         run(&[&one_update[..], &["--sim", "sumo", "--start", "anywhere"]].concat())?;
     ensure!(sumo_anywhere.contains("MuJoCo only"), "{sumo_anywhere}");

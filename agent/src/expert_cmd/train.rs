@@ -12,6 +12,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, bail};
 use detrive_agent::rl::expert::read_options;
 use detrive_agent::rl::learner::{Learner, LearnerOptions, LearnerPolicy, UpdateLog};
+use detrive_agent::rl::reward::RewardConfig;
 use detrive_agent::train::write_atomically;
 use detrive_bridge::ServeConfig;
 use detrive_protocol::{AgentId, Privileged, WorldId};
@@ -131,6 +132,14 @@ pub struct TrainArgs {
     /// the car drives slower than with its mode). 0: every episode sampled.
     #[arg(long, default_value_t = 0.0, value_name = "SHARE")]
     mode_episodes: f64,
+    /// Before a red stop line, reward at most the speed from which braking
+    /// at this deceleration (m/s^2) stops 4 m before it,
+    /// sqrt(2 a (d - 4)): with 1, the desired speed starts falling 22 m
+    /// out (6 m/s), where the rule-based expert brakes, instead of 10 m
+    /// out (the ramp Roach uses for every hazard, 5 m long at its 6 m/s).
+    /// 0: the ramp alone. Written into the checkpoint.
+    #[arg(long, default_value_t = 0.0, value_name = "M_PER_S2")]
+    red_light_decel: f64,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
     /// 192 px view max-pooled 2x), 192 (Roach's) or 48 (tests).
     #[arg(long, default_value = "96", value_parser = ["48", "96", "192"])]
@@ -167,6 +176,10 @@ fn learner_options(args: &TrainArgs) -> LearnerOptions {
         mode_episodes: args.mode_episodes,
         target_kl: args.target_kl,
         bev_size: args.bev_size.parse().unwrap_or(96),
+        reward: RewardConfig {
+            red_light_decel_mps2: args.red_light_decel as f32,
+            ..RewardConfig::default()
+        },
         ..LearnerOptions::default()
     }
 }
@@ -429,6 +442,12 @@ pub(super) fn train(args: TrainArgs) -> anyhow::Result<()> {
         bail!(
             "--imitate-braking {}: give a share from 0 to 1",
             args.imitate_braking
+        );
+    }
+    if !(args.red_light_decel.is_finite() && args.red_light_decel >= 0.0) {
+        bail!(
+            "--red-light-decel {}: give a deceleration of 0 m/s^2 or more",
+            args.red_light_decel
         );
     }
     if args.imitate_braking > 0.0 && args.imitate_memory == 0 {

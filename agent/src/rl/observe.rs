@@ -203,13 +203,21 @@ impl<'a> Bev<'a> {
     /// Distance (m) to the nearest vehicle, pedestrian or red stop line on
     /// the route band ahead of the ego; `None` when there is none.
     pub fn hazard_m(&self) -> Option<f32> {
+        self.hazards().0
+    }
+
+    /// [`Self::hazard_m`] and the distance (m) to the nearest red stop line
+    /// alone, from one pass over the view.
+    pub fn hazards(&self) -> (Option<f32>, Option<f32>) {
         let route = self.channel(ROUTE);
         let vehicles = self.channel(VEHICLES_NOW);
         let people = self.channel(PEDESTRIANS_NOW);
         let lights = self.channel(LIGHTS);
-        let mut nearest: Option<f32> = None;
+        let nearer = |n: Option<f32>, d: f32| Some(n.map_or(d, |n: f32| n.min(d)));
+        let (mut nearest, mut red_line) = (None, None);
         for i in 0..route.len() {
-            if route[i] == 0 || (vehicles[i] == 0 && people[i] == 0 && lights[i] < RED) {
+            let red = lights[i] >= RED;
+            if route[i] == 0 || (vehicles[i] == 0 && people[i] == 0 && !red) {
                 continue;
             }
             let (fwd, left) = self.ego_frame(i / self.side, i % self.side);
@@ -217,9 +225,12 @@ impl<'a> Bev<'a> {
                 continue;
             }
             let d = fwd.hypot(left);
-            nearest = Some(nearest.map_or(d, |n| n.min(d)));
+            nearest = nearer(nearest, d);
+            if red {
+                red_line = nearer(red_line, d);
+            }
         }
-        nearest
+        (nearest, red_line)
     }
 }
 
@@ -315,12 +326,14 @@ pub fn prepare(obs: &Observation, bev_size: u32, v_max: f32) -> Result<Prepared,
     bev.append_input(bev_size, &mut pixels)
         .map_err(|e| e.to_string())?;
     let (lateral_m, heading_rad) = bev.route_errors().unwrap_or((5.0, 0.0));
+    let (hazard_m, red_line_m) = bev.hazards();
     Ok(Prepared {
         bev: pixels,
         state: state_vector(ego, v_max),
         step: StepState {
             speed_mps: ego.velocity_in_ego_mps[0],
-            hazard_m: bev.hazard_m(),
+            hazard_m,
+            red_line_m,
             lateral_m,
             heading_rad,
             ..StepState::default()
@@ -464,6 +477,22 @@ mod tests {
         };
         assert!(Bev::new(&view(line(255))).unwrap().hazard_m().is_some());
         assert!(Bev::new(&view(line(80))).unwrap().hazard_m().is_none());
+        // The red line is told apart from a car; the nearer of both is the hazard.
+        let (any, red) = Bev::new(&view(line(255))).unwrap().hazards();
+        assert!(any.is_some() && any == red, "{any:?} {red:?}");
+        let (any, red) = Bev::new(&view(car_at(5.0, 0.0))).unwrap().hazards();
+        assert!(any.is_some() && red.is_none(), "{any:?} {red:?}");
+        let both = |n: &str, fwd: f32, l: f32| match n {
+            "traffic_lights" => u8::from((fwd - 5.0).abs() < 0.3) * 255,
+            "vehicles_t0" => u8::from((fwd - 2.5).abs() < 0.5 && l.abs() < 0.9) * 255,
+            _ => u8::from(band(n, l, 0.0)) * 255,
+        };
+        let (any, red) = Bev::new(&view(both)).unwrap().hazards();
+        let (any, red) = (any.unwrap(), red.unwrap());
+        assert!(
+            (any - 2.1).abs() < 0.15 && (red - 4.8).abs() < 0.15,
+            "{any} {red}"
+        );
     }
 
     #[test]

@@ -70,8 +70,9 @@ pub struct LearnerOptions {
     /// rule.
     #[serde(default)]
     pub mode_episodes: f64,
-    /// The reward's constants.
-    #[serde(skip, default)]
+    /// The reward's constants (a checkpoint written before they were
+    /// saved has the defaults, which it was trained with).
+    #[serde(default)]
     pub reward: RewardConfig,
     /// PPO's clip, value and entropy weights.
     #[serde(skip, default)]
