@@ -211,9 +211,10 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
                 world.apply(i, world.expert_controls(i))
         else:
             assert sim is not None
-            # What the rule-based expert would do in each state, for the trace.
-            teacher = {i: world.expert_controls(i) for i in live} if traces is not None else {}
             applied = sim.collect()
+            # What the rule-based expert would do in each state, for the trace
+            # (after the collection: a real-time agent's deadline is unchanged).
+            teacher = {i: world.expert_controls(i) for i in live} if traces is not None else {}
             for i in live:  # an ego whose route ended gets no more observations nor actions
                 a = applied[ids[i]]
                 fallbacks += a.action is None

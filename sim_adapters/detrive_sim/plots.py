@@ -7,7 +7,9 @@ time, ``<route>-timeline.png``) and the same step by step as CSV
 expert's training curves (``python -m detrive_sim.plots rewards LOG PNG``,
 which ``detrive expert train`` runs after every update) and its training
 log as a table in blocks of updates (``python -m detrive_sim.plots summary
-LOG --every 10``).
+LOG --every 10``); and what a driver did before red lights, from the
+routes' CSV traces (``python -m detrive_sim.plots red-lights
+OUT/plots/*.csv``).
 """
 
 from __future__ import annotations
@@ -39,6 +41,24 @@ class RoadMap:
         h, w = self.rgb.shape[:2]
         x0, y1 = self.origin
         return (x0, x0 + w / self.px_per_m, y1 - h / self.px_per_m, y1)
+
+
+TRACE_COLUMNS = (
+    "time_s",
+    "x_m",
+    "y_m",
+    "speed_mps",
+    "steer",
+    "throttle",
+    "brake",
+    "stop_line_m",
+    "light",
+    "expert_steer",
+    "expert_throttle",
+    "expert_brake",
+    "events",
+)
+"""The columns of :meth:`Trace.write_csv`, in order."""
 
 
 @dataclass
@@ -92,10 +112,7 @@ class Trace:
         speed_mps, steer, throttle, brake, stop_line_m, light, expert_steer,
         expert_throttle, expert_brake, events`` (the ``expert_`` columns
         empty where the expert drove)."""
-        rows = [
-            "time_s,x_m,y_m,speed_mps,steer,throttle,brake,stop_line_m,light,"
-            "expert_steer,expert_throttle,expert_brake,events"
-        ]
+        rows = [",".join(TRACE_COLUMNS)]
         by_time: dict[float, list[str]] = {}
         for t, _, _, label in self.events:
             by_time.setdefault(t, []).append(label)
@@ -438,6 +455,75 @@ def summary_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+RED_BANDS_M = ((20.0, 30.0), (10.0, 20.0), (4.0, 10.0), (0.0, 4.0))
+"""The distance bands before a red stop line :func:`red_approaches` averages over."""
+
+
+def _trace_rows(csv_path: Path) -> list[dict]:
+    import csv
+
+    with csv_path.open(newline="") as f:
+        reader = csv.DictReader(f)
+        missing = set(TRACE_COLUMNS) - set(reader.fieldnames or ())
+        if missing:
+            raise ValueError(f"{csv_path}: not a route trace (no {', '.join(sorted(missing))} column)")
+        return list(reader)
+
+
+def red_approaches(csv_path: Path) -> list[dict]:
+    """One route's trace (:meth:`Trace.write_csv`) before red stop lines:
+    per distance band of :data:`RED_BANDS_M`, the steps with a red light
+    ahead in it, the driver's mean speed, throttle and brake, and the
+    rule-based expert's mean throttle minus brake in the same states
+    (``None`` where the expert drove); bands without such a step are left
+    out."""
+    rows = [r for r in _trace_rows(csv_path) if r["light"] == "red" and r["stop_line_m"]]
+    out = []
+    for lo, hi in RED_BANDS_M:
+        band = [r for r in rows if lo <= float(r["stop_line_m"]) < hi]
+        if not band:
+            continue
+
+        def mean(key: str, band: list[dict] = band) -> float:
+            return sum(float(r[key]) for r in band) / len(band)
+
+        taught = all(r["expert_throttle"] for r in band)
+        out.append(
+            {
+                "band_m": (lo, hi),
+                "steps": len(band),
+                "speed_mps": mean("speed_mps"),
+                "throttle": mean("throttle"),
+                "brake": mean("brake"),
+                "expert": mean("expert_throttle") - mean("expert_brake") if taught else None,
+            }
+        )
+    return out
+
+
+def red_approach_table(paths: list[Path]) -> str:
+    """:func:`red_approaches` of each route's CSV as a Markdown table, with
+    the red lights the route's trace records."""
+    lines = [
+        "| route | red lights run | metres before the red line | steps | speed m/s | throttle | brake "
+        "| rule-based expert: throttle - brake |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for path in paths:
+        runs = sum(r["events"].split("; ").count("red light") for r in _trace_rows(path))
+        route = path.stem
+        bands = red_approaches(path)
+        if not bands:
+            lines.append(f"| {route} | {runs} | no red light ahead | | | | | |")
+        for b in bands:
+            lo, hi = b["band_m"]
+            expert = "-" if b["expert"] is None else f"{b['expert']:+.2f}"
+            cells = [route, runs, f"{lo:.0f}-{hi:.0f}", b["steps"], f"{b['speed_mps']:.1f}"]
+            cells += [f"{b['throttle']:.2f}", f"{b['brake']:.2f}", expert]
+            lines.append("| " + " | ".join(str(c) for c in cells) + " |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     import argparse
     import json
@@ -455,7 +541,22 @@ def main(argv: list[str] | None = None) -> int:
     )
     summary.add_argument("log", type=Path)
     summary.add_argument("--every", type=int, default=10, help="updates per row (default: 10)")
+    lights = sub.add_parser(
+        "red-lights",
+        help="what the driver did before red lights, from detrive eval's OUT/plots/<route>.csv",
+        description="For each route's trace (detrive eval writes OUT/plots/<route>.csv), the steps "
+        "with a red light ahead in bands of 20-30, 10-20, 4-10 and 0-4 m before its stop line: the "
+        "driver's mean speed, throttle and brake, and what the rule-based expert would have done in "
+        "the same states (throttle minus brake).",
+    )
+    lights.add_argument("csv", type=Path, nargs="+", help="OUT/plots/<route>.csv files")
     args = parser.parse_args(argv)
+    if args.command == "red-lights":
+        try:
+            print(red_approach_table(args.csv))
+        except (OSError, ValueError) as e:
+            parser.error(f"{e}; give the CSV files detrive eval writes in OUT/plots/")
+        return 0
     try:
         log = json.loads(args.log.read_text())
     except (OSError, ValueError) as e:

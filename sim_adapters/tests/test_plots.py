@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from detrive_sim import plots, scoring
 from detrive_sim import protocol as p
@@ -201,3 +202,51 @@ def test_the_training_summary_sums_and_means_each_block_of_updates() -> None:
     assert abs(row["reward_per_step"] - 0.2) < 1e-12  # updates 1 and 3
     (alone,) = plots.training_summary(moded[1:2], 1)
     assert alone["reward_per_step"] is None
+
+
+def test_red_approaches_average_the_driver_and_the_expert_per_band(tmp_path) -> None:
+    trace = plots.Trace()
+    red, green = p.TrafficLightState.RED, p.TrafficLightState.GREEN
+    # 25 m and 15 m before a red line (two steps each), one step 12 m before
+    # a green one, then the line crossed on red.
+    steps = [(25.0, red, 0.2), (24.0, red, 0.4), (15.0, red, 0.0), (14.0, red, 0.1), (12.0, green, 0.9)]
+    for k, (d, light, throttle) in enumerate(steps):
+        teacher = p.Controls(0.0, 0.0, 0.5)
+        trace.add(
+            np.array([k, 0.0]),
+            5.0 - k,
+            [],
+            time_s=0.05 * k,
+            controls=p.Controls(0.0, throttle, 0.0),
+            stop=(d, light),
+            teacher=teacher,
+        )
+    trace.add(np.array([9.0, 0.0]), 1.0, [p.RedLight(2)], time_s=1.0, controls=GO, stop=None)
+    path = tmp_path / "r.csv"
+    trace.write_csv(path)
+    far, near = plots.red_approaches(path)
+    assert far["band_m"] == (20.0, 30.0)
+    assert far["steps"] == 2
+    assert abs(far["speed_mps"] - 4.5) < 1e-9
+    assert abs(far["throttle"] - 0.3) < 1e-9
+    assert far["brake"] == 0.0
+    assert far["expert"] == -0.5
+    assert (near["band_m"], near["steps"], near["throttle"]) == ((10.0, 20.0), 2, 0.05)
+    table = plots.red_approach_table([path]).splitlines()
+    assert len(table) == 4
+    assert table[2] == "| r | 1 | 20-30 | 2 | 4.5 | 0.30 | 0.00 | -0.50 |"
+    # Where the expert drove there is no teacher to compare with.
+    alone = plots.Trace()
+    alone.add(np.array([0.0, 0.0]), 3.0, [], time_s=0.05, controls=GO, stop=(3.0, red))
+    alone.write_csv(tmp_path / "alone.csv")
+    (only,) = plots.red_approaches(tmp_path / "alone.csv")
+    assert only["expert"] is None
+    assert plots.red_approach_table([tmp_path / "alone.csv"]).splitlines()[2].endswith("| - |")
+
+
+def test_red_lights_refuses_a_file_that_is_no_trace(tmp_path, capsys) -> None:
+    bad = tmp_path / "results.json"
+    bad.write_text('{"global": {}}\n')
+    with pytest.raises(SystemExit):
+        plots.main(["red-lights", str(bad)])
+    assert "not a route trace" in capsys.readouterr().err

@@ -135,9 +135,10 @@ pub struct TrainArgs {
     /// Before a red stop line, reward at most the speed from which braking
     /// at this deceleration (m/s^2) stops 4 m before it,
     /// sqrt(2 a (d - 4)): with 1, the desired speed starts falling 22 m
-    /// out (6 m/s), where the rule-based expert brakes, instead of 10 m
-    /// out (the ramp Roach uses for every hazard, 5 m long at its 6 m/s).
-    /// 0: the ramp alone. Written into the checkpoint.
+    /// out (from 6 m/s) instead of 10 m out (the ramp kept for every
+    /// hazard, as Roach's: 5 m long at its 6 m/s); the rule-based expert,
+    /// at 8 m/s, begins to slow about 35 m out. 0: the ramp alone. Written
+    /// into the checkpoint.
     #[arg(long, default_value_t = 0.0, value_name = "M_PER_S2")]
     red_light_decel: f64,
     /// Side of the network's bird's-eye view: 96 (CPU, the simulators'
