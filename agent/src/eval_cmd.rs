@@ -457,6 +457,12 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "trajectories over the map: {}/plots/<route>.png",
         args.out.display()
     );
+    eprintln!(
+        "timelines (speed, controls, the next stop line and its light): {}/plots/<route>-timeline.png, \
+         step by step with the rule-based expert's controls: {}/plots/<route>.csv",
+        args.out.display(),
+        args.out.display()
+    );
     if let Some(dir) = video_dir.as_deref().filter(|_| !expert && !rl_expert) {
         eprintln!(
             "front camera with the model's waypoints and boxes: {}/<route>-<vehicle>.gif",
