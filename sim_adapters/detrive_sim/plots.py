@@ -76,7 +76,7 @@ class Trace:
     stop_m: list[float] = field(default_factory=list)
     """Distance along the route to the next stop line, m (NaN: none ahead)."""
     light: list[str] = field(default_factory=list)
-    """That stop line's light state (``red``, ``yellow``, ``green``; ``""``: none ahead)."""
+    """That stop line's light state (``red``, ``yellow``, ``green``, ``off``; ``""``: none ahead)."""
     events: list[tuple[float, float, float, str]] = field(default_factory=list)
     """(time, x, y, kind name) of each infraction."""
 
