@@ -135,6 +135,22 @@ def _write_atomically(path: Path, data: bytes) -> None:
     partial.replace(path)
 
 
+def _save_figure(fig, path: Path, **savefig: object) -> None:
+    """Saves a figure as PNG atomically (the partial file keeps the
+    extension matplotlib reads the format from)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_suffix(".partial.png")
+    fig.savefig(partial, **savefig)
+    partial.replace(path)
+
+
+def _route_title(score: scoring.RouteScore) -> str:
+    return (
+        f"{score.name}: DS {score.driving_score:.1f}, RC {100 * score.completion:.1f} %, "
+        f"IP {score.penalty:.2f} ({score.end})"
+    )
+
+
 def _label(kind: p.EventKind) -> str:
     if isinstance(kind, p.Collision):
         return f"collision ({kind.target.name.lower()})"
@@ -194,17 +210,10 @@ def trajectory_png(
         ax.set_aspect("equal")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        ax.set_title(
-            f"{score.name}: DS {score.driving_score:.1f}, RC {100 * score.completion:.1f} %, "
-            f"IP {score.penalty:.2f} ({score.end})",
-            fontsize=10,
-        )
+        ax.set_title(_route_title(score), fontsize=10)
         ax.legend(loc="upper right", fontsize=8, framealpha=0.85)
         fig.tight_layout()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        partial = path.with_suffix(".partial.png")
-        fig.savefig(partial, bbox_inches="tight")
-        partial.replace(path)
+        _save_figure(fig, path, bbox_inches="tight")
     finally:
         plt.close(fig)
 
@@ -282,16 +291,9 @@ def timeline_png(path: Path, trace: Trace, score: scoring.RouteScore) -> None:
             seen.add(label)
         for ax in axes:
             ax.grid(alpha=0.3)
-        speed.set_title(
-            f"{score.name}: DS {score.driving_score:.1f}, RC {100 * score.completion:.1f} %, "
-            f"IP {score.penalty:.2f} ({score.end})",
-            fontsize=10,
-        )
+        speed.set_title(_route_title(score), fontsize=10)
         fig.tight_layout()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        partial = path.with_suffix(".partial.png")
-        fig.savefig(partial)
-        partial.replace(path)
+        _save_figure(fig, path)
     finally:
         plt.close(fig)
 
@@ -477,7 +479,11 @@ def red_approaches(csv_path: Path) -> list[dict]:
     rule-based expert's mean throttle minus brake in the same states
     (``None`` where the expert drove); bands without such a step are left
     out."""
-    rows = [r for r in _trace_rows(csv_path) if r["light"] == "red" and r["stop_line_m"]]
+    return _red_bands(_trace_rows(csv_path))
+
+
+def _red_bands(trace: list[dict]) -> list[dict]:
+    rows = [r for r in trace if r["light"] == "red" and r["stop_line_m"]]
     out = []
     for lo, hi in RED_BANDS_M:
         band = [r for r in rows if lo <= float(r["stop_line_m"]) < hi]
@@ -510,9 +516,10 @@ def red_approach_table(paths: list[Path]) -> str:
         "|---|---|---|---|---|---|---|---|",
     ]
     for path in paths:
-        runs = sum(r["events"].split("; ").count("red light") for r in _trace_rows(path))
+        trace = _trace_rows(path)
+        runs = sum(r["events"].split("; ").count("red light") for r in trace)
         route = path.stem
-        bands = red_approaches(path)
+        bands = _red_bands(trace)
         if not bands:
             lines.append(f"| {route} | {runs} | no red light ahead | | | | | |")
         for b in bands:
