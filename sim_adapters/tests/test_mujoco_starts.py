@@ -14,7 +14,7 @@ from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
 from detrive_sim.mujoco.route import stops
 from detrive_sim.mujoco.suites import Scenario
-from detrive_sim.mujoco.world import LIGHT_START_M, TURN_START_M, World
+from detrive_sim.mujoco.world import GREEN_START_M, LIGHT_START_M, TURN_START_M, World
 
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
@@ -58,7 +58,9 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     straight = suites.with_seed(suites.scenario("straight-lanes-0"), 5)
     anywhere = World(straight, start="anywhere").egos[0]
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
-    expected = "start: expected one of route, anywhere, turns, lights, mixed, mixed-lights"
+    expected = (
+        "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals"
+    )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
 
@@ -140,6 +142,30 @@ def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red(nam
     anywhere.close()
 
 
+@pytest.mark.parametrize(("name", "group"), [("town-cross-0", 1), ("intersection-straight-0", 0)])
+def test_a_green_start_stands_at_a_stop_line_whose_red_light_is_about_to_turn(name: str, group: int) -> None:
+    town = suites.scenario(name)
+    worlds = [World(suites.with_seed(town, seed), start="green") for seed in range(16)]
+    try:
+        lines = [_next_stop_line(w) for w in worlds]
+        assert all(GREEN_START_M[0] - 1.0 <= d <= GREEN_START_M[1] + 1.0 for d, _ in lines), lines
+        assert len({round(d, 1) for d, _ in lines}) >= 6  # drawn (route points lie 0.5 m apart)
+        again = World(suites.with_seed(town, 5), start="green")
+        assert _next_stop_line(again) == lines[5]  # seeded
+        assert again.lights.offset_s == worlds[5].lights.offset_s
+        again.close()
+        pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
+        assert {w.layout.lights[light].group for w, light in pairs} == {group}
+        # Red at the start and for half a second more, green from 3 s on for the rest of its green.
+        red, green = p.TrafficLightState.RED, p.TrafficLightState.GREEN
+        assert all(w.lights.state(light, t) == red for w, light in pairs for t in (0.0, 0.45))
+        assert all(w.lights.state(light, t) == green for w, light in pairs for t in (3.05, 9.0))
+        assert all(w.speed(0) == pytest.approx(0.0, abs=1e-6) for w in worlds)  # standing
+    finally:
+        for w in worlds:
+            w.close()
+
+
 def test_a_mixed_lights_start_draws_the_lights_start_a_quarter_of_the_time() -> None:
     town = suites.scenario("town-cross-0")
     own = World(town).egos[0].monitor.index
@@ -155,3 +181,23 @@ def test_a_mixed_lights_start_draws_the_lights_start_a_quarter_of_the_time() -> 
     assert 5 <= kinds.count("route") <= 20, kinds
     assert 5 <= kinds.count("lights") <= 20, kinds
     assert kinds.count("other") >= 14, kinds
+
+
+def test_a_mixed_signals_start_draws_the_green_start_a_fifth_of_the_time() -> None:
+    town = suites.scenario("intersection-straight-0")
+    kinds = []
+    for seed in range(50):
+        sc = suites.with_seed(town, seed)
+        world = World(sc, start="mixed-signals")
+        if world.lights.offset_s == sc.lights_offset_s:  # signals not set: route, anywhere or turns
+            kinds.append("other")
+        else:
+            d, light = _next_stop_line(world)
+            red = world.lights.state(light, 0.0) == p.TrafficLightState.RED
+            standing_at_red = red and d <= GREEN_START_M[1] + 1.0
+            kinds.append("green" if standing_at_red else "lights")
+        world.close()
+    # 10 of 50 expected of each of green and lights; route, anywhere and turns share the rest.
+    assert 3 <= kinds.count("green") <= 19, kinds
+    assert 3 <= kinds.count("lights") <= 19, kinds
+    assert kinds.count("other") >= 18, kinds

@@ -66,10 +66,13 @@ pub struct TrainArgs {
     /// turn starts anywhere: a curriculum for the turns), `lights` (10-40 m
     /// before one of the route's signalled stop lines, with that light
     /// turning red or red as the car arrives: a curriculum for stopping at
-    /// red lights; a route without one starts anywhere), `route-start`,
-    /// `mixed` (anywhere, turns or route-start drawn per route and round,
-    /// each a third of the time: evaluation's starts and the turns in one
-    /// run), or `mixed-lights` (one of those or lights, each a quarter).
+    /// red lights; a route without one starts anywhere), `green` (standing
+    /// 3.5-8 m before one of them, its light red for 0.5-3 s more: a
+    /// curriculum for going when it turns green), `route-start`, `mixed`
+    /// (anywhere, turns or route-start drawn per route and round, each a
+    /// third of the time: evaluation's starts and the turns in one run),
+    /// `mixed-lights` (one of those or lights, each a quarter), or
+    /// `mixed-signals` (one of those, lights or green, each a fifth).
     /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
     /// start.
     #[arg(long, value_enum)]
@@ -198,10 +201,16 @@ pub enum Start {
     /// A seeded point shortly before one of the route's signalled stop
     /// lines, that light turning red as the car arrives.
     Lights,
+    /// Standing shortly before one of the route's signalled stop lines, its
+    /// light red and about to turn green.
+    Green,
     /// Anywhere, turns or the route's start, drawn per route and round.
     Mixed,
     /// Anywhere, turns, lights or the route's start, drawn per route and round.
     MixedLights,
+    /// Anywhere, turns, lights, green or the route's start, drawn per route
+    /// and round.
+    MixedSignals,
 }
 
 impl Start {
@@ -212,8 +221,10 @@ impl Start {
             Start::Turns => "turns",
             Start::Route => "route",
             Start::Lights => "lights",
+            Start::Green => "green",
             Start::Mixed => "mixed",
             Start::MixedLights => "mixed-lights",
+            Start::MixedSignals => "mixed-signals",
         }
     }
 }

@@ -149,8 +149,10 @@ def parser() -> argparse.ArgumentParser:
         "training, a point drawn from the scenario's seed: anywhere up to 60 m before its end "
         "(as Roach spawns anywhere), 5-35 m before one of its turns, or 10-40 m before one of "
         "its signalled stop lines with that light turning red (lights; a route without a turn "
-        "or a light: anywhere); mixed: route, anywhere or turns drawn per route, each a third "
-        "of the time; mixed-lights: one of those or lights, each a quarter",
+        "or a light: anywhere), or standing 3.5-8 m before one with that light red for 0.5-3 s "
+        "more (green: to go when it turns); mixed: route, anywhere or turns drawn per route, "
+        "each a third of the time; mixed-lights: one of those or lights, each a quarter; "
+        "mixed-signals: one of those, lights or green, each a fifth",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

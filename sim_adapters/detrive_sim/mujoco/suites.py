@@ -218,9 +218,13 @@ SCENARIOS = {sc.name: sc for sc in _base()}
 SUITES = ("train", "validation", "test")
 MIXED_STARTS = ("route", "anywhere", "turns")
 """The starts ``mixed`` draws from, one per route and seed."""
-DRAWN_STARTS = {"mixed": MIXED_STARTS, "mixed-lights": (*MIXED_STARTS, "lights")}
+DRAWN_STARTS = {
+    "mixed": MIXED_STARTS,
+    "mixed-lights": (*MIXED_STARTS, "lights"),
+    "mixed-signals": (*MIXED_STARTS, "lights", "green"),
+}
 """The starts that draw one of others per route and seed, and what they draw from."""
-STARTS = (*MIXED_STARTS, "lights", *DRAWN_STARTS)
+STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 
 

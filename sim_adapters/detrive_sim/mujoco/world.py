@@ -28,6 +28,7 @@ from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
 from .suites import DRAWN_STARTS, STARTS, Scenario
 from .traffic import (
+    ALL_RED_S,
     GREEN_S,
     YELLOW_S,
     Lights,
@@ -56,6 +57,14 @@ from 0 s, yellow from ``GREEN_S``, red from ``GREEN_S + YELLOW_S`` for 14 s):
 from its last second of green to the end of its third second of red, so
 that it is yellow or red when the ego, starting from rest, arrives, and red
 for seconds after."""
+GREEN_START_M = (3.5, 8.0)
+"""A start at a red light (RL training) stands this far before its stop line
+(where the RL expert and the rule-based one come to rest)."""
+GREEN_PHASE_S = (2 * (GREEN_S + YELLOW_S + ALL_RED_S) - 3.0, 2 * (GREEN_S + YELLOW_S + ALL_RED_S) - 0.5)
+"""At a start at a red light, that light is this far into its cycle: red
+with 0.5-3 s left, so that the ego, standing, sees it turn green."""
+LIGHT_STARTS = {"lights": (LIGHT_START_M, LIGHT_PHASE_S), "green": (GREEN_START_M, GREEN_PHASE_S)}
+"""The starts at a signalled stop line: where before it, and the light's phase."""
 
 
 @dataclass
@@ -128,16 +137,17 @@ def _start_shift(
     if start == "route":
         return 0.0, None
     room = max(0.0, route.length_m - RANDOM_START_ROOM_M - start_m - ahead_m)
-    if start == "lights":
+    if start in LIGHT_STARTS:
+        span_m, phase_s = LIGHT_STARTS[start]
         lines = [
             (float(route.s[k]), light)
             for k, light in stops(layout, route)
-            if route.s[k] - LIGHT_START_M[0] >= start_m + ahead_m
+            if route.s[k] - span_m[0] >= start_m + ahead_m
         ]
         if lines:
             s_line, light = lines[int(rng.integers(len(lines)))]
-            before = float(rng.uniform(*LIGHT_START_M))
-            offset_s = Lights(layout).offset_for(light, float(rng.uniform(*LIGHT_PHASE_S)))
+            before = float(rng.uniform(*span_m))
+            offset_s = Lights(layout).offset_for(light, float(rng.uniform(*phase_s)))
             return float(np.clip(s_line - before - start_m - ahead_m, 0.0, None)), offset_s
         start = "anywhere"  # no signalled stop line ahead
     turning = np.isin(route.commands, [int(p.NavCommand.TURN_LEFT), int(p.NavCommand.TURN_RIGHT)])
@@ -160,10 +170,13 @@ class World:
     ``lights`` ``LIGHT_START_M`` before one of its signalled stop lines,
     with the signals set so that this light is at a phase drawn from
     ``LIGHT_PHASE_S`` (turning red; a route without one: anywhere; the
-    first route to draw one sets the world's signals);
-    ``route`` keeps the route's own start; ``mixed`` draws one of route,
-    anywhere and turns for the route, each a third of the time, and
-    ``mixed-lights`` one of those and lights, each a quarter."""
+    first route to draw one sets the world's signals); ``green`` standing
+    ``GREEN_START_M`` before one of them, its light red with
+    ``GREEN_PHASE_S`` of its cycle gone (about to turn green; the same
+    rules); ``route`` keeps the route's own start; ``mixed`` draws one of
+    route, anywhere and turns for the route, each a third of the time,
+    ``mixed-lights`` one of those and lights, each a quarter, and
+    ``mixed-signals`` one of those, lights and green, each a fifth."""
 
     def __init__(
         self,
