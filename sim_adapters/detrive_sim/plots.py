@@ -7,8 +7,9 @@ time, ``<route>-timeline.png``) and the same step by step as CSV
 expert's training curves (``python -m detrive_sim.plots rewards LOG PNG``,
 which ``detrive expert train`` runs after every update) and its training
 log as a table in blocks of updates (``python -m detrive_sim.plots summary
-LOG --every 10``); and what a driver did before red lights, from the
-routes' CSV traces (``python -m detrive_sim.plots red-lights
+LOG --every 10``); and what a driver did before red lights and how long
+it stood at stop lines, by the light's state, from the routes' CSV traces
+(``python -m detrive_sim.plots red-lights OUT/plots/*.csv``, ``... waits
 OUT/plots/*.csv``).
 """
 
@@ -531,6 +532,74 @@ def red_approach_table(paths: list[Path]) -> str:
     return "\n".join(lines)
 
 
+WAIT_WITHIN_M = 10.0
+"""A car standing (under :data:`STANDING_MPS`) this near a stop line waits at it."""
+STANDING_MPS = 0.1
+
+
+def light_waits(csv_path: Path) -> dict:
+    """How long one route's driver (its trace, :meth:`Trace.write_csv`)
+    stood within :data:`WAIT_WITHIN_M` of a stop line, in simulated
+    seconds, by the light's state then (``red``, ``yellow``, ``green``,
+    ``off``); the longest unbroken such stand; the green phases it stood
+    through (green until the light changed, the car standing all along);
+    and the route's simulated time."""
+    return _waits(_trace_rows(csv_path))
+
+
+def _waits(trace: list[dict]) -> dict:
+    by_light = {"red": 0.0, "yellow": 0.0, "green": 0.0, "off": 0.0}
+    longest = stand = previous_t = 0.0
+    greens_missed = 0
+    light_before = ""  # the light at the stand's step before; "" out of a stand
+    for r in trace:
+        t = float(r["time_s"])
+        dt, previous_t = t - previous_t, t
+        waiting = (
+            r["stop_line_m"] != ""
+            and float(r["stop_line_m"]) <= WAIT_WITHIN_M
+            and abs(float(r["speed_mps"])) < STANDING_MPS
+        )
+        if waiting:
+            by_light[r["light"]] += dt
+            stand += dt
+            greens_missed += int(light_before == "green" and r["light"] != "green")
+            light_before = r["light"]
+        else:
+            stand, light_before = 0.0, ""
+        longest = max(longest, stand)
+    return {
+        "by_light_s": by_light,
+        "longest_s": longest,
+        "greens_missed": greens_missed,
+        "route_s": previous_t,
+    }
+
+
+def wait_table(paths: list[Path]) -> str:
+    """:func:`light_waits` of each route's CSV as a Markdown table, with a
+    total row."""
+    lines = [
+        f"| route | standing within {WAIT_WITHIN_M:.0f} m of a stop line: at red s | yellow s | green s "
+        "| longest stand s | green phases stood through | route s |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    total = {"red": 0.0, "yellow": 0.0, "green": 0.0}
+    longest, missed, route_s = 0.0, 0, 0.0
+    for path in paths:
+        w = light_waits(path)
+        for k in total:
+            total[k] += w["by_light_s"][k]
+        longest, missed = max(longest, w["longest_s"]), missed + w["greens_missed"]
+        route_s += w["route_s"]
+        cells = [path.stem, *(f"{w['by_light_s'][k]:.2f}" for k in total)]
+        cells += [f"{w['longest_s']:.2f}", str(w["greens_missed"]), f"{w['route_s']:.2f}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    cells = [f"all {len(paths)}", *(f"{total[k]:.2f}" for k in total), f"{longest:.2f}", str(missed)]
+    lines.append("| " + " | ".join([*cells, f"{route_s:.2f}"]) + " |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     import argparse
     import json
@@ -557,10 +626,21 @@ def main(argv: list[str] | None = None) -> int:
         "the same states (throttle minus brake).",
     )
     lights.add_argument("csv", type=Path, nargs="+", help="OUT/plots/<route>.csv files")
+    waits = sub.add_parser(
+        "waits",
+        help="how long the driver stood at stop lines, by the light's state, from OUT/plots/<route>.csv",
+        description=f"For each route's trace (detrive eval writes OUT/plots/<route>.csv), the simulated "
+        f"seconds the driver stood (under {STANDING_MPS} m/s) within {WAIT_WITHIN_M:.0f} m of a stop "
+        "line while its light was red, yellow or green, the longest unbroken such stand, the green "
+        "phases it stood through until the light changed, and the route's simulated time; a last "
+        "row sums them (the longest: over all routes). Waiting "
+        "at green costs a route nothing on the leaderboard short of its timeout: this shows it.",
+    )
+    waits.add_argument("csv", type=Path, nargs="+", help="OUT/plots/<route>.csv files")
     args = parser.parse_args(argv)
-    if args.command == "red-lights":
+    if args.command in ("red-lights", "waits"):
         try:
-            print(red_approach_table(args.csv))
+            print(red_approach_table(args.csv) if args.command == "red-lights" else wait_table(args.csv))
         except (OSError, ValueError) as e:
             parser.error(f"{e}; give the CSV files detrive eval writes in OUT/plots/")
         return 0

@@ -250,3 +250,34 @@ def test_red_lights_refuses_a_file_that_is_no_trace(tmp_path, capsys) -> None:
     with pytest.raises(SystemExit):
         plots.main(["red-lights", str(bad)])
     assert "not a route trace" in capsys.readouterr().err
+
+
+def test_waits_sum_the_standing_time_near_a_stop_line_by_its_light(tmp_path) -> None:
+    trace = plots.Trace()
+    red, yellow, green = p.TrafficLightState.RED, p.TrafficLightState.YELLOW, p.TrafficLightState.GREEN
+    # 0.05 s steps: driving up (no wait), 3 steps standing at red, 4 standing at
+    # green, one rolling at green, 2 standing at green and 2 at yellow (a green
+    # stood through), one standing 12 m before a green line (too far to count),
+    # one standing with no line ahead.
+    steps = [(20.0, red, 5.0)] + [(6.0, red, 0.0)] * 3 + [(6.0, green, 0.05)] * 4 + [(5.5, green, 0.5)]
+    steps += [(4.0, green, 0.0)] * 2 + [(4.0, yellow, 0.0)] * 2 + [(12.0, green, 0.0), None]
+    for k, step in enumerate(steps):
+        stop = None if step is None else step[:2]
+        speed = 0.0 if step is None else step[2]
+        trace.add(np.array([k, 0.0]), speed, [], time_s=0.05 * (k + 1), controls=GO, stop=stop)
+    path = tmp_path / "r.csv"
+    trace.write_csv(path)
+    w = plots.light_waits(path)
+    assert w["by_light_s"]["red"] == pytest.approx(0.15)
+    assert w["by_light_s"]["green"] == pytest.approx(0.30)
+    assert w["by_light_s"]["yellow"] == pytest.approx(0.10)
+    assert w["longest_s"] == pytest.approx(0.35)  # red then green, until it rolled
+    assert w["greens_missed"] == 1  # green to yellow standing; the first stand rolled off at green
+    assert w["route_s"] == pytest.approx(0.05 * len(steps))
+    table = plots.wait_table([path, path]).splitlines()
+    assert table[2] == "| r | 0.15 | 0.10 | 0.30 | 0.35 | 1 | 0.75 |"
+    assert table[4] == "| all 2 | 0.30 | 0.20 | 0.60 | 0.35 | 2 | 1.50 |"
+    bad = tmp_path / "results.json"
+    bad.write_text('{"global": {}}\n')
+    with pytest.raises(SystemExit):
+        plots.main(["waits", str(bad)])
