@@ -459,7 +459,8 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     );
     eprintln!(
         "timelines (speed, controls, the next stop line and its light): {}/plots/<route>-timeline.png, \
-         step by step with the rule-based expert's controls: {}/plots/<route>.csv",
+         step by step with the rule-based expert's controls: {}/plots/<route>.csv \
+         (`python -m detrive_sim.plots red-lights` or `waits` tables them)",
         args.out.display(),
         args.out.display()
     );
