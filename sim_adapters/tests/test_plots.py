@@ -252,7 +252,7 @@ def test_red_lights_refuses_a_file_that_is_no_trace(tmp_path, capsys) -> None:
     assert "not a route trace" in capsys.readouterr().err
 
 
-def test_waits_sum_the_standing_time_near_a_stop_line_by_its_light(tmp_path) -> None:
+def test_waits_sum_the_standing_time_near_a_stop_line_by_its_light(tmp_path, capsys) -> None:
     trace = plots.Trace()
     red, yellow, green = p.TrafficLightState.RED, p.TrafficLightState.YELLOW, p.TrafficLightState.GREEN
     # 0.05 s steps: driving up (no wait), 3 steps standing at red, 4 standing at
@@ -281,3 +281,4 @@ def test_waits_sum_the_standing_time_near_a_stop_line_by_its_light(tmp_path) -> 
     bad.write_text('{"global": {}}\n')
     with pytest.raises(SystemExit):
         plots.main(["waits", str(bad)])
+    assert "not a route trace" in capsys.readouterr().err
