@@ -5,6 +5,7 @@ the simulator's ``--start``) and the seed each scenario gets per round
 from __future__ import annotations
 
 import argparse
+import contextlib
 
 import numpy as np
 import pytest
@@ -107,32 +108,42 @@ def _next_stop_line(world: World) -> tuple[float, int]:
     return min((float(ego.route.s[k]) - s, light) for k, light in lines if ego.route.s[k] >= s)
 
 
-@pytest.mark.parametrize(("name", "group"), [("town-cross-0", 1), ("intersection-straight-0", 0)])
-def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red(name: str, group: int) -> None:
+@contextlib.contextmanager
+def _starts_at_lines(name: str, start: str, seeds: int, group: int):
+    """Worlds of scenario ``name`` started with ``start`` for seeds 0 to
+    ``seeds - 1``: the distances to their next signalled stop lines and
+    (world, light) pairs of those lines, checked seeded (seed 5 again gives
+    the same line and signals) and of phase group ``group`` (group 1 runs
+    half a cycle behind group 0); closed afterwards."""
     town = suites.scenario(name)
-    worlds = [World(suites.with_seed(town, seed), start="lights") for seed in range(20)]
+    worlds = [World(suites.with_seed(town, seed), start=start) for seed in range(seeds)]
     try:
         lines = [_next_stop_line(w) for w in worlds]
-        assert all(LIGHT_START_M[0] - 1.0 <= d <= LIGHT_START_M[1] + 1.0 for d, _ in lines), lines
-        again = World(suites.with_seed(town, 5), start="lights")
+        again = World(suites.with_seed(town, 5), start=start)
         assert _next_stop_line(again) == lines[5]  # seeded
         assert again.lights.offset_s == worlds[5].lights.offset_s
         again.close()
+        pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
+        assert {w.layout.lights[light].group for w, light in pairs} == {group}
+        yield [d for d, _ in lines], pairs
+    finally:
+        for w in worlds:
+            w.close()
+
+
+@pytest.mark.parametrize(("name", "group"), [("town-cross-0", 1), ("intersection-straight-0", 0)])
+def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red(name: str, group: int) -> None:
+    with _starts_at_lines(name, "lights", 20, group) as (distances, pairs):
+        assert all(LIGHT_START_M[0] - 1.0 <= d <= LIGHT_START_M[1] + 1.0 for d in distances), distances
         # Its light is red from 3 s on (a car from rest is still short of the line) to 11 s;
         # at the start it is drawn late in its green, yellow or red.
         red = p.TrafficLightState.RED
-        pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
-        # The light is of the phase group named (group 1 runs half a cycle behind group 0).
-        assert {w.layout.lights[light].group for w, light in pairs} == {group}
         assert all(w.lights.state(light, t) == red for w, light in pairs for t in (3.0, 11.0))
         assert {w.lights.state(light, 0.0) for w, light in pairs} == {
             p.TrafficLightState.GREEN,
             p.TrafficLightState.YELLOW,
             red,
         }
-    finally:
-        for w in worlds:
-            w.close()
     # A route without a signalled junction starts anywhere, with the scenario's signals.
     curve = suites.with_seed(suites.scenario("curve-0"), 5)
     lights, anywhere = World(curve, start="lights"), World(curve, start="anywhere")
@@ -144,26 +155,14 @@ def test_a_start_before_lights_lies_before_a_stop_line_whose_light_turns_red(nam
 
 @pytest.mark.parametrize(("name", "group"), [("town-cross-0", 1), ("intersection-straight-0", 0)])
 def test_a_green_start_stands_at_a_stop_line_whose_red_light_is_about_to_turn(name: str, group: int) -> None:
-    town = suites.scenario(name)
-    worlds = [World(suites.with_seed(town, seed), start="green") for seed in range(16)]
-    try:
-        lines = [_next_stop_line(w) for w in worlds]
-        assert all(GREEN_START_M[0] - 1.0 <= d <= GREEN_START_M[1] + 1.0 for d, _ in lines), lines
-        assert len({round(d, 1) for d, _ in lines}) >= 6  # drawn (route points lie 0.5 m apart)
-        again = World(suites.with_seed(town, 5), start="green")
-        assert _next_stop_line(again) == lines[5]  # seeded
-        assert again.lights.offset_s == worlds[5].lights.offset_s
-        again.close()
-        pairs = [(w, light) for w, (_, light) in zip(worlds, lines, strict=True)]
-        assert {w.layout.lights[light].group for w, light in pairs} == {group}
+    with _starts_at_lines(name, "green", 16, group) as (distances, pairs):
+        assert all(GREEN_START_M[0] - 1.0 <= d <= GREEN_START_M[1] + 1.0 for d in distances), distances
+        assert len({round(d, 1) for d in distances}) >= 6  # drawn (route points lie 0.5 m apart)
         # Red at the start and for half a second more, green from 3 s on for the rest of its green.
         red, green = p.TrafficLightState.RED, p.TrafficLightState.GREEN
         assert all(w.lights.state(light, t) == red for w, light in pairs for t in (0.0, 0.45))
         assert all(w.lights.state(light, t) == green for w, light in pairs for t in (3.05, 9.0))
-        assert all(w.speed(0) == pytest.approx(0.0, abs=1e-6) for w in worlds)  # standing
-    finally:
-        for w in worlds:
-            w.close()
+        assert all(w.speed(0) == pytest.approx(0.0, abs=1e-6) for w, _ in pairs)  # standing
 
 
 def test_a_mixed_lights_start_draws_the_lights_start_a_quarter_of_the_time() -> None:
