@@ -19,6 +19,8 @@ from .layout import LANE_WIDTH_M, STEP_M, Layout
 __all__ = ["Crossing", "Lights", "Pedestrian", "TrafficCar", "idm_acceleration"]
 
 GREEN_S, YELLOW_S, ALL_RED_S = 9.0, 2.0, 1.5
+CYCLE_S = 2 * (GREEN_S + YELLOW_S + ALL_RED_S)
+"""A signal plan's cycle: each of its two groups' green, yellow and all-red in turn."""
 
 
 class Lights:
@@ -27,12 +29,12 @@ class Lights:
     def __init__(self, layout: Layout, offset_s: float = 0.0) -> None:
         self.layout = layout
         self.offset_s = offset_s
-        self.cycle_s = 2 * (GREEN_S + YELLOW_S + ALL_RED_S)
+        self.cycle_s = CYCLE_S
 
     def state(self, light_id: int, time_s: float) -> p.TrafficLightState:
         light = self.layout.lights[light_id]
         t = (time_s + self.offset_s) % self.cycle_s
-        half = GREEN_S + YELLOW_S + ALL_RED_S
+        half = CYCLE_S / 2
         if light.group == 1:
             t = (t + half) % self.cycle_s
         if t < GREEN_S:
@@ -44,7 +46,7 @@ class Lights:
     def offset_for(self, light_id: int, phase_s: float) -> float:
         """The ``offset_s`` that puts light ``light_id`` ``phase_s`` into its
         cycle at time 0 (as :meth:`state` counts it: green from 0 s)."""
-        half = GREEN_S + YELLOW_S + ALL_RED_S
+        half = CYCLE_S / 2
         behind = half if self.layout.lights[light_id].group == 1 else 0.0
         return (phase_s - behind) % self.cycle_s
 

@@ -28,7 +28,7 @@ from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
 from .suites import DRAWN_STARTS, STARTS, Scenario
 from .traffic import (
-    ALL_RED_S,
+    CYCLE_S,
     GREEN_S,
     YELLOW_S,
     Lights,
@@ -60,7 +60,7 @@ for seconds after."""
 GREEN_START_M = (3.5, 8.0)
 """A start at a red light (RL training) stands this far before its stop line
 (where the RL expert and the rule-based one come to rest)."""
-GREEN_PHASE_S = (2 * (GREEN_S + YELLOW_S + ALL_RED_S) - 3.0, 2 * (GREEN_S + YELLOW_S + ALL_RED_S) - 0.5)
+GREEN_PHASE_S = (CYCLE_S - 3.0, CYCLE_S - 0.5)
 """At a start at a red light, that light is this far into its cycle: red
 with 0.5-3 s left, so that the ego, standing, sees it turn green."""
 LIGHT_STARTS = {"lights": (LIGHT_START_M, LIGHT_PHASE_S), "green": (GREEN_START_M, GREEN_PHASE_S)}
