@@ -97,6 +97,7 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	@# dependencies (with -p detrive-protocol alone, serde, syn and the like
 	@# were compiled again: 50 s of a fresh clone's bench).
 	$(T) codec cargo bench --workspace --bench codec -- --warm-up-time 1 --measurement-time 2 --nresamples 10000
+	$(T) codec-python -C sim_adapters ../$(PY) -m detrive_sim.bench_codec --json ../bench/out/codec-python.json
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json

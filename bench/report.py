@@ -5,7 +5,8 @@ next to its figure.
 Inputs (each written by one step of ``make bench``; a missing one is
 reported as "not measured", never guessed): criterion's estimates for the
 codec (``target/criterion/camera_frame_256x256_rgb8``), and the JSON files
-of ``bench/out/``: ``bridge.json`` (bridge step vs raw Zenoh),
+of ``bench/out/``: ``codec-python.json`` (the Python codec per message,
+against a copy of the pixels), ``bridge.json`` (bridge step vs raw Zenoh),
 ``fleet.json`` and ``fleet-model.json`` (vehicles in lockstep),
 ``models-sweep.json`` (inference per batch size, tch vs PyTorch),
 ``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
@@ -189,6 +190,11 @@ def simulators(out: Path) -> dict[str, Any]:
     return found
 
 
+def python_codec(out: Path) -> dict[str, Any] | None:
+    """The Python codec's cost per message (``detrive_sim.bench_codec``): figures, no goal."""
+    return _load(out / "codec-python.json")
+
+
 def topologies(out: Path) -> dict[str, Any] | None:
     """Step latency per deployment (``bench-topologies``): figures, no goal."""
     return _load(out / "topologies.json")
@@ -230,6 +236,7 @@ def main(argv: list[str] | None = None) -> int:
         },
         "goals": goals,
         "simulators": simulators(args.out),
+        "python_codec": python_codec(args.out),
         "topologies": topologies(args.out),
         "wall_s": wall_times(args.out),
     }
@@ -237,6 +244,8 @@ def main(argv: list[str] | None = None) -> int:
     collection = results["simulators"]["collection"]
     if collection and collection.get("steps_per_s"):
         print(f"expert data collection (MuJoCo, rendered, labelled): {collection['steps_per_s']:.1f} steps/s")
+    for row in (results["python_codec"] or {}).get("rows", []):
+        print(f"Python codec, {row['case']}: {row['median_us']:.1f} us")
     for row in (results["topologies"] or {}).get("rows", []):
         p50, p99 = row["p50_ms"], row["p99_ms"]
         print(f"{row['layout']}: step p50 {p50['median']:.2f} ms, p99 {p99['median']:.2f} ms")

@@ -26,6 +26,7 @@ socket, and ``--shm on`` then measures the socket again).
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import socket
@@ -56,13 +57,18 @@ def _free_port() -> int:
 
 
 def _frame(width: int, height: int, header: p.Header, pixels: np.ndarray) -> p.CameraFrame:
-    return p.CameraFrame(
-        header,
-        p.SensorId("front"),
+    """A frame of a camera whose format, intrinsics and mount are made once
+    (as the MuJoCo and SUMO adapters make theirs)."""
+    fmt, intrinsics, mount = _camera(width, height)
+    return p.CameraFrame(header, p.SensorId("front"), fmt, intrinsics, mount, pixels)
+
+
+@functools.cache
+def _camera(width: int, height: int) -> tuple[p.ImageFormat, p.Intrinsics, p.Pose3]:
+    return (
         p.ImageFormat.packed(width, height, p.Encoding.RGB8),
         p.Intrinsics.from_hfov(width, height, math.radians(100)),
         p.Pose3.identity(),
-        pixels,
     )
 
 

@@ -79,6 +79,10 @@ class _Vehicle:
     pending: p.Action | None = None
     last_applied: p.Controls = p.Controls.BRAKE
     counters: VehicleCounters = field(default_factory=VehicleCounters)
+    cameras: dict[str, zenoh.Publisher] = field(default_factory=dict)
+    """The publisher of each camera, by sensor id (declared once, at start)."""
+    speed: zenoh.Publisher | None = None
+    route: zenoh.Publisher | None = None
 
 
 class Simulator:
@@ -101,6 +105,7 @@ class Simulator:
         self._info_payload = p.encode(self.info)
         self._cond = threading.Condition()
         self._vehicles = {p.VehicleId(v.vehicle): _Vehicle(v) for v in vehicles}
+        self._action_keys = {keys.action(self.world, vid): v for vid, v in self._vehicles.items()}
         self._rejections: list[tuple[p.Header, p.EventKind]] = []
         self._logged_bad_keys: set[str] = set()
         self._declared: list = []
@@ -130,15 +135,15 @@ class Simulator:
         self._declared.append(self.session.declare_subscriber(keys.Pattern(w).actions(), self._on_action))
         self._declared.append(live.declare_subscriber(keys.Pattern(w).claims(), self._on_claim, history=True))
         self._declared.append(self.session.declare_queryable(keys.world_info(w), self._on_info_query))
-        for vehicle in self._vehicles:
-            for spec in self._vehicles[vehicle].spec.sensors:
+        for vehicle, v in self._vehicles.items():
+            for spec in v.spec.sensors:
                 if isinstance(spec, p.CameraSensor):
                     # Real time: a late frame is worthless, drop under congestion.
                     # Lockstep: the simulator waits anyway, and a dropped frame costs the step.
                     drop = not isinstance(self.mode, p.Lockstep)
-                    self._publisher(keys.camera(w, vehicle, spec.sensor), drop=drop)
-            self._publisher(keys.speed(w, vehicle), drop=False)
-            self._publisher(keys.route(w, vehicle), drop=False)
+                    v.cameras[spec.sensor] = self._publisher(keys.camera(w, vehicle, spec.sensor), drop=drop)
+            v.speed = self._publisher(keys.speed(w, vehicle), drop=False)
+            v.route = self._publisher(keys.route(w, vehicle), drop=False)
         self.session.put(keys.world_info(w), self._info_payload, encoding=_ENCODING)
         for vehicle in self._vehicles:
             self._declared.append(live.declare_token(keys.vehicle_presence(w, vehicle)))
@@ -223,16 +228,14 @@ class Simulator:
     def _on_action(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)
         now = time.perf_counter()
-        try:
-            parsed = keys.parse(key)
-        except keys.KeyParseError:
-            return
-        v = self._vehicles.get(parsed.vehicle) if parsed.vehicle else None
+        # The subscription matches every action key of this world; one that
+        # is not a declared vehicle's (another simulator's vehicle) is not ours.
+        v = self._action_keys.get(key)
         if v is None:
             return
         try:
             action = p.decode(sample.payload.to_bytes(), p.Action)
-            if action.header.world != self.world or action.header.vehicle != parsed.vehicle:
+            if action.header.world != self.world or action.header.vehicle != v.spec.vehicle:
                 raise p.CodecError(
                     f"header names {action.header.world}/{action.header.vehicle}, the key {key}"
                 )
@@ -304,19 +307,18 @@ class Simulator:
         route: p.Route,
     ) -> None:
         """Publishes the sensors of one vehicle for one step (all with ``header``)."""
-        w, vid = self.world, p.VehicleId(header.vehicle)
-        if vid not in self._vehicles:
-            raise ValueError(f"vehicle {vid!r} is not in world {w!r}; declared: {sorted(self._vehicles)}")
+        vid = header.vehicle
+        v = self._vehicles.get(vid)
+        if v is None:
+            declared = sorted(self._vehicles)
+            raise ValueError(f"vehicle {vid!r} is not in world {self.world!r}; declared: {declared}")
         camera_publishers = []
         for frame in cameras:
-            pub = self._publishers.get(keys.camera(w, vid, frame.sensor))
+            pub = v.cameras.get(frame.sensor)
             if pub is None:
-                raise ValueError(
-                    f"camera {frame.sensor!r} of vehicle {vid!r} is not declared in its VehicleSpec"
-                )
+                raise ValueError(f"camera {frame.sensor!r} of vehicle {vid!r} is not in its VehicleSpec")
             camera_publishers.append(pub)
         with self._cond:
-            v = self._vehicles[vid]
             v.header = header
             if v.pending is not None and (v.pending.header.episode != header.episode):
                 v.pending = None
@@ -324,10 +326,7 @@ class Simulator:
         # The small messages first: they reach the agent while the frames
         # are encoded, and the step completes with the last frame
         # (bench_bridge, shared memory off: p50 0.48 -> 0.41 ms, p99 1.78 -> 0.87 ms).
-        outgoing: list[tuple[zenoh.Publisher, Any]] = [
-            (self._publishers[keys.speed(w, vid)], speed),
-            (self._publishers[keys.route(w, vid)], route),
-        ]
+        outgoing: list[tuple[Any, Any]] = [(v.speed, speed), (v.route, route)]
         outgoing += zip(camera_publishers, cameras, strict=True)
         encode_s = put_s = 0.0
         for pub, message in outgoing:

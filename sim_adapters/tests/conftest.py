@@ -1,4 +1,5 @@
-"""Shared fixtures: where the golden vectors and PROTOCOL.md live."""
+"""Shared fixtures: where the golden vectors and PROTOCOL.md live; the
+check that the compiled codec reads a payload as the reference codec does."""
 
 from __future__ import annotations
 
@@ -6,6 +7,9 @@ import json
 from pathlib import Path
 
 import pytest
+
+from detrive_sim import protocol as p
+from detrive_sim.protocol import codec, wire
 
 REPO = Path(__file__).resolve().parents[2]
 VECTORS = REPO / "protocol" / "tests" / "vectors"
@@ -18,3 +22,33 @@ def vector_names() -> list[str]:
 @pytest.fixture(scope="session")
 def key_table() -> dict:
     return json.loads((VECTORS / "keys.json").read_text())
+
+
+def assert_compiled_reads_as_reference(payload: bytes) -> None:
+    """The generated fast decoder is never more lenient than the field-by-field
+    decoder (which the codec falls back to for its error), and where both
+    accept a body they read the same message from it, to the same end."""
+    try:
+        cls = codec.TYPES[p.peek_kind(payload)]
+    except p.CodecError:
+        return
+    ref_enc, ref_dec = wire.reference_codec(cls)
+    _, fast_dec = wire.compiled_codec(cls)
+    body = memoryview(payload)
+    try:
+        expected = ref_dec(body, codec.PREAMBLE_LEN)
+    except Exception:
+        expected = None
+    try:
+        got = fast_dec(body, codec.PREAMBLE_LEN)
+    except Exception:
+        got = None
+    assert (got is None) == (expected is None), f"compiled {got!r}, reference {expected!r}"
+    if got is not None and expected is not None:
+        assert got[1] == expected[1]
+        # Compared as bytes, so that a NaN read from a changed byte equals itself.
+        mine: list = []
+        theirs: list = []
+        ref_enc(got[0], mine)
+        ref_enc(expected[0], theirs)
+        assert b"".join(mine) == b"".join(theirs)

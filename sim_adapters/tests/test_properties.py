@@ -16,12 +16,12 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-from conftest import VECTORS, vector_names
+from conftest import VECTORS, assert_compiled_reads_as_reference, vector_names
 from hypothesis import HealthCheck, find, given, settings
 from hypothesis import strategies as st
 
 from detrive_sim import protocol as p
-from detrive_sim.protocol import keys
+from detrive_sim.protocol import codec, keys, wire
 
 PROFILE = settings(
     max_examples=2000,
@@ -72,6 +72,12 @@ def test_mutated_golden_payloads_are_refused_or_canonical(payload: bytes) -> Non
     decodes_canonically_or_refuses(payload)
 
 
+@PROFILE
+@given(mutated_vectors())
+def test_the_compiled_decoder_reads_mutated_payloads_as_the_reference(payload: bytes) -> None:
+    assert_compiled_reads_as_reference(payload)
+
+
 ids = st.text(
     alphabet=st.characters(
         blacklist_categories=["Cc", "Cs", "Zs", "Zl", "Zp"], blacklist_characters="/*$#?@"
@@ -118,6 +124,10 @@ def test_well_formed_messages_round_trip(msg: object) -> None:
     payload = p.encode(msg)
     back = p.decode(payload, type(msg))
     assert p.encode(back) == payload
+    fast, ref = [], []
+    wire.compiled_codec(type(msg))[0](msg, fast)
+    wire.reference_codec(type(msg))[0](msg, ref)
+    assert b"".join(fast) == b"".join(ref) == payload[codec.PREAMBLE_LEN :]
     if isinstance(msg, p.Action):
         assert back.header == msg.header
         assert back.agent == msg.agent

@@ -8,6 +8,7 @@ Call sites never format a key: they call these functions, and
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 from .ids import AgentId, IdError, SensorId, VehicleId, WorldId
@@ -141,8 +142,13 @@ _SIMPLE = {
 }
 
 
+@functools.lru_cache(maxsize=4096)
 def parse(key: str) -> ParsedKey:
-    """Splits a concrete key into its parts; raises :class:`KeyParseError` if it is not one."""
+    """Splits a concrete key into its parts; raises :class:`KeyParseError` if it is not one.
+
+    Remembers the last 4096 keys it parsed (each sample of a vehicle's key
+    is parsed again on receipt, and checking every id's characters is most
+    of a sample's decoding time in Python); a ``ParsedKey`` is immutable."""
     prefix = ROOT + "/"
     if not key.startswith(prefix):
         raise KeyParseError(f"key {key!r} is not under {ROOT}/ (another protocol version or application?)")

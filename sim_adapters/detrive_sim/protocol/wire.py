@@ -40,8 +40,10 @@ __all__ = [
     "LayoutError",
     "Tagged",
     "TruncatedError",
+    "compiled_codec",
     "decoder_for",
     "encoder_for",
+    "reference_codec",
     "to_f32",
 ]
 
@@ -111,8 +113,37 @@ class Tagged:
 Encoder = Callable[[Any, list], None]
 Decoder = Callable[[memoryview, int], tuple[Any, int]]
 
-_encoders: dict[Any, Encoder] = {}
-_decoders: dict[Any, Decoder] = {}
+
+class _Registry:
+    """The codec of each type, built once on first use. ``compiled``: whether
+    dataclasses get the compiled fast paths (below) or only the field-by-field
+    codec that defines the layout (the reference the tests compare with)."""
+
+    def __init__(self, *, compiled: bool) -> None:
+        self.compiled = compiled
+        self._encoders: dict[Any, Encoder] = {}
+        self._decoders: dict[Any, Decoder] = {}
+
+    def encoder(self, tp: Any) -> Encoder:
+        enc = self._encoders.get(tp)
+        if enc is None:
+            self._build(tp)
+            enc = self._encoders[tp]
+        return enc
+
+    def decoder(self, tp: Any) -> Decoder:
+        dec = self._decoders.get(tp)
+        if dec is None:
+            self._build(tp)
+            dec = self._decoders[tp]
+        return dec
+
+    def _build(self, tp: Any) -> None:
+        self._encoders[tp], self._decoders[tp] = _build(tp, self)
+
+
+_FAST = _Registry(compiled=True)
+_REFERENCE = _Registry(compiled=False)
 
 
 def _need(buf: memoryview, pos: int, size: int) -> None:
@@ -156,7 +187,16 @@ def _bytes_codec() -> tuple[Encoder, Decoder]:
     return enc, dec
 
 
+_ID_CACHE_SIZE = 4096
+"""How many decoded ids of each id class are remembered (then forgotten at once)."""
+
+
 def _str_codec(cls: type) -> tuple[Encoder, Decoder]:
+    # The same few ids (world, vehicle, sensor, agent) arrive in every
+    # message: an id class remembers the ids it has decoded and validated,
+    # keyed by their bytes, instead of checking each character again.
+    known: dict[bytes, Any] | None = None if cls is str else {}
+
     def enc(value: Any, out: list) -> None:
         if not isinstance(value, str):
             raise LayoutError(f"expected a string, got {type(value).__name__}")
@@ -171,12 +211,21 @@ def _str_codec(cls: type) -> tuple[Encoder, Decoder]:
         (n,) = _U64.unpack_from(buf, pos)
         pos += 8
         _need(buf, pos, n)
+        raw = bytes(buf[pos : pos + n])
+        if known is not None and (value := known.get(raw)) is not None:
+            return value, pos + n
         try:
-            text = bytes(buf[pos : pos + n]).decode()
+            text = raw.decode()
         except UnicodeDecodeError as e:
             raise LayoutError(f"invalid UTF-8 in a string: {e}") from e
+        if known is None:
+            return text, pos + n
         # Id classes validate in their constructor; their error is the reason.
-        return (text if cls is str else cls(text)), pos + n
+        value = cls(text)
+        if len(known) >= _ID_CACHE_SIZE:
+            known.clear()
+        known[raw] = value
+        return value, pos + n
 
     return enc, dec
 
@@ -214,7 +263,7 @@ def _enum_codec(cls: type[enum.IntEnum]) -> tuple[Encoder, Decoder]:
     return enc, dec
 
 
-def _tagged_codec(cls: type[Tagged]) -> tuple[Encoder, Decoder]:
+def _tagged_codec(cls: type[Tagged], reg: _Registry) -> tuple[Encoder, Decoder]:
     def enc(value: Any, out: list) -> None:
         variants = cls.variants
         try:
@@ -222,7 +271,7 @@ def _tagged_codec(cls: type[Tagged]) -> tuple[Encoder, Decoder]:
         except ValueError:
             raise LayoutError(f"{type(value).__name__} is not a variant of {cls.__name__}") from None
         out.append(_U32.pack(tag))
-        encoder_for(type(value))(value, out)
+        reg.encoder(type(value))(value, out)
 
     def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
         variants = cls.variants
@@ -233,16 +282,16 @@ def _tagged_codec(cls: type[Tagged]) -> tuple[Encoder, Decoder]:
                 f"invalid value: integer `{tag}`, expected variant index "
                 f"0 <= i < {len(variants)} of {cls.__name__}"
             )
-        return decoder_for(variants[tag])(buf, pos + 4)
+        return reg.decoder(variants[tag])(buf, pos + 4)
 
     return enc, dec
 
 
-def _dataclass_codec(cls: type) -> tuple[Encoder, Decoder]:
+def _dataclass_codec(cls: type, reg: _Registry) -> tuple[Encoder, Decoder]:
     hints = typing.get_type_hints(cls, include_extras=True)
     fields = [f.name for f in dataclasses.fields(cls)]
-    encs = [(name, encoder_for(hints[name])) for name in fields]
-    decs = [decoder_for(hints[name]) for name in fields]
+    encs = [(name, reg.encoder(hints[name])) for name in fields]
+    decs = [reg.decoder(hints[name]) for name in fields]
 
     def enc(value: Any, out: list) -> None:
         for name, e in encs:
@@ -255,18 +304,32 @@ def _dataclass_codec(cls: type) -> tuple[Encoder, Decoder]:
             values.append(v)
         return cls(*values), pos
 
-    return enc, dec
+    return _with_fast_paths(cls, enc, dec) if reg.compiled else (enc, dec)
 
 
-def _list_codec(item: Any) -> tuple[Encoder, Decoder]:
+def _scalar_row(tp: Any) -> struct.Struct | None:
+    """One struct for a fixed array of scalars (a ``Vec2``), or None."""
+    if get_origin(tp) is not tuple:
+        return None
+    scalars = [_scalar_of(_unwrap(item)) for item in get_args(tp)]
+    if not scalars or None in scalars:
+        return None
+    return struct.Struct("<" + "".join(s.fmt for s in scalars))
+
+
+def _list_codec(item: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
+    row = _scalar_row(item)
+    if row is not None:
+        return _rows_codec(row)
+
     def enc(value: Any, out: list) -> None:
-        e = encoder_for(item)
+        e = reg.encoder(item)
         out.append(_U64.pack(len(value)))
         for v in value:
             e(v, out)
 
     def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
-        d = decoder_for(item)
+        d = reg.decoder(item)
         _need(buf, pos, 8)
         (n,) = _U64.unpack_from(buf, pos)
         pos += 8
@@ -282,30 +345,52 @@ def _list_codec(item: Any) -> tuple[Encoder, Decoder]:
     return enc, dec
 
 
-def _tuple_codec(items: tuple[Any, ...]) -> tuple[Encoder, Decoder]:
+def _rows_codec(row: struct.Struct) -> tuple[Encoder, Decoder]:
+    """A list of fixed arrays of scalars (waypoints, polygons): one struct per item."""
+    width = len(row.format) - 1
+
+    def enc(value: Any, out: list) -> None:
+        out.append(_U64.pack(len(value)))
+        try:
+            out.extend(row.pack(*v) for v in value)
+        except (struct.error, OverflowError, TypeError) as e:
+            raise LayoutError(f"a list item does not fit {width} {row.format[1:]!r} fields: {e}") from e
+
+    def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
+        _need(buf, pos, 8)
+        (n,) = _U64.unpack_from(buf, pos)
+        pos += 8
+        _need(buf, pos, n * row.size)
+        end = pos + n * row.size
+        return list(row.iter_unpack(buf[pos:end])), end
+
+    return enc, dec
+
+
+def _tuple_codec(items: tuple[Any, ...], reg: _Registry) -> tuple[Encoder, Decoder]:
     def enc(value: Any, out: list) -> None:
         if len(value) != len(items):
             raise LayoutError(f"expected {len(items)} items, got {len(value)}")
         for t, v in zip(items, value, strict=True):
-            encoder_for(t)(v, out)
+            reg.encoder(t)(v, out)
 
     def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
         values = []
         for t in items:
-            v, pos = decoder_for(t)(buf, pos)
+            v, pos = reg.decoder(t)(buf, pos)
             values.append(v)
         return tuple(values), pos
 
     return enc, dec
 
 
-def _option_codec(inner: Any) -> tuple[Encoder, Decoder]:
+def _option_codec(inner: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
     def enc(value: Any, out: list) -> None:
         if value is None:
             out.append(b"\x00")
         else:
             out.append(b"\x01")
-            encoder_for(inner)(value, out)
+            reg.encoder(inner)(value, out)
 
     def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
         _need(buf, pos, 1)
@@ -314,12 +399,194 @@ def _option_codec(inner: Any) -> tuple[Encoder, Decoder]:
             return None, pos + 1
         if tag != 1:
             raise LayoutError(f"invalid Option tag {tag}")
-        return decoder_for(inner)(buf, pos + 1)
+        return reg.decoder(inner)(buf, pos + 1)
 
     return enc, dec
 
 
-def _build(tp: Any) -> tuple[Encoder, Decoder]:
+# --- compiled fast paths ------------------------------------------------------
+#
+# The field-by-field codecs above define the layout. Each dataclass also gets
+# an encoder and a decoder compiled from the same annotations into Python
+# source, once: nested dataclasses and fixed arrays are inlined, and each run
+# of adjacent fixed-width fields is packed or unpacked by one struct (a
+# CameraFrame's format, intrinsics and pose: 15 numbers, one call). The
+# compiled function runs first; if it raises anything at all, the
+# field-by-field codec runs again from the same position and raises its
+# precise error, so errors read the same whichever path found them.
+# tests/test_golden.py checks, on every golden vector and every one-byte
+# change of one, that the compiled path reads and writes what the
+# field-by-field codec (``reference_codec``, no compiled path anywhere in it)
+# does and refuses what it refuses.
+
+_compiled: dict[type, tuple[Encoder, Decoder]] = {}
+
+
+class _Source:
+    """The lines of a generated function and the objects its names refer to."""
+
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+        self.env: dict[str, Any] = {}
+        self._count = 0
+
+    def fresh(self) -> str:
+        self._count += 1
+        return f"_v{self._count}"
+
+    def bind(self, value: Any) -> str:
+        name = f"_g{len(self.env)}"
+        self.env[name] = value
+        return name
+
+    def function(self, signature: str, owner: type) -> Callable:
+        body = "\n".join("    " + line for line in self.lines) or "    pass"
+        source = f"def f({signature}):\n{body}\n"
+        exec(compile(source, f"<detrive wire: {owner.__name__}>", "exec"), self.env)
+        fn = self.env["f"]
+        fn.source = source
+        return fn
+
+
+def _scalar_of(tp: Any) -> _Scalar | None:
+    if get_origin(tp) is Annotated:
+        return next((m for m in get_args(tp)[1:] if isinstance(m, _Scalar)), None)
+    return None
+
+
+def _inlined(tp: Any) -> bool:
+    """Whether ``tp`` is a dataclass laid out as its fields (not a tagged union)."""
+    if not (isinstance(tp, type) and dataclasses.is_dataclass(tp)):
+        return False
+    return not (issubclass(tp, Tagged) and tp.__dict__.get("variants"))
+
+
+def _unwrap(tp: Any) -> Any:
+    """An ``Annotated`` type without markers of its own, as its base type."""
+    while get_origin(tp) is Annotated:
+        base, *meta = get_args(tp)
+        if any(isinstance(m, (_Scalar, _BytesMarker)) for m in meta):
+            return tp
+        tp = base
+    return tp
+
+
+def _fields(cls: type) -> list[tuple[str, Any]]:
+    hints = typing.get_type_hints(cls, include_extras=True)
+    return [(f.name, hints[f.name]) for f in dataclasses.fields(cls)]
+
+
+def _compile_encoder(cls: type) -> Encoder:
+    src = _Source()
+    fmt: list[str] = []
+    args: list[str] = []
+
+    def flush() -> None:
+        if fmt:
+            packer = src.bind(struct.Struct("<" + "".join(fmt)))
+            src.lines.append(f"out.append({packer}.pack({', '.join(args)}))")
+            fmt.clear()
+            args.clear()
+
+    def emit(tp: Any, expr: str, inlining: frozenset) -> None:
+        tp = _unwrap(tp)
+        scalar = _scalar_of(tp)
+        if scalar is not None:
+            fmt.append(scalar.fmt)
+            args.append(expr)
+        elif tp is bool:
+            fmt.append("?")
+            args.append(expr)
+        elif isinstance(tp, type) and issubclass(tp, enum.IntEnum):
+            # A dict of the members' values: anything else is a KeyError.
+            fmt.append("I")
+            args.append(f"{src.bind({m.value: m.value for m in tp})}[{expr}]")
+        elif get_origin(tp) is tuple:
+            items = get_args(tp)
+            names = [src.fresh() for _ in items]
+            src.lines.append(f"{', '.join(names)}, = {expr}")  # the wrong length raises
+            for item, name in zip(items, names, strict=True):
+                emit(item, name, inlining)
+        elif _inlined(tp) and tp not in inlining:
+            for name, field_tp in _fields(tp):
+                emit(field_tp, f"{expr}.{name}", inlining | {tp})
+        else:
+            flush()
+            src.lines.append(f"{src.bind(_FAST.encoder(tp))}({expr}, out)")
+
+    emit(cls, "value", frozenset())
+    flush()
+    return src.function("value, out", cls)
+
+
+def _compile_decoder(cls: type) -> Decoder:
+    src = _Source()
+    fmt: list[str] = []
+    targets: list[str] = []
+
+    def flush() -> None:
+        if fmt:
+            unpacker = struct.Struct("<" + "".join(fmt))
+            src.lines.append(f"{', '.join(targets)}, = {src.bind(unpacker)}.unpack_from(buf, pos)")
+            src.lines.append(f"pos += {unpacker.size}")
+            fmt.clear()
+            targets.clear()
+
+    def take(code: str) -> str:
+        name = src.fresh()
+        fmt.append(code)
+        targets.append(name)
+        return name
+
+    def value_of(tp: Any, inlining: frozenset) -> str:
+        """An expression for the value, over locals that the lines so far assign."""
+        tp = _unwrap(tp)
+        scalar = _scalar_of(tp)
+        if scalar is not None:
+            return take(scalar.fmt)
+        if tp is bool:
+            return f"{src.bind((False, True))}[{take('B')}]"  # a byte above 1 is an IndexError
+        if isinstance(tp, type) and issubclass(tp, enum.IntEnum):
+            return f"{src.bind(tuple(tp))}[{take('I')}]"
+        if get_origin(tp) is tuple:
+            return "(" + "".join(f"{value_of(item, inlining)}, " for item in get_args(tp)) + ")"
+        if _inlined(tp) and tp not in inlining:
+            fields = [value_of(field_tp, inlining | {tp}) for _, field_tp in _fields(tp)]
+            return f"{src.bind(tp)}({', '.join(fields)})"
+        flush()
+        name = src.fresh()
+        src.lines.append(f"{name}, pos = {src.bind(_FAST.decoder(tp))}(buf, pos)")
+        return name
+
+    expr = value_of(cls, frozenset())
+    flush()
+    src.lines.append(f"return {expr}, pos")
+    return src.function("buf, pos", cls)
+
+
+def _with_fast_paths(cls: type, enc: Encoder, dec: Decoder) -> tuple[Encoder, Decoder]:
+    """``cls``'s compiled codec, falling back to ``enc`` and ``dec`` on any error."""
+    fast_enc, fast_dec = _compile_encoder(cls), _compile_decoder(cls)
+    _compiled[cls] = (fast_enc, fast_dec)
+
+    def encode(value: Any, out: list) -> None:
+        mark = len(out)
+        try:
+            fast_enc(value, out)
+        except Exception:
+            del out[mark:]
+            enc(value, out)
+
+    def decode(buf: memoryview, pos: int) -> tuple[Any, int]:
+        try:
+            return fast_dec(buf, pos)
+        except Exception:
+            return dec(buf, pos)
+
+    return encode, decode
+
+
+def _build(tp: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
     origin = get_origin(tp)
     if origin is Annotated:
         base, *meta = get_args(tp)
@@ -328,16 +595,16 @@ def _build(tp: Any) -> tuple[Encoder, Decoder]:
                 return _scalar_codec(m)
             if isinstance(m, _BytesMarker):
                 return _bytes_codec()
-        return _build(base)
+        return _build(base, reg)
     if origin is list:
-        return _list_codec(get_args(tp)[0])
+        return _list_codec(get_args(tp)[0], reg)
     if origin is tuple:
-        return _tuple_codec(get_args(tp))
+        return _tuple_codec(get_args(tp), reg)
     if origin in (typing.Union, types.UnionType):
         args = [a for a in get_args(tp) if a is not type(None)]
         if len(args) != 1 or len(get_args(tp)) != 2:
             raise TypeError(f"only `T | None` unions are on the wire, not {tp}")
-        return _option_codec(args[0])
+        return _option_codec(args[0], reg)
     if tp is bool:
         return _bool_codec()
     if isinstance(tp, type):
@@ -346,31 +613,30 @@ def _build(tp: Any) -> tuple[Encoder, Decoder]:
         if issubclass(tp, enum.IntEnum):
             return _enum_codec(tp)
         if issubclass(tp, Tagged) and tp.__dict__.get("variants"):
-            return _tagged_codec(tp)
+            return _tagged_codec(tp, reg)
         if dataclasses.is_dataclass(tp):
-            return _dataclass_codec(tp)
+            return _dataclass_codec(tp, reg)
     raise TypeError(f"no wire layout for {tp!r}")
 
 
-def _codecs(tp: Any) -> None:
-    enc, dec = _build(tp)
-    _encoders[tp] = enc
-    _decoders[tp] = dec
-
-
 def encoder_for(tp: Any) -> Encoder:
-    """The compiled encoder of type ``tp`` (cached)."""
-    enc = _encoders.get(tp)
-    if enc is None:
-        _codecs(tp)
-        enc = _encoders[tp]
-    return enc
+    """The encoder of type ``tp`` (built once, compiled where it can be)."""
+    return _FAST.encoder(tp)
 
 
 def decoder_for(tp: Any) -> Decoder:
-    """The compiled decoder of type ``tp`` (cached)."""
-    dec = _decoders.get(tp)
-    if dec is None:
-        _codecs(tp)
-        dec = _decoders[tp]
-    return dec
+    """The decoder of type ``tp`` (built once, compiled where it can be)."""
+    return _FAST.decoder(tp)
+
+
+def reference_codec(cls: type) -> tuple[Encoder, Decoder]:
+    """The field-by-field encoder and decoder of ``cls``, all the way down
+    (no compiled path anywhere in it): the layout's definition."""
+    return _REFERENCE.encoder(cls), _REFERENCE.decoder(cls)
+
+
+def compiled_codec(cls: type) -> tuple[Encoder, Decoder]:
+    """The compiled encoder and decoder of dataclass ``cls`` alone, without
+    their fallback; the generated source is their ``source`` attribute."""
+    _FAST.encoder(cls)
+    return _compiled[cls]
