@@ -307,21 +307,7 @@ def _dataclass_codec(cls: type, reg: _Registry) -> tuple[Encoder, Decoder]:
     return _with_fast_paths(cls, enc, dec) if reg.compiled else (enc, dec)
 
 
-def _scalar_row(tp: Any) -> struct.Struct | None:
-    """One struct for a fixed array of scalars (a ``Vec2``), or None."""
-    if get_origin(tp) is not tuple:
-        return None
-    scalars = [_scalar_of(_unwrap(item)) for item in get_args(tp)]
-    if not scalars or None in scalars:
-        return None
-    return struct.Struct("<" + "".join(s.fmt for s in scalars))
-
-
 def _list_codec(item: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
-    row = _scalar_row(item)
-    if row is not None:
-        return _rows_codec(row)
-
     def enc(value: Any, out: list) -> None:
         e = reg.encoder(item)
         out.append(_U64.pack(len(value)))
@@ -342,28 +328,9 @@ def _list_codec(item: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
             items.append(v)
         return items, pos
 
-    return enc, dec
-
-
-def _rows_codec(row: struct.Struct) -> tuple[Encoder, Decoder]:
-    """A list of fixed arrays of scalars (waypoints, polygons): one struct per item."""
-    width = len(row.format) - 1
-
-    def enc(value: Any, out: list) -> None:
-        out.append(_U64.pack(len(value)))
-        try:
-            out.extend(row.pack(*v) for v in value)
-        except (struct.error, OverflowError, TypeError) as e:
-            raise LayoutError(f"a list item does not fit {width} {row.format[1:]!r} fields: {e}") from e
-
-    def dec(buf: memoryview, pos: int) -> tuple[Any, int]:
-        _need(buf, pos, 8)
-        (n,) = _U64.unpack_from(buf, pos)
-        pos += 8
-        _need(buf, pos, n * row.size)
-        end = pos + n * row.size
-        return list(row.iter_unpack(buf[pos:end])), end
-
+    row = _scalar_row(item)
+    if reg.compiled and row is not None:
+        return _rows_codec(row, enc, dec)
     return enc, dec
 
 
@@ -410,7 +377,8 @@ def _option_codec(inner: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
 # an encoder and a decoder compiled from the same annotations into Python
 # source, once: nested dataclasses and fixed arrays are inlined, and each run
 # of adjacent fixed-width fields is packed or unpacked by one struct (a
-# CameraFrame's format, intrinsics and pose: 15 numbers, one call). The
+# CameraFrame's format, intrinsics and pose: 15 numbers, one call); a list of
+# fixed arrays of numbers (waypoints) is one struct per item. The
 # compiled function runs first; if it raises anything at all, the
 # field-by-field codec runs again from the same position and raises its
 # precise error, so errors read the same whichever path found them.
@@ -474,6 +442,43 @@ def _unwrap(tp: Any) -> Any:
 def _fields(cls: type) -> list[tuple[str, Any]]:
     hints = typing.get_type_hints(cls, include_extras=True)
     return [(f.name, hints[f.name]) for f in dataclasses.fields(cls)]
+
+
+def _scalar_row(tp: Any) -> struct.Struct | None:
+    """One struct for a fixed array of scalars (a ``Vec2``), or None."""
+    if get_origin(tp) is not tuple:
+        return None
+    scalars = [_scalar_of(_unwrap(item)) for item in get_args(tp)]
+    if not scalars or None in scalars:
+        return None
+    return struct.Struct("<" + "".join(s.fmt for s in scalars))
+
+
+def _rows_codec(row: struct.Struct, enc: Encoder, dec: Decoder) -> tuple[Encoder, Decoder]:
+    """A list of fixed arrays of scalars (waypoints, polygons), one struct per
+    item; on any error, ``enc`` or ``dec`` (item by item) again, for its error."""
+
+    def rows_enc(value: Any, out: list) -> None:
+        mark = len(out)
+        try:
+            out.append(_U64.pack(len(value)))
+            out.extend([row.pack(*v) for v in value])
+        except Exception:
+            del out[mark:]
+            enc(value, out)
+
+    def rows_dec(buf: memoryview, pos: int) -> tuple[Any, int]:
+        try:
+            (n,) = _U64.unpack_from(buf, pos)
+            start = pos + 8
+            end = start + n * row.size
+            if end > len(buf):
+                raise TruncatedError("the body ends before its last field")
+            return list(row.iter_unpack(buf[start:end])), end
+        except Exception:
+            return dec(buf, pos)
+
+    return rows_enc, rows_dec
 
 
 def _compile_encoder(cls: type) -> Encoder:
