@@ -20,6 +20,7 @@ from detrive_sim.bev import BevGrid
 from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.mujoco import collect, expert, groundtruth, layout, route, suites
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
+from detrive_sim.mujoco.traffic import Lights
 from detrive_sim.mujoco.world import World
 from detrive_sim.runtime import Applied
 
@@ -35,6 +36,33 @@ def test_every_builtin_layout_builds_a_connected_lane_graph(name: str) -> None:
         for succ in lane.successors:
             gap = np.linalg.norm(lane.points[-1] - lay.lane(succ).points[0])
             assert gap < 0.6, (name, lane.id, succ, gap)
+
+
+def test_the_t_junction_gives_the_bar_one_phase_and_the_stem_the_other() -> None:
+    lay = layout.load("tjunction")
+    # By the heading of the traffic each light controls: eastwards and
+    # westwards on the bar, northwards up the stem.
+    by_heading = {round(math.degrees(light.heading)) % 360: light for light in lay.lights}
+    assert sorted(by_heading) == [0, 90, 180]
+    east, west, north = by_heading[0], by_heading[180], by_heading[90]
+    assert east.group == west.group != north.group
+    lights, green = Lights(lay), p.TrafficLightState.GREEN
+    states = [
+        (lights.state(east.id, t), lights.state(west.id, t), lights.state(north.id, t))
+        for t in np.arange(0.0, lights.cycle_s, 0.5)
+    ]
+    assert all(e == w for e, w, _ in states)
+    assert not any(e == green and n == green for e, _, n in states)
+    assert any(e == green for e, _, _ in states)
+    assert any(n == green for _, _, n in states)
+
+
+@pytest.mark.parametrize(
+    ("turn", "command"), [("stem-left", 3), ("stem-right", 4), ("bar-left", 3), ("bar-right", 4)]
+)
+def test_every_t_junction_route_turns_its_way(turn: str, command: int) -> None:
+    planned = route.plan(layout.load("tjunction"), list(suites.TJUNCTION_ROUTES[turn]))
+    assert set(np.unique(np.asarray(planned.commands)).tolist()) == {0, command}
 
 
 @pytest.mark.parametrize(

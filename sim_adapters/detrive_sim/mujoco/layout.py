@@ -403,6 +403,19 @@ def _intersection() -> dict[str, Any]:
     }
 
 
+def _tjunction() -> dict[str, Any]:
+    """A signalled T-junction: the bar runs west-east, the stem comes from the
+    south; the bar's two arms share a phase, the stem has the other (the
+    test town's two junctions are T-junctions of this kind)."""
+    arms = {"w": [-110, 0], "e": [110, 0], "s": [0, -110]}
+    return {
+        "name": "tjunction",
+        "nodes": [{"id": "x", "pos": [0, 0], "signal": True}]
+        + [{"id": k, "pos": v} for k, v in arms.items()],
+        "roads": [{"from": k, "to": "x", "lanes": 1} for k in arms],
+    }
+
+
 def _town() -> dict[str, Any]:
     spacing = 90
     nodes, roads = [], []
@@ -451,6 +464,7 @@ BUILTIN = {
     "straight": _straight,
     "curve": _curve,
     "intersection": _intersection,
+    "tjunction": _tjunction,
     "town": _town,
     "town2": _town2,
 }

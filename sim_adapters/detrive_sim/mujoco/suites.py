@@ -60,6 +60,13 @@ TOWN_ROUTES = {
     "town-cross": EgoRoute(("end2", "j02", "j12", "j11", "j10", "j20", "end3")),
 }
 
+TJUNCTION_ROUTES = {
+    "stem-left": ("s", "x", "w"),
+    "stem-right": ("s", "x", "e"),
+    "bar-left": ("e", "x", "s"),
+    "bar-right": ("w", "x", "s"),
+}
+
 
 def _base() -> list[Scenario]:
     s: list[Scenario] = []
@@ -107,6 +114,22 @@ def _base() -> list[Scenario]:
                     pedestrians=(PedestrianSpec(60.0, sudden=k % 2 == 1),),
                 )
             )
+        # The T-junction's four turns, two per seed: from the stem onto the
+        # bar and from the bar into the stem (the test town's two junctions).
+        for turn in (("stem-left", "bar-right"), ("stem-right", "bar-left"))[k % 2]:
+            s.append(
+                Scenario(
+                    f"tjunction-{turn}-{k}",
+                    "tjunction",
+                    (EgoRoute(TJUNCTION_ROUTES[turn]),),
+                    seed=500 + k,
+                    weather=w,
+                    npcs=4,
+                    lights_offset_s=3.0 * k,
+                    split="train",
+                    pedestrians=(PedestrianSpec(60.0, sudden=k % 4 >= 2),),
+                )
+            )
         for name, route in TOWN_ROUTES.items():
             s.append(
                 Scenario(
@@ -144,6 +167,18 @@ def _base() -> list[Scenario]:
                 weather=w,
                 npcs=4,
                 lights_offset_s=5.0 * k,
+                split="validation",
+            )
+        )
+        s.append(
+            Scenario(
+                f"val-tjunction-{k}",
+                "tjunction",
+                (EgoRoute(TJUNCTION_ROUTES[("stem-right", "bar-right", "bar-left")[k]]),),
+                seed=1500 + k,
+                weather=w,
+                npcs=4,
+                lights_offset_s=6.0 * k,
                 split="validation",
             )
         )
