@@ -399,7 +399,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
         "--data", parted.to_str().unwrap_or_default(), "--mix", "all",
         "--teacher", checkpoint.to_str().unwrap_or_default(),
         "--out", out.to_str().unwrap_or_default(),
-        "--iterations", "1", "--suite", "validation", "--scenario-stride", "12",
+        "--iterations", "1", "--suite", "validation", "--scenario-stride", "15",
         "--every", "4", "--max-steps", "40", "--epochs", "1", "--batch", "4",
     ])
     .map_err(|e| anyhow!(e))?;
@@ -415,7 +415,7 @@ fn training_is_deterministic_for_a_seed_and_a_resumed_run_continues() -> Result<
     assert_eq!(meta["teacher"], "rl-expert", "{meta:#}");
     assert_eq!(meta["student"], true, "{meta:#}");
     let outcomes: Value = serde_json::from_str(&std::fs::read_to_string(
-        iter.join("new/student_outcomes_part0of12.json"),
+        iter.join("new/student_outcomes_part0of15.json"),
     )?)?;
     assert_eq!(outcomes[0]["steps"], 40, "{outcomes:#}");
     assert_eq!(outcomes[0]["teacher_fell_back"], 0, "{outcomes:#}");
