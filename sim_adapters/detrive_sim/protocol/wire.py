@@ -121,25 +121,19 @@ class _Registry:
 
     def __init__(self, *, compiled: bool) -> None:
         self.compiled = compiled
-        self._encoders: dict[Any, Encoder] = {}
-        self._decoders: dict[Any, Decoder] = {}
+        self._codecs: dict[Any, tuple[Encoder, Decoder]] = {}
+
+    def codec(self, tp: Any) -> tuple[Encoder, Decoder]:
+        pair = self._codecs.get(tp)
+        if pair is None:
+            pair = self._codecs[tp] = _build(tp, self)
+        return pair
 
     def encoder(self, tp: Any) -> Encoder:
-        enc = self._encoders.get(tp)
-        if enc is None:
-            self._build(tp)
-            enc = self._encoders[tp]
-        return enc
+        return self.codec(tp)[0]
 
     def decoder(self, tp: Any) -> Decoder:
-        dec = self._decoders.get(tp)
-        if dec is None:
-            self._build(tp)
-            dec = self._decoders[tp]
-        return dec
-
-    def _build(self, tp: Any) -> None:
-        self._encoders[tp], self._decoders[tp] = _build(tp, self)
+        return self.codec(tp)[1]
 
 
 _FAST = _Registry(compiled=True)
@@ -637,7 +631,7 @@ def decoder_for(tp: Any) -> Decoder:
 def reference_codec(cls: type) -> tuple[Encoder, Decoder]:
     """The field-by-field encoder and decoder of ``cls``, all the way down
     (no compiled path anywhere in it): the layout's definition."""
-    return _REFERENCE.encoder(cls), _REFERENCE.decoder(cls)
+    return _REFERENCE.codec(cls)
 
 
 def compiled_codec(cls: type) -> tuple[Encoder, Decoder]:
