@@ -453,53 +453,84 @@ def _rows_codec(row: struct.Struct, enc: Encoder, dec: Decoder) -> tuple[Encoder
     item; on any error, ``enc`` or ``dec`` (item by item) again, for its error."""
 
     def rows_enc(value: Any, out: list) -> None:
+        out.append(_U64.pack(len(value)))
+        out.extend([row.pack(*v) for v in value])
+
+    def rows_dec(buf: memoryview, pos: int) -> tuple[Any, int]:
+        (n,) = _U64.unpack_from(buf, pos)
+        start = pos + 8
+        end = start + n * row.size
+        if end > len(buf):
+            raise TruncatedError("the body ends before its last field")
+        return list(row.iter_unpack(buf[start:end])), end
+
+    return _falling_back((rows_enc, rows_dec), (enc, dec))
+
+
+def _falling_back(fast: tuple[Encoder, Decoder], exact: tuple[Encoder, Decoder]) -> tuple[Encoder, Decoder]:
+    """``fast``, and on any exception ``exact`` again from the same place
+    (its output so far dropped), so that errors are ``exact``'s."""
+    fast_enc, fast_dec = fast
+    enc, dec = exact
+
+    def encode(value: Any, out: list) -> None:
         mark = len(out)
         try:
-            out.append(_U64.pack(len(value)))
-            out.extend([row.pack(*v) for v in value])
+            fast_enc(value, out)
         except Exception:
             del out[mark:]
             enc(value, out)
 
-    def rows_dec(buf: memoryview, pos: int) -> tuple[Any, int]:
+    def decode(buf: memoryview, pos: int) -> tuple[Any, int]:
         try:
-            (n,) = _U64.unpack_from(buf, pos)
-            start = pos + 8
-            end = start + n * row.size
-            if end > len(buf):
-                raise TruncatedError("the body ends before its last field")
-            return list(row.iter_unpack(buf[start:end])), end
+            return fast_dec(buf, pos)
         except Exception:
             return dec(buf, pos)
 
-    return rows_enc, rows_dec
+    return encode, decode
+
+
+class _Run:
+    """Adjacent fixed-width fields on their way into one struct: their format
+    codes and, per field, the expression or local name the code uses."""
+
+    def __init__(self) -> None:
+        self.codes: list[str] = []
+        self.names: list[str] = []
+
+    def add(self, code: str, name: str) -> str:
+        self.codes.append(code)
+        self.names.append(name)
+        return name
+
+    def take(self) -> tuple[struct.Struct, str] | None:
+        """The run's struct and its names, comma-separated; the run starts again empty."""
+        if not self.codes:
+            return None
+        run = struct.Struct("<" + "".join(self.codes)), ", ".join(self.names)
+        self.codes, self.names = [], []
+        return run
 
 
 def _compile_encoder(cls: type) -> Encoder:
     src = _Source()
-    fmt: list[str] = []
-    args: list[str] = []
+    run = _Run()
 
     def flush() -> None:
-        if fmt:
-            packer = src.bind(struct.Struct("<" + "".join(fmt)))
-            src.lines.append(f"out.append({packer}.pack({', '.join(args)}))")
-            fmt.clear()
-            args.clear()
+        if (taken := run.take()) is not None:
+            packer, args = taken
+            src.lines.append(f"out.append({src.bind(packer)}.pack({args}))")
 
     def emit(tp: Any, expr: str, inlining: frozenset) -> None:
         tp = _unwrap(tp)
         scalar = _scalar_of(tp)
         if scalar is not None:
-            fmt.append(scalar.fmt)
-            args.append(expr)
+            run.add(scalar.fmt, expr)
         elif tp is bool:
-            fmt.append("?")
-            args.append(expr)
+            run.add("?", expr)
         elif isinstance(tp, type) and issubclass(tp, enum.IntEnum):
             # A dict of the members' values: anything else is a KeyError.
-            fmt.append("I")
-            args.append(f"{src.bind({m.value: m.value for m in tp})}[{expr}]")
+            run.add("I", f"{src.bind({m.value: m.value for m in tp})}[{expr}]")
         elif get_origin(tp) is tuple:
             items = get_args(tp)
             names = [src.fresh() for _ in items]
@@ -520,22 +551,16 @@ def _compile_encoder(cls: type) -> Encoder:
 
 def _compile_decoder(cls: type) -> Decoder:
     src = _Source()
-    fmt: list[str] = []
-    targets: list[str] = []
+    run = _Run()
 
     def flush() -> None:
-        if fmt:
-            unpacker = struct.Struct("<" + "".join(fmt))
-            src.lines.append(f"{', '.join(targets)}, = {src.bind(unpacker)}.unpack_from(buf, pos)")
+        if (taken := run.take()) is not None:
+            unpacker, targets = taken
+            src.lines.append(f"{targets}, = {src.bind(unpacker)}.unpack_from(buf, pos)")
             src.lines.append(f"pos += {unpacker.size}")
-            fmt.clear()
-            targets.clear()
 
     def take(code: str) -> str:
-        name = src.fresh()
-        fmt.append(code)
-        targets.append(name)
-        return name
+        return run.add(code, src.fresh())
 
     def value_of(tp: Any, inlining: frozenset) -> str:
         """An expression for the value, over locals that the lines so far assign."""
@@ -565,24 +590,8 @@ def _compile_decoder(cls: type) -> Decoder:
 
 def _with_fast_paths(cls: type, enc: Encoder, dec: Decoder) -> tuple[Encoder, Decoder]:
     """``cls``'s compiled codec, falling back to ``enc`` and ``dec`` on any error."""
-    fast_enc, fast_dec = _compile_encoder(cls), _compile_decoder(cls)
-    _compiled[cls] = (fast_enc, fast_dec)
-
-    def encode(value: Any, out: list) -> None:
-        mark = len(out)
-        try:
-            fast_enc(value, out)
-        except Exception:
-            del out[mark:]
-            enc(value, out)
-
-    def decode(buf: memoryview, pos: int) -> tuple[Any, int]:
-        try:
-            return fast_dec(buf, pos)
-        except Exception:
-            return dec(buf, pos)
-
-    return encode, decode
+    _compiled[cls] = (_compile_encoder(cls), _compile_decoder(cls))
+    return _falling_back(_compiled[cls], (enc, dec))
 
 
 def _build(tp: Any, reg: _Registry) -> tuple[Encoder, Decoder]:
