@@ -15,7 +15,7 @@ from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
 from detrive_sim.mujoco.route import stops
 from detrive_sim.mujoco.suites import Scenario
-from detrive_sim.mujoco.world import GREEN_START_M, LIGHT_START_M, TURN_START_M, World
+from detrive_sim.mujoco.world import GREEN_START_M, LIGHT_START_M, PEDESTRIAN_AHEAD_M, TURN_START_M, World
 
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
@@ -60,7 +60,8 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     anywhere = World(straight, start="anywhere").egos[0]
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
     expected = (
-        "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals"
+        "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals, "
+        "mixed-pedestrians"
     )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
@@ -200,3 +201,37 @@ def test_a_mixed_signals_start_draws_the_green_start_a_fifth_of_the_time() -> No
     assert 3 <= kinds.count("green") <= 19, kinds
     assert 3 <= kinds.count("lights") <= 19, kinds
     assert kinds.count("other") >= 18, kinds
+
+
+def test_a_mixed_pedestrians_start_adds_a_sudden_pedestrian_ahead_in_half_the_worlds() -> None:
+    curve = suites.scenario("curve-0")  # no pedestrian of its own, as the test split's pedestrian routes
+    town = suites.scenario("town-cross-0")  # one of its own at 45 m
+    added = 0
+    for sc in [suites.with_seed(s, seed) for s in (curve, town) for seed in range(12)]:
+        world = World(sc, start="mixed-pedestrians")
+        same = World(sc, start="mixed-signals")  # the starts are those of mixed-signals
+        ego = world.egos[0]
+        assert ego.monitor.index == same.egos[0].monitor.index
+        assert world.lights.offset_s == same.lights.offset_s
+        own = same.pedestrians
+        assert [q.crossing.start.tolist() for q in world.pedestrians[: len(own)]] == [
+            q.crossing.start.tolist() for q in own
+        ]
+        extra = world.pedestrians[len(own) :]
+        assert len(extra) <= 1
+        if extra:
+            added += 1
+            crossing = extra[0].crossing
+            assert crossing.trigger_m is not None  # sudden: steps out as the car comes
+            middle = (crossing.start + crossing.end) / 2
+            at = float(ego.route.s[np.argmin(np.linalg.norm(ego.route.points - middle, axis=1))])
+            ahead = at - float(ego.route.s[ego.monitor.index])
+            assert PEDESTRIAN_AHEAD_M[0] - 15.0 <= ahead <= PEDESTRIAN_AHEAD_M[1] + 15.0, (sc.name, ahead)
+            # It is in the scene, stepped and seen like the scenario's own.
+            world.apply(0, p.Controls.BRAKE)
+            world.step()
+            assert len(world.actors()) == len(same.actors()) + 1
+        world.close()
+        same.close()
+    # 12 of 24 expected.
+    assert 5 <= added <= 19, added

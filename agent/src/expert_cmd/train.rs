@@ -71,8 +71,12 @@ pub struct TrainArgs {
     /// curriculum for going when it turns green), `route-start`, `mixed`
     /// (anywhere, turns or route-start drawn per route and round, each a
     /// third of the time: evaluation's starts and the turns in one run),
-    /// `mixed-lights` (one of those or lights, each a quarter), or
-    /// `mixed-signals` (one of those, lights or green, each a fifth).
+    /// `mixed-lights` (one of those or lights, each a quarter),
+    /// `mixed-signals` (one of those, lights or green, each a fifth), or
+    /// `mixed-pedestrians` (the starts of `mixed-signals` and, in half the
+    /// worlds, a sudden pedestrian crossing 35-80 m ahead of the start: a
+    /// curriculum for pedestrians, who otherwise cross only near a route's
+    /// own start).
     /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
     /// start.
     #[arg(long, value_enum)]
@@ -211,6 +215,9 @@ pub enum Start {
     /// Anywhere, turns, lights, green or the route's start, drawn per route
     /// and round.
     MixedSignals,
+    /// The starts of mixed-signals and, in half the worlds, a pedestrian
+    /// ahead.
+    MixedPedestrians,
 }
 
 impl Start {
@@ -225,6 +232,7 @@ impl Start {
             Start::Mixed => "mixed",
             Start::MixedLights => "mixed-lights",
             Start::MixedSignals => "mixed-signals",
+            Start::MixedPedestrians => "mixed-pedestrians",
         }
     }
 }

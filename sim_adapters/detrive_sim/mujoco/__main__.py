@@ -152,7 +152,9 @@ def parser() -> argparse.ArgumentParser:
         "or a light: anywhere), or standing 3.5-8 m before one with that light red for 0.5-3 s "
         "more (green: to go when it turns); mixed: route, anywhere or turns drawn per route, "
         "each a third of the time; mixed-lights: one of those or lights, each a quarter; "
-        "mixed-signals: one of those, lights or green, each a fifth",
+        "mixed-signals: one of those, lights or green, each a fifth; mixed-pedestrians: the "
+        "starts of mixed-signals and, in half the worlds, a sudden pedestrian crossing 35-80 m "
+        "ahead of the start",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

@@ -257,8 +257,11 @@ DRAWN_STARTS = {
     "mixed": MIXED_STARTS,
     "mixed-lights": (*MIXED_STARTS, "lights"),
     "mixed-signals": (*MIXED_STARTS, "lights", "green"),
+    "mixed-pedestrians": (*MIXED_STARTS, "lights", "green"),
 }
 """The starts that draw one of others per route and seed, and what they draw from."""
+PEDESTRIAN_STARTS = ("mixed-pedestrians",)
+"""The starts that also draw a pedestrian ahead of the start (``World``)."""
 STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 

@@ -26,7 +26,7 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import DRAWN_STARTS, STARTS, Scenario
+from .suites import DRAWN_STARTS, PEDESTRIAN_STARTS, STARTS, PedestrianSpec, Scenario
 from .traffic import (
     CYCLE_S,
     GREEN_S,
@@ -65,6 +65,11 @@ GREEN_PHASE_S = (CYCLE_S - 3.0, CYCLE_S - 0.5)
 with 0.5-3 s left, so that the ego, standing, sees it turn green."""
 LIGHT_STARTS = {"lights": (LIGHT_START_M, LIGHT_PHASE_S), "green": (GREEN_START_M, GREEN_PHASE_S)}
 """The starts at a signalled stop line: where before it, and the light's phase."""
+PEDESTRIAN_AHEAD_M = (35.0, 80.0)
+"""A drawn pedestrian (``mixed-pedestrians``) crosses route 0 this far past its
+first ego's start: beyond the 30 m at which a sudden one watches for a car."""
+PEDESTRIAN_SHARE = 0.5
+"""The share of ``mixed-pedestrians`` worlds that get a drawn pedestrian."""
 
 
 @dataclass
@@ -161,6 +166,18 @@ def _start_shift(
     return float(np.clip(turn - before - start_m - ahead_m, 0.0, None)), None
 
 
+def _drawn_pedestrians(route: Route, start_s: float, seed: list[int]) -> tuple[PedestrianSpec, ...]:
+    """``mixed-pedestrians``: in ``PEDESTRIAN_SHARE`` of the worlds, a sudden
+    pedestrian crossing ``PEDESTRIAN_AHEAD_M`` past ``start_s`` (route 0's
+    first ego), drawn from a generator of its own so that the starts are
+    those of ``mixed-signals``; it comes beside the scenario's own."""
+    rng = np.random.default_rng(seed)
+    if rng.random() >= PEDESTRIAN_SHARE:
+        return ()
+    at_m = min(start_s + float(rng.uniform(*PEDESTRIAN_AHEAD_M)), route.length_m - 20.0)
+    return (PedestrianSpec(at_m, sudden=True),)
+
+
 class World:
     """A scenario's world. ``vehicles`` egos; more than the scenario's routes
     start one behind the other on them. ``start`` (RL training, ``STARTS``)
@@ -175,8 +192,11 @@ class World:
     ``GREEN_PHASE_S`` of its cycle gone (about to turn green; the same
     rules); ``route`` keeps the route's own start; ``mixed`` draws one of
     route, anywhere and turns for the route, each a third of the time,
-    ``mixed-lights`` one of those and lights, each a quarter, and
-    ``mixed-signals`` one of those, lights and green, each a fifth."""
+    ``mixed-lights`` one of those and lights, each a quarter,
+    ``mixed-signals`` one of those, lights and green, each a fifth, and
+    ``mixed-pedestrians`` the starts of ``mixed-signals`` with, in half the
+    worlds, a sudden pedestrian crossing 35-80 m ahead of route 0's start
+    (``PEDESTRIAN_AHEAD_M``) besides the scenario's own."""
 
     def __init__(
         self,
@@ -217,11 +237,14 @@ class World:
             k = int(np.searchsorted(route.s, start_m))
             routes.append(route)
             starts.append((k, *route.points[k], route.heading(k)))
+        pedestrians = sc.pedestrians
+        if start in PEDESTRIAN_STARTS:
+            pedestrians += _drawn_pedestrians(routes[0], float(routes[0].s[starts[0][0]]), [sc.seed, 11])
         self.scene = scene_mod.build(
             self.layout,
             egos=[(x, y, yaw) for _, x, y, yaw in starts],
             npcs=sc.npcs,
-            pedestrians=len(sc.pedestrians),
+            pedestrians=len(pedestrians),
             weather=scene_mod.WEATHERS[sc.weather],
             seed=sc.seed,
             cache=CACHE,
@@ -269,7 +292,7 @@ class World:
                     break
             self.cars.append(car)
         self.pedestrians = []
-        for k, spec in enumerate(sc.pedestrians):
+        for k, spec in enumerate(pedestrians):
             route = routes[0]
             i = self._crossing_index(route, spec.at_m)
             lane = int(route.lanes[i])
