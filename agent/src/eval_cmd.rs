@@ -99,6 +99,15 @@ pub struct EvalArgs {
     /// End each route after this many steps (default: the leaderboard's own end rules).
     #[arg(long)]
     max_steps: Option<u64>,
+    /// Drive the suite this many times (the leaderboard's repetitions): the
+    /// first as it is, each further one with every scenario reseeded from
+    /// its seed and the repetition (other traffic; in MuJoCo also other
+    /// buildings and colours; the same routes, lights, weather and
+    /// pedestrians) and named `<scenario>-rep<k>`. The driving score is the
+    /// mean over every route driven; results.json adds each repetition's
+    /// figures, and the table prints them.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    repetitions: u32,
     /// The project's Python (default: .venv/bin/python beside the repository of this binary).
     #[arg(long)]
     python: Option<PathBuf>,
@@ -378,6 +387,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
     if let Some(n) = args.max_steps {
         sim.args(["--max-steps", &n.to_string()]);
     }
+    sim.args(["--repetitions", &args.repetitions.to_string()]);
     if rl_expert {
         sim.args(["--privileged", "bev,ego"]);
     }
@@ -435,6 +445,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "suite": if args.scenario.is_empty() { Value::from(args.suite.clone()) } else { Value::from(args.scenario.clone()) },
         "global": summary["global"],
         "routes": summary["routes"],
+        "repetitions": summary.get("repetitions").cloned().unwrap_or_else(|| serde_json::json!([])),
         "steps": summary["steps"],
         "fallbacks": summary["fallbacks"],
         "wall_time_s": started.elapsed().as_secs_f64(),
@@ -525,6 +536,16 @@ fn print_table(results: &Value) {
         g["infraction_penalty"].as_f64().unwrap_or(f64::NAN),
         g["km_driven"].as_f64().unwrap_or(f64::NAN)
     );
+    for r in results["repetitions"].as_array().into_iter().flatten() {
+        eprintln!(
+            "{:<28} {:>6.1} {:>6.1} {:>5.2}  ({:.2} km)",
+            format!("repetition {}", r["repetition"].as_u64().unwrap_or(0)),
+            r["driving_score"].as_f64().unwrap_or(f64::NAN),
+            r["route_completion"].as_f64().unwrap_or(f64::NAN),
+            r["infraction_penalty"].as_f64().unwrap_or(f64::NAN),
+            r["km_driven"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
     if let Some(per_km) = g["infractions_per_km"].as_object() {
         let shown: Vec<String> = per_km
             .iter()

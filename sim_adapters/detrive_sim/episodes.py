@@ -42,6 +42,8 @@ __all__ = [
     "chosen_scenarios",
     "cli_main",
     "parse_privileged",
+    "repeated",
+    "repetition_of",
     "reseeded",
     "run_episode",
     "serve_scenarios",
@@ -316,8 +318,21 @@ def summary(results: list[EpisodeResult]) -> dict[str, Any]:
         for agent, n in r.applied_by_agent.items():
             applied_by_agent[agent] = applied_by_agent.get(agent, 0) + n
     elapsed = sum(r.elapsed_s for r in results)
+    repetitions: dict[int, list[scoring.RouteScore]] = {}
+    for s in scores:
+        repetitions.setdefault(repetition_of(s.name), []).append(s)
+    by_repetition = (
+        {
+            "repetitions": [
+                {"repetition": k, **scoring.results(repetitions[k])["global"]} for k in sorted(repetitions)
+            ]
+        }
+        if len(repetitions) > 1
+        else {}
+    )
     return {
         **scoring.results(scores),
+        **by_repetition,
         "episodes": [r.to_json() for r in results],
         "steps": steps,
         "steps_per_s": steps / elapsed if elapsed > 0 else 0.0,
@@ -544,7 +559,33 @@ def chosen_scenarios(args: argparse.Namespace, suites: Any) -> list[Any]:
         chosen = [suites.with_seed(sc, args.seed) for sc in chosen]
     if args.reseed is not None:
         chosen = [suites.with_seed(sc, reseeded(sc, args.reseed)) for sc in chosen]
-    return chosen[: args.limit] if args.limit else chosen
+    chosen = chosen[: args.limit] if args.limit else chosen
+    return [repeated(sc, k) for k in range(1, args.repetitions + 1) for sc in chosen]
+
+
+REPETITION = "-rep"
+"""What names a repetition of a scenario (``--repetitions``): ``<name>-rep<k>``."""
+_REPETITION_ROUND = 1 << 20
+"""Repetition k's seed is ``reseeded(sc, _REPETITION_ROUND + k)``: never a training round's."""
+
+
+def repeated(sc: Any, k: int) -> Any:
+    """Repetition ``k`` (from 1) of scenario ``sc`` (``--repetitions``): the
+    first is ``sc`` itself, each further one ``sc`` with a seed drawn from
+    its own and ``k`` (other traffic, in MuJoCo other buildings and colours;
+    the same route, lights, weather and pedestrians),
+    named ``<name>-rep<k>``."""
+    if k == 1:
+        return sc
+    return replace(sc, name=f"{sc.name}{REPETITION}{k}", seed=reseeded(sc, _REPETITION_ROUND + k))
+
+
+def repetition_of(route: str) -> int:
+    """The repetition a route's name says it is (``repeated``): 1 without the suffix.
+    A vehicle's route (``<scenario>/<ego>``) is its scenario's."""
+    scenario = route.split("/")[0]
+    head, sep, k = scenario.rpartition(REPETITION)
+    return int(k) if sep and head and k.isdigit() else 1
 
 
 def reseeded(sc: Any, k: int) -> int:
@@ -557,8 +598,19 @@ def reseeded(sc: Any, k: int) -> int:
     return int(np.random.SeedSequence(words).generate_state(1)[0] >> 1)
 
 
+def _positive(text: str) -> int:
+    """An argparse type: an integer of at least 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}")
+    return n
+
+
 def add_seed_args(run: argparse.ArgumentParser) -> None:
-    """``--seed`` and ``--reseed`` of every adapter's ``run`` command."""
+    """``--seed``, ``--reseed`` and ``--repetitions`` of every adapter's ``run`` command."""
     seeds = run.add_mutually_exclusive_group()
     seeds.add_argument("--seed", type=int, help="override every scenario's seed")
     seeds.add_argument(
@@ -567,6 +619,16 @@ def add_seed_args(run: argparse.ArgumentParser) -> None:
         metavar="K",
         help="give every scenario a seed drawn from its own and K (RL training: each round "
         "of a world drives other traffic and other starts, and no two scenarios share a seed)",
+    )
+    run.add_argument(
+        "--repetitions",
+        type=_positive,
+        default=1,
+        metavar="N",
+        help="drive the chosen scenarios N times (the leaderboard's repetitions): the first "
+        "as they are, each further one with every scenario reseeded from its seed and the "
+        "repetition (other traffic) and named <name>-rep<k>; the summary adds each "
+        "repetition's global figures",
     )
 
 

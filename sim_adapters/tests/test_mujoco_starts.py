@@ -6,11 +6,12 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 
 import numpy as np
 import pytest
 
-from detrive_sim import episodes
+from detrive_sim import episodes, scoring
 from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
 from detrive_sim.mujoco.route import stops
@@ -91,7 +92,7 @@ def test_a_mixed_start_draws_each_kind_a_third_of_the_time() -> None:
 
 def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:
     train = suites.suite("train")
-    args = argparse.Namespace(scenario=None, suite="train", seed=None, reseed=3, limit=None)
+    args = argparse.Namespace(scenario=None, suite="train", seed=None, reseed=3, limit=None, repetitions=1)
     seeds = [sc.seed for sc in episodes.chosen_scenarios(args, suites)]
     assert len(set(seeds)) == len(train)  # --seed 3 gives all 72 one seed; their own: 32 seeds
     assert seeds == [episodes.reseeded(sc, 3) for sc in train]
@@ -99,6 +100,54 @@ def test_reseeding_gives_every_scenario_of_a_round_a_seed_of_its_own() -> None:
         sc.seed for sc in episodes.chosen_scenarios(argparse.Namespace(**{**vars(args), "reseed": 4}), suites)
     ]
     assert all(0 <= s < 2**31 for s in seeds)
+
+
+def test_repetitions_drive_the_suite_again_reseeded_and_named_apart() -> None:
+    validation = suites.suite("validation")
+    args = argparse.Namespace(
+        scenario=None, suite="validation", seed=None, reseed=None, limit=2, repetitions=3
+    )
+    chosen = episodes.chosen_scenarios(args, suites)
+    first, second = validation[:2]
+    assert [sc.name for sc in chosen] == [
+        first.name,
+        second.name,
+        f"{first.name}-rep2",
+        f"{second.name}-rep2",
+        f"{first.name}-rep3",
+        f"{second.name}-rep3",
+    ]
+    assert chosen[:2] == [first, second]  # the first repetition is the suite as it is
+    assert len({sc.seed for sc in chosen}) == 6
+    # The route, lights, weather and pedestrians stay; the seed (the traffic) changes.
+    assert chosen[2] == dataclasses.replace(first, name=f"{first.name}-rep2", seed=chosen[2].seed)
+    again = episodes.chosen_scenarios(args, suites)
+    assert [sc.seed for sc in again] == [sc.seed for sc in chosen]  # seeded
+    assert [episodes.repetition_of(sc.name) for sc in chosen] == [1, 1, 2, 2, 3, 3]
+    assert episodes.repetition_of(f"{first.name}-rep12/ego1") == 12
+    assert episodes.repetition_of("-rep2") == 1
+    assert episodes.repetition_of("val-rep") == 1
+    parser = argparse.ArgumentParser()
+    episodes.add_seed_args(parser)
+    assert parser.parse_args([]).repetitions == 1
+    for bad in ("0", "-1", "two"):
+        with pytest.raises(SystemExit):
+            parser.parse_args(["--repetitions", bad])
+
+
+def test_the_summary_scores_each_repetition_apart() -> None:
+    def score(name: str, ds: float) -> scoring.RouteScore:
+        return scoring.RouteScore(name, 100.0, 1.0, ds / 100.0, ds, 100.0, 0.0, "route_completed")
+
+    def result(*scores: scoring.RouteScore) -> episodes.EpisodeResult:
+        return episodes.EpisodeResult(scores[0].name, 0, 100, 1.0, list(scores))
+
+    once = episodes.summary([result(score("a", 100.0)), result(score("b", 50.0))])  # one repetition
+    assert "repetitions" not in once
+    first = [result(score("a", 100.0)), result(score("b", 50.0))]
+    twice = episodes.summary([*first, result(score("a-rep2", 60.0), score("b-rep2", 60.0))])
+    assert twice["global"]["driving_score"] == pytest.approx(67.5)
+    assert [(r["repetition"], r["driving_score"]) for r in twice["repetitions"]] == [(1, 75.0), (2, 60.0)]
 
 
 def _next_stop_line(world: World) -> tuple[float, int]:

@@ -128,6 +128,55 @@ fn a_checkpoint_drives_over_the_bridge_with_every_step_answered() -> Result<()> 
 }
 
 #[test]
+fn repetitions_drive_the_suite_again_and_score_each_repetition() -> Result<()> {
+    let (output, out) = eval(&[
+        "--policy",
+        "expert",
+        "--scenario",
+        "val-town-0",
+        "--max-steps",
+        "30",
+        "--repetitions",
+        "2",
+    ])?;
+    let results = results(&output, &out)?;
+    let routes: Vec<&str> = results["routes"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|r| r["route"].as_str())
+        .collect();
+    assert_eq!(routes, ["val-town-0", "val-town-0-rep2"], "{results:#}");
+    assert_eq!(results["steps"], 60);
+    let repetitions: Vec<u64> = results["repetitions"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|r| r["repetition"].as_u64())
+        .collect();
+    assert_eq!(repetitions, [1, 2], "{results:#}");
+    // Each repetition's figures are its own route's, here one route each.
+    for (k, route) in results["routes"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .enumerate()
+    {
+        assert_eq!(
+            results["repetitions"][k]["driving_score"], route["driving_score"],
+            "{results:#}"
+        );
+    }
+    assert!(out.join("plots/val-town-0-rep2.csv").is_file());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("repetition 2"));
+    // Zero repetitions is refused before anything starts.
+    let (output, _) = eval(&["--policy", "expert", "--repetitions", "0"])?;
+    assert!(!output.status.success());
+    assert!(String::from_utf8_lossy(&output.stderr).contains("--repetitions"));
+    Ok(())
+}
+
+#[test]
 fn a_missing_checkpoint_is_a_clear_error() -> Result<()> {
     let (output, _) = eval(&[
         "--policy",
