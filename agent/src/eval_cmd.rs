@@ -102,8 +102,9 @@ pub struct EvalArgs {
     /// Drive the suite this many times (the leaderboard's repetitions): the
     /// first as it is, each further one with every scenario reseeded from
     /// its seed and the repetition (other traffic; in MuJoCo also other
-    /// buildings and colours; the same routes, lights, weather and
-    /// pedestrians) and named `<scenario>-rep<k>`. The driving score is the
+    /// buildings and colours, and every pedestrian crossing up to 10 m
+    /// elsewhere at 0.8-1.2 times its pace; the same routes, lights and
+    /// weather) and named `<scenario>-rep<k>`. The driving score is the
     /// mean over every route driven; results.json adds each repetition's
     /// figures, and the table prints them.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]

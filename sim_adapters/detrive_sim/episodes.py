@@ -560,7 +560,7 @@ def chosen_scenarios(args: argparse.Namespace, suites: Any) -> list[Any]:
     if args.reseed is not None:
         chosen = [suites.with_seed(sc, reseeded(sc, args.reseed)) for sc in chosen]
     chosen = chosen[: args.limit] if args.limit else chosen
-    return [repeated(sc, k) for k in range(1, args.repetitions + 1) for sc in chosen]
+    return [repeated(sc, k, suites) for k in range(1, args.repetitions + 1) for sc in chosen]
 
 
 REPETITION = "-rep"
@@ -569,15 +569,16 @@ _REPETITION_ROUND = 1 << 20
 """Repetition k's seed is ``reseeded(sc, _REPETITION_ROUND + k)``: never a training round's."""
 
 
-def repeated(sc: Any, k: int) -> Any:
+def repeated(sc: Any, k: int, suites: Any) -> Any:
     """Repetition ``k`` (from 1) of scenario ``sc`` (``--repetitions``): the
-    first is ``sc`` itself, each further one ``sc`` with a seed drawn from
-    its own and ``k`` (other traffic, in MuJoCo other buildings and colours;
-    the same route, lights, weather and pedestrians),
-    named ``<name>-rep<k>``."""
+    first is ``sc`` itself, each further one the adapter's
+    ``suites.repeated`` of it, named ``<name>-rep<k>`` and seeded with a
+    draw from its own seed and ``k``: other traffic on the same route,
+    lights and weather (in MuJoCo also other buildings and colours, and
+    every pedestrian crossing at another point and pace)."""
     if k == 1:
         return sc
-    return replace(sc, name=f"{sc.name}{REPETITION}{k}", seed=reseeded(sc, _REPETITION_ROUND + k))
+    return suites.repeated(sc, f"{sc.name}{REPETITION}{k}", reseeded(sc, _REPETITION_ROUND + k))
 
 
 def repetition_of(route: str) -> int:
@@ -627,8 +628,8 @@ def add_seed_args(run: argparse.ArgumentParser) -> None:
         metavar="N",
         help="drive the chosen scenarios N times (the leaderboard's repetitions): the first "
         "as they are, each further one with every scenario reseeded from its seed and the "
-        "repetition (other traffic) and named <name>-rep<k>; the summary adds each "
-        "repetition's global figures",
+        "repetition (other traffic; in MuJoCo also every pedestrian crossing at another point "
+        "and pace) and named <name>-rep<k>; the summary adds each repetition's global figures",
     )
 
 

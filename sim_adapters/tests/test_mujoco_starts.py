@@ -119,8 +119,10 @@ def test_repetitions_drive_the_suite_again_reseeded_and_named_apart() -> None:
     ]
     assert chosen[:2] == [first, second]  # the first repetition is the suite as it is
     assert len({sc.seed for sc in chosen}) == 6
-    # The route, lights, weather and pedestrians stay; the seed (the traffic) changes.
-    assert chosen[2] == dataclasses.replace(first, name=f"{first.name}-rep2", seed=chosen[2].seed)
+    # The route, lights and weather stay; the seed (the traffic) changes.
+    assert chosen[2] == dataclasses.replace(
+        first, name=f"{first.name}-rep2", seed=chosen[2].seed, pedestrians=chosen[2].pedestrians
+    )
     again = episodes.chosen_scenarios(args, suites)
     assert [sc.seed for sc in again] == [sc.seed for sc in chosen]  # seeded
     assert [episodes.repetition_of(sc.name) for sc in chosen] == [1, 1, 2, 2, 3, 3]
@@ -133,6 +135,48 @@ def test_repetitions_drive_the_suite_again_reseeded_and_named_apart() -> None:
     for bad in ("0", "-1", "two"):
         with pytest.raises(SystemExit):
             parser.parse_args(["--repetitions", bad])
+
+
+def test_a_repetition_moves_every_pedestrian_crossing_and_its_pace() -> None:
+    from detrive_sim.mujoco.suites import REPEATED_CROSSING_MOVE_M, REPEATED_PACE
+
+    routes = [sc for split in ("validation", "test") for sc in suites.suite(split) if sc.pedestrians]
+    assert len(routes) == 12  # six pedestrian routes in each split
+    moved = []
+    for sc in routes:
+        first = World(sc)
+        at_first = [_crossing_along(first, q) for q in first.pedestrians]
+        first.close()
+        for k in (2, 3):
+            rep = episodes.repeated(sc, k, suites)
+            assert rep == episodes.repeated(sc, k, suites)  # seeded
+            assert (rep.layout, rep.routes, rep.weather, rep.lights_offset_s) == (
+                sc.layout,
+                sc.routes,
+                sc.weather,
+                sc.lights_offset_s,
+            )
+            for ped, own in zip(rep.pedestrians, sc.pedestrians, strict=True):
+                assert ped.at_m == own.at_m
+                assert REPEATED_CROSSING_MOVE_M[0] <= ped.moved_m <= REPEATED_CROSSING_MOVE_M[1]
+                assert REPEATED_PACE[0] <= ped.speed_mps / own.speed_mps <= REPEATED_PACE[1]
+                assert REPEATED_PACE[0] <= ped.wait_s / own.wait_s <= REPEATED_PACE[1]
+                assert (ped.sudden, ped.trigger_m) == (own.sudden, own.trigger_m)
+            world = World(rep)  # every repetition's crossing fits its route
+            for q, at, ped in zip(world.pedestrians, at_first, rep.pedestrians, strict=True):
+                moved.append((_crossing_along(world, q) - at, ped.moved_m))
+            world.close()
+    # Every crossing moves by its draw, one way or the other (where the road has no
+    # room one way), within the route's point spacing and the crossing's snap to the road.
+    for d, draw in moved:
+        assert abs(abs(d) - abs(draw)) <= 2.0, moved
+
+
+def _crossing_along(world: World, ped) -> float:
+    """How far along ego 0's route a pedestrian's crossing lies (m)."""
+    route = world.egos[0].route
+    middle = (ped.crossing.start + ped.crossing.end) / 2
+    return float(route.s[np.argmin(np.linalg.norm(route.points - middle, axis=1))])
 
 
 def test_the_summary_scores_each_repetition_apart() -> None:

@@ -5,6 +5,7 @@ expert on the validation suite."""
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 
@@ -12,8 +13,8 @@ import numpy as np
 import pytest
 from helpers import drive, only
 
+from detrive_sim import episodes, scoring
 from detrive_sim import protocol as p
-from detrive_sim import scoring
 from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.sumo import camera, network, route, suites
 from detrive_sim.sumo.world import SumoWorld
@@ -103,6 +104,17 @@ def test_suites_are_deterministic_and_the_test_network_is_held_out() -> None:
     for split in suites.SUITES:
         routes = [r for sc in suites.suite(split) for r in sc.routes]
         assert len(routes) == len(set(routes)), split
+
+
+def test_a_repetition_reseeds_the_traffic_and_keeps_the_route() -> None:
+    first = suites.suite("validation")[0]
+    second, third = (episodes.repeated(first, k, suites) for k in (2, 3))
+    assert episodes.repeated(first, 1, suites) is first
+    assert (second.name, third.name) == (f"{first.name}-rep2", f"{first.name}-rep3")
+    assert len({first.seed, second.seed, third.seed}) == 3
+    assert all(0 <= sc.seed < 2**31 for sc in (second, third))  # SUMO's --seed range
+    assert second == dataclasses.replace(first, name=second.name, seed=second.seed)
+    assert episodes.repeated(first, 2, suites) == second  # seeded
 
 
 # --- the camera -----------------------------------------------------------------------

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-__all__ = ["STARTS", "SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "scenario", "suite"]
+import numpy as np
+
+__all__ = ["STARTS", "SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "repeated", "scenario", "suite"]
 
 
 @dataclass(frozen=True)
@@ -35,6 +37,9 @@ class PedestrianSpec:
     trigger_m: float = 30.0
     speed_mps: float = 1.6
     wait_s: float = 3.0
+    moved_m: float = 0.0
+    """A repetition's move of the crossing along the route from where ``at_m``
+    puts it (``repeated``; the world keeps it where a crossing fits)."""
 
 
 @dataclass(frozen=True)
@@ -284,3 +289,33 @@ def suite(split: str) -> list[Scenario]:
 
 def with_seed(sc: Scenario, seed: int) -> Scenario:
     return replace(sc, seed=seed)
+
+
+REPEATED_CROSSING_MOVE_M = (-10.0, 10.0)
+"""A repetition moves each pedestrian's crossing this far along the route (``repeated``)."""
+REPEATED_PACE = (0.8, 1.2)
+"""A repetition scales each pedestrian's walking speed and its timer's wait by a draw from this."""
+
+
+def repeated(sc: Scenario, name: str, seed: int) -> Scenario:
+    """A further repetition of ``sc`` (``--repetitions``), named ``name``:
+    seeded ``seed`` (other traffic, buildings and colours) and with every
+    pedestrian crossing elsewhere and at another pace, drawn from ``seed``:
+    its crossing moved by a draw from ``REPEATED_CROSSING_MOVE_M`` along the
+    route (``PedestrianSpec.moved_m``; where the road has no room that way,
+    the other way), its speed and a timed pedestrian's wait each scaled by a
+    draw from ``REPEATED_PACE``. A
+    sudden pedestrian therefore steps out at another point and another
+    moment, so a hit in one repetition says nothing of the next. The route,
+    lights and weather stay."""
+    rng = np.random.default_rng([seed, 13])
+    pedestrians = tuple(
+        replace(
+            ped,
+            moved_m=float(rng.uniform(*REPEATED_CROSSING_MOVE_M)),
+            speed_mps=ped.speed_mps * float(rng.uniform(*REPEATED_PACE)),
+            wait_s=ped.wait_s * float(rng.uniform(*REPEATED_PACE)),
+        )
+        for ped in sc.pedestrians
+    )
+    return replace(sc, name=name, seed=seed, pedestrians=pedestrians)

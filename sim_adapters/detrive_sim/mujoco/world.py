@@ -295,6 +295,8 @@ class World:
         for k, spec in enumerate(pedestrians):
             route = routes[0]
             i = self._crossing_index(route, spec.at_m)
+            if spec.moved_m:
+                i = self._moved_crossing(route, i, spec.moved_m)
             lane = int(route.lanes[i])
             lane_s = float(
                 np.argmin(np.linalg.norm(self.layout.lane(lane).points - route.points[i], axis=1)) * STEP_M
@@ -334,6 +336,18 @@ class World:
             if 12.0 / STEP_M < k < len(lane.points) - 16.0 / STEP_M:
                 return int(i)
         raise ValueError(f"route of {self.scenario.name} has no room for a pedestrian crossing")
+
+    def _moved_crossing(self, route: Route, i: int, moved_m: float) -> int:
+        """Crossing point ``i`` moved ``moved_m`` along the route (a repetition's
+        draw) to the nearest point where a crossing fits; where that is ``i``
+        itself or further than the move (no room that way: ``i`` lies at an
+        end of the road's room for crossings), the same distance the other
+        way; where neither has room, ``i``."""
+        for move in (moved_m, -moved_m):
+            j = self._crossing_index(route, float(route.s[i]) + move)
+            if j != i and abs(float(route.s[j] - route.s[i])) <= abs(move) + 2 * STEP_M:
+                return j
+        return i
 
     def _index_geoms(self) -> None:
         """What each geom belongs to: for collisions, and the geoms of each actor for image boxes."""

@@ -119,3 +119,9 @@ def scenario(name: str) -> Scenario:
 
 def with_seed(sc: Scenario, seed: int) -> Scenario:
     return replace(sc, seed=seed)
+
+
+def repeated(sc: Scenario, name: str, seed: int) -> Scenario:
+    """A further repetition of ``sc`` (``--repetitions``), named ``name`` and
+    seeded ``seed``: other traffic on the same network and route."""
+    return replace(sc, name=name, seed=seed)
