@@ -281,6 +281,56 @@ def test_a_teacher_rollout_labels_with_its_own_drive_and_puts_the_world_back() -
     assert (world.ego_pose(0)[0].tolist(), world.time_s, world.egos[0].monitor.index) == before
 
 
+class _ScriptedDriver(_ScriptedTeacher):
+    """The agent over Zenoh of ``collect_student`` with ``teacher=True``, as a
+    stand-in: it drives with fixed controls and sees the camera too."""
+
+    world = p.WorldId("collect")
+
+    def publish_step(self, *, header, cameras, speed, route) -> None:
+        assert len(cameras) == 1
+        self.header = header
+        self.steps.append((header.episode, header.step))
+
+
+def test_a_teachers_demonstration_ends_at_its_first_collision() -> None:
+    # Steering right with the throttle on, the car leaves the road and hits
+    # a building on the straight: the first collision is at step 123
+    # (measured), and it stays against the wall.
+    sc = suites.scenario("straight-lanes-0")
+    into_the_wall = p.Controls(0.35, 0.6, 0.0)
+    kwargs = {"world_id": "collect", "every": 2, "factor": 2, "max_steps": 400, "teacher": True}
+    stopped, ended = collect.collect_student(
+        _ScriptedDriver(into_the_wall), sc, 0, stop_at_collision=True, **kwargs
+    )
+    kept, drove_on = collect.collect_student(_ScriptedDriver(into_the_wall), sc, 0, **kwargs)
+    assert (ended["end"], ended["collisions"]) == ("collision", 1), ended
+    hit = ended["steps"] - 1  # the drive ends with the step of the collision
+    assert (drove_on["steps"], drove_on["end"]) == (400, "aborted")
+    assert drove_on["collisions"] >= 1
+    # The same drive up to the collision; then no sample whose 2 s of future
+    # reaches past it (the last one's ends with the collision's step), where
+    # the drive on labels the standing against the wall.
+    last = collect.LABEL_STEPS[-1]
+    assert [x.step for x in stopped] == list(range(0, hit + 1 - last + 1, 2))
+    assert [x.step for x in kept[: len(stopped)]] == [x.step for x in stopped]
+    for a, b in zip(stopped, kept, strict=False):
+        assert np.array_equal(a.waypoints, b.waypoints)
+        assert a.controls == b.controls
+    standing = [x for x in kept if x.step > hit + 20]
+    assert standing
+    assert all(np.abs(x.waypoints).max() < 0.5 for x in standing)  # "stand", throttle on
+    assert all(x.controls[1] > 0.5 for x in standing)
+
+
+def test_keeping_the_drive_after_a_collision_is_only_for_the_rl_experts_collection(tmp_path) -> None:
+    for argv in (["--keep-after-collision"], ["--student", "--keep-after-collision"]):
+        with pytest.raises(SystemExit) as refused:
+            collect.main([*argv, "--out", str(tmp_path)])
+        assert refused.value.code == 2
+    assert not any(tmp_path.iterdir())  # refused before anything was written
+
+
 def test_crossing_a_stop_line_on_red_is_exactly_one_red_light() -> None:
     world = World(Scenario("t-red", "intersection", (EgoRoute(("s", "x", "n")),), seed=1))
     world.lights.state = lambda light, t: p.TrafficLightState.RED  # forced: every light red

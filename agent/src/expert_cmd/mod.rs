@@ -33,8 +33,10 @@ pub enum ExpertCommand {
     /// --teacher agent`), which publishes the bird's-eye view and ego state,
     /// and drives it with the expert of --checkpoint from this process. Each
     /// recorded state is labelled with the expert's applied controls and its
-    /// own logged future positions (4 waypoints, 0.5 s apart); shards in the
-    /// layout `detrive train` reads, one per scenario, in --out.
+    /// own logged future positions (4 waypoints, 0.5 s apart); a route's
+    /// drive ends at the expert's first collision (--keep-after-collision
+    /// drives on); shards in the layout `detrive train` reads, one per
+    /// scenario, in --out.
     ///
     /// Example: `detrive expert collect --checkpoint runs/expert/last.safetensors --out data/rl-train`
     Collect(CollectArgs),
@@ -76,6 +78,14 @@ pub struct CollectArgs {
     /// End a route after N steps.
     #[arg(long, default_value_t = 1500)]
     max_steps: u32,
+    /// Drive and record on after the expert's first collision of a route.
+    /// By default its demonstration of the route ends there, with the
+    /// samples of the 2 s before it (their future runs into the
+    /// collision): an expert pinned against what it hit stands with the
+    /// throttle on through green phases, and its logged future teaches
+    /// the student to stand.
+    #[arg(long)]
+    keep_after_collision: bool,
     /// Collectors run at once, each on every N-th scenario with its own
     /// world and its own copy of the expert (one per core is about right;
     /// the shards are the same whatever the count).
@@ -149,6 +159,9 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
             .args(["--max-steps", &args.max_steps.to_string()])
             .arg("--out")
             .arg(&out);
+        if args.keep_after_collision {
+            collector.arg("--keep-after-collision");
+        }
         if args.scenario.is_empty() {
             collector.args(["--suite", &args.suite]);
         }

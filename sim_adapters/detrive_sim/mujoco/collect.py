@@ -225,6 +225,7 @@ def collect_student(
     max_steps: int,
     teacher: bool = False,
     rollouts: Simulator | None = None,
+    stop_at_collision: bool = False,
 ) -> tuple[list[Sample], dict]:
     """DAgger: the student (an agent over Zenoh) drives; every recorded state is
     labelled by the expert's rollout from that state: the rule-based
@@ -235,7 +236,14 @@ def collect_student(
 
     ``teacher``: the agent over Zenoh is the teacher instead (the RL expert,
     which reads the bird's-eye view and ego state published for it): its
-    applied controls and its own logged future positions are the labels."""
+    applied controls and its own logged future positions are the labels.
+
+    ``stop_at_collision``: the drive ends at the step of its first
+    collision (outcome ``end``: ``collision``), and with it the samples: a
+    teacher pinned against what it hit stands on with the throttle on
+    through green phases, and its logged future says "stand"; the samples
+    of the last 2 s before the collision have no future to label them and
+    are dropped with it."""
     world = World(sc)
     source = world.privileged(("bev", "ego")) if teacher else None
     seen_by_teacher = world.privileged(("bev", "ego")) if rollouts is not None else None
@@ -303,8 +311,13 @@ def collect_student(
             samples[-1].controls = (c.steer, c.throttle, c.brake)
         world.apply(0, applied.controls)
         events = world.step()[0]
-        collisions += sum(isinstance(e, p.Collision) for e in events)
+        hits = sum(isinstance(e, p.Collision) for e in events)
+        collisions += hits
+        if stop_at_collision and hits:
+            break
     outcome = route_outcome(world, sc.name, collisions)
+    if stop_at_collision and collisions:
+        outcome["end"] = "collision"
     if rollouts is not None:
         outcome["teacher_fell_back"] = rollouts_fell_back
     xy, yaw = world.ego_pose(0)
@@ -420,6 +433,13 @@ def main(argv: list[str] | None = None) -> int:
         "controls and its positions are the labels, then the world is put back",
     )
     ap.add_argument(
+        "--keep-after-collision",
+        action="store_true",
+        help="with --teacher agent: drive and record on after the teacher's first collision of a "
+        "route (by default its demonstration of the route ends there, and with it the samples of "
+        "the 2 s before: a teacher pinned against what it hit teaches standing)",
+    )
+    ap.add_argument(
         "--teacher-world",
         default="dagger-teacher",
         help="with --teacher agent-rollout: the world id the teacher serves (a camera-less ego0)",
@@ -429,6 +449,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--wait-agents-s", type=float, default=120.0)
     add_zenoh_args(ap)
     args = ap.parse_args(argv)
+    if args.keep_after_collision and not (args.student and args.teacher == "agent"):
+        ap.error("--keep-after-collision is for --student --teacher agent (the RL expert drives)")
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     scenarios = [suites.scenario(n) for n in args.scenario] if args.scenario else suites.suite(args.suite)
     k, n = (int(v) for v in args.part.split("/"))
@@ -527,6 +549,7 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
                     max_steps=args.max_steps,
                     teacher=args.teacher == "agent",
                     rollouts=teacher,
+                    stop_at_collision=args.teacher == "agent" and not args.keep_after_collision,
                 )
                 outcomes.append(outcome)
                 if samples:
