@@ -142,8 +142,6 @@ def test_keeping_the_drive_after_a_collision_is_only_for_the_rl_experts_collecti
 def test_collected_shards_hold_the_visible_boxes_of_each_sample(tmp_path) -> None:
     from safetensors.numpy import load_file
 
-    from detrive_sim.mujoco import collect
-
     sc = Scenario("t-collect", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=3)
     samples, steps = collect.collect_scenario(
         sc, every=5, factor=2, noise_rate=0.0, rng=np.random.default_rng(0), max_steps=80
@@ -167,8 +165,6 @@ def test_collected_shards_hold_the_visible_boxes_of_each_sample(tmp_path) -> Non
 
 
 def test_a_route_outcome_names_how_the_route_ended() -> None:
-    from detrive_sim.mujoco import collect
-
     world = World(Scenario("t-outcome", "straight", (EgoRoute(("a", "b"), lane=1),), seed=6, npcs=0))
     assert collect.route_outcome(world, "t", 0)["end"] == "aborted", "not ended yet"
     # Every reason by its own name, the first (0) included.
