@@ -16,7 +16,15 @@ from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
 from detrive_sim.mujoco.route import stops
 from detrive_sim.mujoco.suites import Scenario
-from detrive_sim.mujoco.world import GREEN_START_M, LIGHT_START_M, PEDESTRIAN_AHEAD_M, TURN_START_M, World
+from detrive_sim.mujoco.traffic import Crossing, Pedestrian
+from detrive_sim.mujoco.world import (
+    GREEN_START_M,
+    LIGHT_START_M,
+    NEAR_STEP_OUT_M,
+    PEDESTRIAN_AHEAD_M,
+    TURN_START_M,
+    World,
+)
 
 
 def test_a_random_start_is_seeded_leaves_room_ahead_and_keeps_the_queue() -> None:
@@ -62,7 +70,7 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
     expected = (
         "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals, "
-        "mixed-pedestrians"
+        "mixed-pedestrians, mixed-pedestrians-near$"
     )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
@@ -328,3 +336,43 @@ def test_a_mixed_pedestrians_start_adds_a_sudden_pedestrian_ahead_in_half_the_wo
         same.close()
     # 12 of 24 expected.
     assert 5 <= added <= 19, added
+
+
+def test_a_mixed_pedestrians_near_start_makes_sudden_pedestrians_step_out_for_a_slow_car_nearby() -> None:
+    town = suites.scenario("town-cross-0")  # one sudden pedestrian of its own at 45 m
+    near_seen = 0
+    for sc in [suites.with_seed(town, seed) for seed in range(6)]:
+        near = World(sc, start="mixed-pedestrians-near")
+        plain = World(sc, start="mixed-pedestrians")  # the same worlds, the same pedestrians
+        assert [q.crossing.start.tolist() for q in near.pedestrians] == [
+            q.crossing.start.tolist() for q in plain.pedestrians
+        ]
+        for q, r in zip(near.pedestrians, plain.pedestrians, strict=True):
+            sudden = q.crossing.trigger_m is not None
+            assert q.crossing.step_out_m == (NEAR_STEP_OUT_M if sudden else None)
+            assert r.crossing.step_out_m is None
+            near_seen += sudden
+        near.close()
+        plain.close()
+    assert near_seen >= 6  # the scenario's own in every world, and drawn ones besides
+
+    def steps_out(step_out_m: float | None, before_m: float, speed_mps: float) -> bool:
+        """Whether a pedestrian on the kerb at (0, 0), crossing along +y, steps out for a car
+        ``before_m`` before the crossing in the lane whose centre it walks to."""
+        crossing = Crossing(
+            np.array([0.0, 0.0]), np.array([0.0, 10.0]), speed_mps=2.56, trigger_m=30.0, step_out_m=step_out_m
+        )
+        pedestrian = Pedestrian(0, crossing)
+        pedestrian.step(0.05, [(np.array([-before_m, crossing.reach_m]), speed_mps)])
+        return pedestrian.walking
+
+    # A creep of 2 m/s never meets the pedestrian in its lane (3.55 m at 2.56 m/s): it stays on
+    # the kerb however near the car comes, unless it also steps out for a car within 8 m.
+    assert not any(steps_out(None, before, 2.0) for before in (0.0, 1.0, 3.0, 7.0))
+    assert steps_out(NEAR_STEP_OUT_M, 7.0, 2.0)
+    assert steps_out(NEAR_STEP_OUT_M, 0.0, 2.0)
+    assert not steps_out(NEAR_STEP_OUT_M, 7.5, 2.0)  # 8.3 m from the kerb
+    # A car that would meet it makes it step out as before, near or not.
+    assert steps_out(None, 12.0, 8.0)
+    assert steps_out(NEAR_STEP_OUT_M, 12.0, 8.0)
+    assert not steps_out(NEAR_STEP_OUT_M, 20.0, 8.0)

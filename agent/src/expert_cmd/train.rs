@@ -76,7 +76,10 @@ pub struct TrainArgs {
     /// `mixed-pedestrians` (the starts of `mixed-signals` and, in half the
     /// worlds, a sudden pedestrian crossing 35-80 m ahead of the start: a
     /// curriculum for pedestrians, who otherwise cross only near a route's
-    /// own start).
+    /// own start), or `mixed-pedestrians-near` (those, with every sudden
+    /// pedestrian also stepping out for a car within 8 m, however slow: a
+    /// sudden pedestrian otherwise stays on the kerb for a car slower than
+    /// 2.1 m/s, and a creep past it is never tested).
     /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
     /// start.
     #[arg(long, value_enum)]
@@ -218,6 +221,9 @@ pub enum Start {
     /// The starts of mixed-signals and, in half the worlds, a pedestrian
     /// ahead.
     MixedPedestrians,
+    /// Those, with every sudden pedestrian also stepping out for a car
+    /// within 8 m, however slow.
+    MixedPedestriansNear,
 }
 
 impl Start {
@@ -233,6 +239,7 @@ impl Start {
             Start::MixedLights => "mixed-lights",
             Start::MixedSignals => "mixed-signals",
             Start::MixedPedestrians => "mixed-pedestrians",
+            Start::MixedPedestriansNear => "mixed-pedestrians-near",
         }
     }
 }

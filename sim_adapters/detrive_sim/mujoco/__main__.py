@@ -154,7 +154,8 @@ def parser() -> argparse.ArgumentParser:
         "each a third of the time; mixed-lights: one of those or lights, each a quarter; "
         "mixed-signals: one of those, lights or green, each a fifth; mixed-pedestrians: the "
         "starts of mixed-signals and, in half the worlds, a sudden pedestrian crossing 35-80 m "
-        "ahead of the start",
+        "ahead of the start; mixed-pedestrians-near: those, with every sudden pedestrian also "
+        "stepping out for a car within 8 m, however slow",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

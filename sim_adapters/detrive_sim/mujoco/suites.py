@@ -263,10 +263,14 @@ DRAWN_STARTS = {
     "mixed-lights": (*MIXED_STARTS, "lights"),
     "mixed-signals": (*MIXED_STARTS, "lights", "green"),
     "mixed-pedestrians": (*MIXED_STARTS, "lights", "green"),
+    "mixed-pedestrians-near": (*MIXED_STARTS, "lights", "green"),
 }
 """The starts that draw one of others per route and seed, and what they draw from."""
-PEDESTRIAN_STARTS = ("mixed-pedestrians",)
+PEDESTRIAN_STARTS = ("mixed-pedestrians", "mixed-pedestrians-near")
 """The starts that also draw a pedestrian ahead of the start (``World``)."""
+NEAR_STEP_OUT_STARTS = ("mixed-pedestrians-near",)
+"""The starts whose sudden pedestrians also step out for a slow car that comes
+near (``World``, ``Crossing.step_out_m``)."""
 STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 

@@ -111,6 +111,10 @@ class Crossing:
     trigger_m: float | None = None
     """Sudden crossing: step out when an ego vehicle within this distance would reach the
     crossing just as the pedestrian reaches its lane (else walk on a timer)."""
+    step_out_m: float | None = None
+    """Sudden crossing: also step out when an ego vehicle comes this near, however
+    slow (RL training's ``mixed-pedestrians-near``); else a car too slow to meet
+    the pedestrian in its lane never makes it step out."""
     reach_m: float = LANE_WIDTH_M / 2 + 1.8
     """Walk from the start to the centre of the nearest lane."""
     wait_s: float = 4.0
@@ -138,6 +142,8 @@ class Pedestrian:
         c = self.crossing
         assert c.trigger_m is not None
         distance = float(np.linalg.norm(ego_xy - self.position()))
+        if c.step_out_m is not None and distance <= c.step_out_m:
+            return True
         if distance > c.trigger_m:
             return False
         return distance / max(ego_speed, 1.0) <= c.reach_m / c.speed_mps + 0.3
