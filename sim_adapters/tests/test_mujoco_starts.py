@@ -70,7 +70,7 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
     expected = (
         "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals, "
-        "mixed-pedestrians, mixed-pedestrians-near$"
+        "mixed-pedestrians, mixed-pedestrians-near, mixed-pedestrians-half-near$"
     )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
@@ -355,6 +355,20 @@ def test_a_mixed_pedestrians_near_start_makes_sudden_pedestrians_step_out_for_a_
         near.close()
         plain.close()
     assert near_seen >= 6  # the scenario's own in every world, and drawn ones besides
+    # mixed-pedestrians-half-near: the same pedestrians, stepping out near in half the worlds.
+    near_worlds = 0
+    for sc in [suites.with_seed(town, seed) for seed in range(40)]:
+        half = World(sc, start="mixed-pedestrians-half-near")
+        plain = World(sc, start="mixed-pedestrians")
+        assert [q.crossing.start.tolist() for q in half.pedestrians] == [
+            q.crossing.start.tolist() for q in plain.pedestrians
+        ]
+        steps = {q.crossing.step_out_m for q in half.pedestrians if q.crossing.trigger_m is not None}
+        assert steps in ({None}, {NEAR_STEP_OUT_M})  # all of a world's sudden pedestrians or none
+        near_worlds += steps == {NEAR_STEP_OUT_M}
+        half.close()
+        plain.close()
+    assert 10 <= near_worlds <= 30, near_worlds  # 20 of 40 expected
 
     def steps_out(step_out_m: float | None, before_m: float, speed_mps: float) -> bool:
         """Whether a pedestrian on the kerb at (0, 0), crossing along +y, steps out for a car

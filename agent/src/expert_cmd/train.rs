@@ -79,7 +79,8 @@ pub struct TrainArgs {
     /// own start), or `mixed-pedestrians-near` (those, with every sudden
     /// pedestrian also stepping out for a car within 8 m, however slow: a
     /// sudden pedestrian otherwise stays on the kerb for a car slower than
-    /// 2.1 m/s, and a creep past it is never tested).
+    /// 2.1 m/s, and a creep past it is never tested), or
+    /// `mixed-pedestrians-half-near` (the same in half the worlds).
     /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
     /// start.
     #[arg(long, value_enum)]
@@ -224,6 +225,8 @@ pub enum Start {
     /// Those, with every sudden pedestrian also stepping out for a car
     /// within 8 m, however slow.
     MixedPedestriansNear,
+    /// The same in half the worlds.
+    MixedPedestriansHalfNear,
 }
 
 impl Start {
@@ -240,6 +243,7 @@ impl Start {
             Start::MixedSignals => "mixed-signals",
             Start::MixedPedestrians => "mixed-pedestrians",
             Start::MixedPedestriansNear => "mixed-pedestrians-near",
+            Start::MixedPedestriansHalfNear => "mixed-pedestrians-half-near",
         }
     }
 }

@@ -155,7 +155,8 @@ def parser() -> argparse.ArgumentParser:
         "mixed-signals: one of those, lights or green, each a fifth; mixed-pedestrians: the "
         "starts of mixed-signals and, in half the worlds, a sudden pedestrian crossing 35-80 m "
         "ahead of the start; mixed-pedestrians-near: those, with every sudden pedestrian also "
-        "stepping out for a car within 8 m, however slow",
+        "stepping out for a car within 8 m, however slow; mixed-pedestrians-half-near: the same in half "
+        "the worlds",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

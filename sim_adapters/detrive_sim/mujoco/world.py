@@ -77,7 +77,10 @@ reach it as it reaches the lane's centre, 3.55 m away at 2.56 m/s (1.69 s with
 its margin), so for a car slower than 2.1 m/s it never does: an RL expert learnt
 to creep past at that speed, and was hit where its creep crossed 2.1 m/s at the
 crossing. 8 m from the kerb is 7.2 m before the crossing, room to stop from any
-creep."""
+creep. ``mixed-pedestrians-half-near``: the same in half the worlds
+(``NEAR_STEP_OUT_STARTS``), drawn from a generator of its own: an expert
+trained with it in every world learnt to stand 7 m before a waiting pedestrian
+for good, where the suites' pedestrian waits for a car that would meet it."""
 
 
 @dataclass
@@ -206,7 +209,8 @@ class World:
     worlds, a sudden pedestrian crossing 35-80 m ahead of route 0's start
     (``PEDESTRIAN_AHEAD_M``) besides the scenario's own;
     ``mixed-pedestrians-near`` those, with every sudden pedestrian also
-    stepping out for a car within ``NEAR_STEP_OUT_M``, however slow."""
+    stepping out for a car within ``NEAR_STEP_OUT_M``, however slow, and
+    ``mixed-pedestrians-half-near`` the same in half the worlds."""
 
     def __init__(
         self,
@@ -302,6 +306,8 @@ class World:
                     break
             self.cars.append(car)
         self.pedestrians = []
+        near_share = NEAR_STEP_OUT_STARTS.get(start, 0.0)
+        near = near_share > 0.0 and np.random.default_rng([sc.seed, 17]).random() < near_share
         for k, spec in enumerate(pedestrians):
             route = routes[0]
             i = self._crossing_index(route, spec.at_m)
@@ -317,7 +323,7 @@ class World:
                 lane_s,
                 speed_mps=spec.speed_mps * (1.6 if spec.sudden else 1.0),
                 trigger_m=spec.trigger_m if spec.sudden else None,
-                step_out_m=NEAR_STEP_OUT_M if spec.sudden and start in NEAR_STEP_OUT_STARTS else None,
+                step_out_m=NEAR_STEP_OUT_M if spec.sudden and near else None,
                 wait_s=spec.wait_s,
             )
             self.pedestrians.append(Pedestrian(k, crossing))
