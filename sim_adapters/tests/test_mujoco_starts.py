@@ -70,7 +70,7 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
     expected = (
         "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals, "
-        "mixed-pedestrians, mixed-pedestrians-near, mixed-pedestrians-half-near$"
+        "mixed-pedestrians, mixed-pedestrians-near, mixed-pedestrians-half-near, got 'junction'$"
     )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
