@@ -533,21 +533,22 @@ def red_approach_table(paths: list[Path]) -> str:
 
 
 WAIT_WITHIN_M = 10.0
-"""A car standing (under :data:`STANDING_MPS`) this near a stop line waits at it."""
+"""A car standing (under :data:`STANDING_MPS`) this near a stop line waits at it
+(``waits --within`` sets another: students stop 9.5-13 m back)."""
 STANDING_MPS = 0.1
 
 
-def light_waits(csv_path: Path) -> dict:
+def light_waits(csv_path: Path, within_m: float = WAIT_WITHIN_M) -> dict:
     """How long one route's driver (its trace, :meth:`Trace.write_csv`)
-    stood within :data:`WAIT_WITHIN_M` of a stop line, in simulated
+    stood within ``within_m`` of a stop line, in simulated
     seconds, by the light's state then (``red``, ``yellow``, ``green``,
     ``off``); the longest unbroken such stand; the green phases it stood
     through (green until the light changed, the car standing all along);
     and the route's simulated time."""
-    return _waits(_trace_rows(csv_path))
+    return _waits(_trace_rows(csv_path), within_m)
 
 
-def _waits(trace: list[dict]) -> dict:
+def _waits(trace: list[dict], within_m: float) -> dict:
     by_light = {"red": 0.0, "yellow": 0.0, "green": 0.0, "off": 0.0}
     longest = stand = previous_t = 0.0
     greens_missed = 0
@@ -557,7 +558,7 @@ def _waits(trace: list[dict]) -> dict:
         dt, previous_t = t - previous_t, t
         waiting = (
             r["stop_line_m"] != ""
-            and float(r["stop_line_m"]) <= WAIT_WITHIN_M
+            and float(r["stop_line_m"]) <= within_m
             and abs(float(r["speed_mps"])) < STANDING_MPS
         )
         if waiting:
@@ -576,18 +577,18 @@ def _waits(trace: list[dict]) -> dict:
     }
 
 
-def wait_table(paths: list[Path]) -> str:
+def wait_table(paths: list[Path], within_m: float = WAIT_WITHIN_M) -> str:
     """:func:`light_waits` of each route's CSV as a Markdown table, with a
     total row."""
     lines = [
-        f"| route | standing within {WAIT_WITHIN_M:.0f} m of a stop line: at red s | yellow s | green s "
+        f"| route | standing within {within_m:g} m of a stop line: at red s | yellow s | green s "
         "| longest stand s | green phases stood through | route s |",
         "|---|---|---|---|---|---|---|",
     ]
     total = {"red": 0.0, "yellow": 0.0, "green": 0.0}
     longest, missed, route_s = 0.0, 0, 0.0
     for path in paths:
-        w = light_waits(path)
+        w = light_waits(path, within_m)
         for k in total:
             total[k] += w["by_light_s"][k]
         longest, missed = max(longest, w["longest_s"]), missed + w["greens_missed"]
@@ -630,17 +631,30 @@ def main(argv: list[str] | None = None) -> int:
         "waits",
         help="how long the driver stood at stop lines, by the light's state, from OUT/plots/<route>.csv",
         description=f"For each route's trace (detrive eval writes OUT/plots/<route>.csv), the simulated "
-        f"seconds the driver stood (under {STANDING_MPS} m/s) within {WAIT_WITHIN_M:.0f} m of a stop "
-        "line while its light was red, yellow or green, the longest unbroken such stand, the green "
-        "phases it stood through until the light changed, and the route's simulated time; a last "
-        "row sums them (the longest: over all routes). Waiting "
-        "at green costs a route nothing on the leaderboard short of its timeout: this shows it.",
+        f"seconds the driver stood (under {STANDING_MPS} m/s) within --within metres (default "
+        f"{WAIT_WITHIN_M:g}) of a stop line while its light was red, yellow or green, the longest "
+        "unbroken such stand, the green phases it stood through until the light changed, and the "
+        "route's simulated time; a last row sums them (the longest: over all routes). Waiting at "
+        "green costs a route nothing on the leaderboard short of its timeout: this shows it.",
     )
     waits.add_argument("csv", type=Path, nargs="+", help="OUT/plots/<route>.csv files")
+    waits.add_argument(
+        "--within",
+        type=float,
+        default=WAIT_WITHIN_M,
+        metavar="M",
+        help=f"count stands this near a stop line, in metres (default: {WAIT_WITHIN_M:g}; the "
+        "compact students stop 9.5-13 m back)",
+    )
     args = parser.parse_args(argv)
+    if args.command == "waits" and not args.within > 0:
+        parser.error(f"--within {args.within}: give a distance above 0 m")
     if args.command in ("red-lights", "waits"):
         try:
-            print(red_approach_table(args.csv) if args.command == "red-lights" else wait_table(args.csv))
+            if args.command == "red-lights":
+                print(red_approach_table(args.csv))
+            else:
+                print(wait_table(args.csv, args.within))
         except (OSError, ValueError) as e:
             parser.error(f"{e}; give the CSV files detrive eval writes in OUT/plots/")
         return 0

@@ -277,6 +277,17 @@ def test_waits_sum_the_standing_time_near_a_stop_line_by_its_light(tmp_path, cap
     table = plots.wait_table([path, path]).splitlines()
     assert table[2] == "| r | 0.15 | 0.10 | 0.30 | 0.35 | 1 | 0.75 |"
     assert table[4] == "| all 2 | 0.30 | 0.20 | 0.60 | 0.35 | 2 | 1.50 |"
+    # --within 14 counts the stand 12 m before the green line too, as part of the stand before it.
+    wide = plots.light_waits(path, within_m=14.0)
+    assert wide["by_light_s"]["green"] == pytest.approx(0.35)
+    assert (wide["longest_s"], wide["greens_missed"]) == (pytest.approx(0.35), 1)
+    assert plots.main(["waits", "--within", "14", str(path)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("| route | standing within 14 m of a stop line")
+    assert out[2] == "| r | 0.15 | 0.10 | 0.35 | 0.35 | 1 | 0.75 |"
+    with pytest.raises(SystemExit):
+        plots.main(["waits", "--within", "0", str(path)])
+    assert "--within 0.0: give a distance above 0 m" in capsys.readouterr().err
     bad = tmp_path / "results.json"
     bad.write_text('{"global": {}}\n')
     with pytest.raises(SystemExit):
