@@ -338,7 +338,7 @@ def test_a_mixed_pedestrians_start_adds_a_sudden_pedestrian_ahead_in_half_the_wo
     assert 5 <= added <= 19, added
 
 
-def test_a_mixed_pedestrians_near_start_makes_sudden_pedestrians_step_out_for_a_slow_car_nearby() -> None:
+def test_the_near_starts_make_sudden_pedestrians_step_out_for_a_slow_car_nearby() -> None:
     town = suites.scenario("town-cross-0")  # one sudden pedestrian of its own at 45 m
     near_seen = 0
     for sc in [suites.with_seed(town, seed) for seed in range(6)]:

@@ -267,12 +267,12 @@ DRAWN_STARTS = {
     "mixed-pedestrians-half-near": (*MIXED_STARTS, "lights", "green"),
 }
 """The starts that draw one of others per route and seed, and what they draw from."""
-PEDESTRIAN_STARTS = ("mixed-pedestrians", "mixed-pedestrians-near", "mixed-pedestrians-half-near")
-"""The starts that also draw a pedestrian ahead of the start (``World``)."""
 NEAR_STEP_OUT_STARTS = {"mixed-pedestrians-near": 1.0, "mixed-pedestrians-half-near": 0.5}
 """The starts whose sudden pedestrians also step out for a slow car that comes
 near (``World``, ``Crossing.step_out_m``), and the share of the worlds in which
 they do."""
+PEDESTRIAN_STARTS = ("mixed-pedestrians", *NEAR_STEP_OUT_STARTS)
+"""The starts that also draw a pedestrian ahead of the start (``World``)."""
 STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 

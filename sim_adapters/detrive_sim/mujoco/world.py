@@ -306,8 +306,7 @@ class World:
                     break
             self.cars.append(car)
         self.pedestrians = []
-        near_share = NEAR_STEP_OUT_STARTS.get(start, 0.0)
-        near = near_share > 0.0 and np.random.default_rng([sc.seed, 17]).random() < near_share
+        near = np.random.default_rng([sc.seed, 17]).random() < NEAR_STEP_OUT_STARTS.get(start, 0.0)
         for k, spec in enumerate(pedestrians):
             route = routes[0]
             i = self._crossing_index(route, spec.at_m)
