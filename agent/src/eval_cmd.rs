@@ -444,6 +444,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
         "policy": args.policy,
         "sim": args.sim.module().1,
         "suite": if args.scenario.is_empty() { Value::from(args.suite.clone()) } else { Value::from(args.scenario.clone()) },
+        "suites_version": summary["suites_version"],
         "global": summary["global"],
         "routes": summary["routes"],
         "repetitions": summary.get("repetitions").cloned().unwrap_or_else(|| serde_json::json!([])),

@@ -413,11 +413,13 @@ def serve_scenarios(
     *,
     simulator: str,
     describe: Callable[[Any], str],
+    suites_version: int,
     errors: tuple[type[Exception], ...] = (),
 ) -> int:
     """The ``run`` command of an adapter: one world on the protocol, the
     scenarios driven one episode each, the leaderboard table on stderr and
-    the summary as JSON. Returns the exit status (2: a scenario that cannot
+    the summary as JSON, with the adapter's ``suites_version`` (its
+    ``suites.VERSION``). Returns the exit status (2: a scenario that cannot
     be built, reported with the reason)."""
     from .net import ZenohArgs
 
@@ -478,7 +480,10 @@ def serve_scenarios(
     finally:
         session.close()
     print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
-    write_summary(args.summary_json, {**summary(results), "rejected_actions": rejected})
+    write_summary(
+        args.summary_json,
+        {**summary(results), "suites_version": suites_version, "rejected_actions": rejected},
+    )
     return 0
 
 

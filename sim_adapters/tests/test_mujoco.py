@@ -173,6 +173,47 @@ def test_the_expert_stops_for_the_same_pedestrian() -> None:
     assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
 
 
+@pytest.mark.parametrize("step_out_m", [None, suites.NEAR_STEP_OUT_M])
+def test_a_car_that_creeps_up_and_yields_to_a_waiting_pedestrian_sees_it_cross(step_out_m) -> None:
+    """Suites version 2: a sudden pedestrian also steps out for a car within 8 m
+    of it, however slow. Version 1's (``step_out_m=None``) stepped out only for
+    a car that would meet it in its lane: one that crept up under 2.1 m/s and
+    stood short of it waited for ever."""
+    world = World(
+        Scenario(
+            "t-ped-yield",
+            "straight",
+            (EgoRoute(("a", "b"), lane=1),),
+            seed=5,
+            pedestrians=(PedestrianSpec(60.0, sudden=True, step_out_m=step_out_m),),
+        )
+    )
+    pedestrian = world.pedestrians[0]
+    kerb = pedestrian.position()
+
+    def creep_then_stand(w: World) -> p.Controls:
+        if np.linalg.norm(w.ego_pose(0)[0] - kerb) <= 7.5:
+            return p.Controls.BRAKE
+        return p.Controls(0.0, 0.3 if w.speed(0) < 1.5 else 0.0, 0.0)
+
+    events = drive(world, creep_then_stand, 1400)  # about 37 s of creep, then 33 s standing
+    standing_m = float(np.linalg.norm(world.ego_pose(0)[0] - kerb))
+    assert 6.5 <= standing_m <= 7.5, standing_m
+    assert world.speed(0) < 0.05
+    assert not only(events, p.Collision)
+    if step_out_m is None:
+        assert not pedestrian.triggered
+        assert pedestrian.t == 0.0  # still on the kerb
+    else:
+        assert pedestrian.triggered
+        assert pedestrian.t == 1.0  # across the road, and there it stays
+        assert not pedestrian.walking
+        events = drive(world, lambda w: p.Controls(0.0, 0.5, 0.0), 200)
+        assert not only(events, p.Collision)
+        assert float(np.linalg.norm(world.ego_pose(0)[0] - kerb)) > 20.0  # past the crossing
+    world.close()
+
+
 def test_a_restored_world_drives_on_as_if_the_detour_never_happened() -> None:
     """DAgger's teacher rollouts drive the world itself from a snapshot and
     restore it: the drive after a detour must be the drive without one, to

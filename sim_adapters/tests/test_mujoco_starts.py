@@ -15,12 +15,11 @@ from detrive_sim import episodes, scoring
 from detrive_sim import protocol as p
 from detrive_sim.mujoco import suites
 from detrive_sim.mujoco.route import stops
-from detrive_sim.mujoco.suites import Scenario
+from detrive_sim.mujoco.suites import NEAR_STEP_OUT_M, PedestrianSpec, Scenario
 from detrive_sim.mujoco.traffic import Crossing, Pedestrian
 from detrive_sim.mujoco.world import (
     GREEN_START_M,
     LIGHT_START_M,
-    NEAR_STEP_OUT_M,
     PEDESTRIAN_AHEAD_M,
     TURN_START_M,
     World,
@@ -70,7 +69,7 @@ def test_a_start_before_turns_lies_just_before_one_of_the_routes_turns() -> None
     assert start_s(straight) == float(anywhere.route.s[anywhere.monitor.index]) > 6.0
     expected = (
         "start: expected one of route, anywhere, turns, lights, green, mixed, mixed-lights, mixed-signals, "
-        "mixed-pedestrians, mixed-pedestrians-near, mixed-pedestrians-half-near, got 'junction'$"
+        "mixed-pedestrians, got 'junction'$"
     )
     with pytest.raises(ValueError, match=expected):
         World(town, start="junction")
@@ -338,37 +337,31 @@ def test_a_mixed_pedestrians_start_adds_a_sudden_pedestrian_ahead_in_half_the_wo
     assert 5 <= added <= 19, added
 
 
-def test_the_near_starts_make_sudden_pedestrians_step_out_for_a_slow_car_nearby() -> None:
+def test_every_sudden_pedestrian_steps_out_for_a_slow_car_nearby() -> None:
+    # Suites version 2: the suites' sudden pedestrians, and those mixed-pedestrians draws.
+    assert suites.VERSION == 2
+    sudden_seen = timed_seen = 0
     town = suites.scenario("town-cross-0")  # one sudden pedestrian of its own at 45 m
-    near_seen = 0
-    for sc in [suites.with_seed(town, seed) for seed in range(6)]:
-        near = World(sc, start="mixed-pedestrians-near")
-        plain = World(sc, start="mixed-pedestrians")  # the same worlds, the same pedestrians
-        assert [q.crossing.start.tolist() for q in near.pedestrians] == [
-            q.crossing.start.tolist() for q in plain.pedestrians
-        ]
-        for q, r in zip(near.pedestrians, plain.pedestrians, strict=True):
+    drawn = [suites.with_seed(town, seed) for seed in range(6)]
+    for sc, start in [(sc, "route") for split in suites.SUITES for sc in suites.suite(split)] + [
+        (sc, "mixed-pedestrians") for sc in drawn
+    ]:
+        if not sc.pedestrians and start == "route":
+            continue
+        world = World(sc, start=start)
+        for q in world.pedestrians:
             sudden = q.crossing.trigger_m is not None
-            assert q.crossing.step_out_m == (NEAR_STEP_OUT_M if sudden else None)
-            assert r.crossing.step_out_m is None
-            near_seen += sudden
-        near.close()
-        plain.close()
-    assert near_seen >= 6  # the scenario's own in every world, and drawn ones besides
-    # mixed-pedestrians-half-near: the same pedestrians, stepping out near in half the worlds.
-    near_worlds = 0
-    for sc in [suites.with_seed(town, seed) for seed in range(40)]:
-        half = World(sc, start="mixed-pedestrians-half-near")
-        plain = World(sc, start="mixed-pedestrians")
-        assert [q.crossing.start.tolist() for q in half.pedestrians] == [
-            q.crossing.start.tolist() for q in plain.pedestrians
-        ]
-        steps = {q.crossing.step_out_m for q in half.pedestrians if q.crossing.trigger_m is not None}
-        assert steps in ({None}, {NEAR_STEP_OUT_M})  # all of a world's sudden pedestrians or none
-        near_worlds += steps == {NEAR_STEP_OUT_M}
-        half.close()
-        plain.close()
-    assert 10 <= near_worlds <= 30, near_worlds  # 20 of 40 expected
+            assert q.crossing.step_out_m == (NEAR_STEP_OUT_M if sudden else None), sc.name
+            sudden_seen += sudden
+            timed_seen += not sudden
+        world.close()
+    assert sudden_seen >= 20, sudden_seen
+    assert timed_seen >= 5, timed_seen
+    # A scenario may still ask for the pedestrian of version 1.
+    old = dataclasses.replace(town, pedestrians=(PedestrianSpec(45.0, sudden=True, step_out_m=None),))
+    world = World(old)
+    assert [q.crossing.step_out_m for q in world.pedestrians] == [None]
+    world.close()
 
     def steps_out(step_out_m: float | None, before_m: float, speed_mps: float) -> bool:
         """Whether a pedestrian on the kerb at (0, 0), crossing along +y, steps out for a car
@@ -380,8 +373,8 @@ def test_the_near_starts_make_sudden_pedestrians_step_out_for_a_slow_car_nearby(
         pedestrian.step(0.05, [(np.array([-before_m, crossing.reach_m]), speed_mps)])
         return pedestrian.walking
 
-    # A creep of 2 m/s never meets the pedestrian in its lane (3.55 m at 2.56 m/s): it stays on
-    # the kerb however near the car comes, unless it also steps out for a car within 8 m.
+    # A creep of 2 m/s never meets the pedestrian in its lane (3.55 m at 2.56 m/s): version 1's
+    # stays on the kerb however near the car comes; version 2's steps out for a car within 8 m.
     assert not any(steps_out(None, before, 2.0) for before in (0.0, 1.0, 3.0, 7.0))
     assert steps_out(NEAR_STEP_OUT_M, 7.0, 2.0)
     assert steps_out(NEAR_STEP_OUT_M, 0.0, 2.0)

@@ -41,6 +41,8 @@ fn the_expert_scores_a_route_into_results_json() -> Result<()> {
     let results = results(&output, &out)?;
     assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
     assert_eq!(results["global"]["route_completion"], 100.0);
+    // Figures compare only within a version of the suites (MuJoCo's: 2).
+    assert_eq!(results["suites_version"], 2, "{results:#}");
     let per_km = results["global"]["infractions_per_km"]
         .as_object()
         .cloned()
@@ -205,6 +207,7 @@ fn the_sumo_expert_scores_a_test_route_into_results_json() -> Result<()> {
     ])?;
     let results = results(&output, &out)?;
     assert_eq!(results["sim"], "sumo", "{results:#}");
+    assert_eq!(results["suites_version"], 1, "{results:#}");
     assert_eq!(results["global"]["driving_score"], 100.0, "{results:#}");
     assert_eq!(results["routes"][0]["route"], "sumo-test-grid4-0");
     // SUMO's signals reach the trace: a stop line ahead and its light's state.

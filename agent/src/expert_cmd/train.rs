@@ -76,11 +76,8 @@ pub struct TrainArgs {
     /// `mixed-pedestrians` (the starts of `mixed-signals` and, in half the
     /// worlds, a sudden pedestrian crossing 35-80 m ahead of the start: a
     /// curriculum for pedestrians, who otherwise cross only near a route's
-    /// own start), or `mixed-pedestrians-near` (those, with every sudden
-    /// pedestrian also stepping out for a car within 8 m, however slow: a
-    /// sudden pedestrian otherwise stays on the kerb for a car slower than
-    /// 2.1 m/s, and a creep past it is never tested), or
-    /// `mixed-pedestrians-half-near` (the same in half the worlds).
+    /// own start). Every sudden pedestrian steps out for a car that would
+    /// meet it or that comes within 8 m of it (the suites', version 2).
     /// Default: anywhere with MuJoCo; SUMO's worlds can only start at the
     /// start.
     #[arg(long, value_enum)]
@@ -222,11 +219,6 @@ pub enum Start {
     /// The starts of mixed-signals and, in half the worlds, a pedestrian
     /// ahead.
     MixedPedestrians,
-    /// Those, with every sudden pedestrian also stepping out for a car
-    /// within 8 m, however slow.
-    MixedPedestriansNear,
-    /// The same in half the worlds.
-    MixedPedestriansHalfNear,
 }
 
 impl Start {
@@ -242,8 +234,6 @@ impl Start {
             Start::MixedLights => "mixed-lights",
             Start::MixedSignals => "mixed-signals",
             Start::MixedPedestrians => "mixed-pedestrians",
-            Start::MixedPedestriansNear => "mixed-pedestrians-near",
-            Start::MixedPedestriansHalfNear => "mixed-pedestrians-half-near",
         }
     }
 }

@@ -70,12 +70,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         make,
         simulator=f"detrive_sim.mujoco {args.width}x{args.height}",
         describe=describe,
+        suites_version=suites.VERSION,
         errors=(KeyError, ValueError, layout_mod.LayoutError, route_mod.RouteError),
     )
 
 
 def cmd_list(args: argparse.Namespace) -> int:
     del args
+    print(f"suites version {suites.VERSION}")
     for split in suites.SUITES:
         print(f"{split}:")
         for sc in suites.suite(split):
@@ -154,9 +156,7 @@ def parser() -> argparse.ArgumentParser:
         "each a third of the time; mixed-lights: one of those or lights, each a quarter; "
         "mixed-signals: one of those, lights or green, each a fifth; mixed-pedestrians: the "
         "starts of mixed-signals and, in half the worlds, a sudden pedestrian crossing 35-80 m "
-        "ahead of the start; mixed-pedestrians-near: those, with every sudden pedestrian also "
-        "stepping out for a car within 8 m, however slow; mixed-pedestrians-half-near: the same in half "
-        "the worlds",
+        "ahead of the start",
     )
     run_mod.add_run_args(run, world="mujoco")
     run.set_defaults(func=cmd_run)

@@ -13,7 +13,35 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-__all__ = ["STARTS", "SUITES", "EgoRoute", "PedestrianSpec", "Scenario", "repeated", "scenario", "suite"]
+__all__ = [
+    "NEAR_STEP_OUT_M",
+    "STARTS",
+    "SUITES",
+    "VERSION",
+    "EgoRoute",
+    "PedestrianSpec",
+    "Scenario",
+    "repeated",
+    "scenario",
+    "suite",
+]
+
+VERSION = 2
+"""The suites' version, written into every run's summary (``results.json``).
+Figures are comparable only within a version. 2 (since 2026-12-24): every
+sudden pedestrian also steps out for a car that comes within
+``NEAR_STEP_OUT_M``, however slow. In 1 it stepped out only for a car that
+would meet it in its lane, so a driver that yielded to it, standing or
+creeping near it, waited for ever (blocked), and one that crept past
+under 2.1 m/s was walked into where it sped up at the crossing."""
+
+NEAR_STEP_OUT_M = 8.0
+"""A sudden pedestrian steps out when a car would reach the crossing as the
+pedestrian reaches the lane's centre (3.55 m away at 2.56 m/s: 1.69 s with
+its margin), which no car slower than 2.1 m/s ever would, and also when a car
+comes this near it, however slow, as a pedestrian on the kerb takes the gap
+a yielding car leaves. 8 m from the kerb is 7.2 m before the crossing, room
+to stop from any creep."""
 
 
 @dataclass(frozen=True)
@@ -37,6 +65,9 @@ class PedestrianSpec:
     trigger_m: float = 30.0
     speed_mps: float = 1.6
     wait_s: float = 3.0
+    step_out_m: float | None = NEAR_STEP_OUT_M
+    """Sudden: also step out when a car comes this near, however slow
+    (``None``: only for a car that would meet it in its lane)."""
     moved_m: float = 0.0
     """A repetition's move of the crossing along the route from where ``at_m``
     puts it (``repeated``; the world keeps it where a crossing fits)."""
@@ -263,15 +294,9 @@ DRAWN_STARTS = {
     "mixed-lights": (*MIXED_STARTS, "lights"),
     "mixed-signals": (*MIXED_STARTS, "lights", "green"),
     "mixed-pedestrians": (*MIXED_STARTS, "lights", "green"),
-    "mixed-pedestrians-near": (*MIXED_STARTS, "lights", "green"),
-    "mixed-pedestrians-half-near": (*MIXED_STARTS, "lights", "green"),
 }
 """The starts that draw one of others per route and seed, and what they draw from."""
-NEAR_STEP_OUT_STARTS = {"mixed-pedestrians-near": 1.0, "mixed-pedestrians-half-near": 0.5}
-"""The starts whose sudden pedestrians also step out for a slow car that comes
-near (``World``, ``Crossing.step_out_m``), and the share of the worlds in which
-they do."""
-PEDESTRIAN_STARTS = ("mixed-pedestrians", *NEAR_STEP_OUT_STARTS)
+PEDESTRIAN_STARTS = ("mixed-pedestrians",)
 """The starts that also draw a pedestrian ahead of the start (``World``)."""
 STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""

@@ -113,8 +113,8 @@ class Crossing:
     crossing just as the pedestrian reaches its lane (else walk on a timer)."""
     step_out_m: float | None = None
     """Sudden crossing: also step out when an ego vehicle comes this near, however
-    slow (RL training's ``mixed-pedestrians-near``); else a car too slow to meet
-    the pedestrian in its lane never makes it step out."""
+    slow (the suites': ``suites.NEAR_STEP_OUT_M``); ``None``: a car too slow to
+    meet the pedestrian in its lane never makes it step out."""
     reach_m: float = LANE_WIDTH_M / 2 + 1.8
     """Walk from the start to the centre of the nearest lane."""
     wait_s: float = 4.0

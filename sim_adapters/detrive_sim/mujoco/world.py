@@ -26,7 +26,7 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import DRAWN_STARTS, NEAR_STEP_OUT_STARTS, PEDESTRIAN_STARTS, STARTS, PedestrianSpec, Scenario
+from .suites import DRAWN_STARTS, PEDESTRIAN_STARTS, STARTS, PedestrianSpec, Scenario
 from .traffic import (
     CYCLE_S,
     GREEN_S,
@@ -70,17 +70,6 @@ PEDESTRIAN_AHEAD_M = (35.0, 80.0)
 first ego's start: beyond the 30 m at which a sudden one watches for a car."""
 PEDESTRIAN_SHARE = 0.5
 """The share of ``mixed-pedestrians`` worlds that get a drawn pedestrian."""
-NEAR_STEP_OUT_M = 8.0
-"""``mixed-pedestrians-near``: every sudden pedestrian also steps out when a car
-comes this near it, however slow. A sudden pedestrian steps out when a car would
-reach it as it reaches the lane's centre, 3.55 m away at 2.56 m/s (1.69 s with
-its margin), so for a car slower than 2.1 m/s it never does: an RL expert learnt
-to creep past at that speed, and was hit where its creep crossed 2.1 m/s at the
-crossing. 8 m from the kerb is 7.2 m before the crossing, room to stop from any
-creep. ``mixed-pedestrians-half-near``: the same in half the worlds
-(``NEAR_STEP_OUT_STARTS``), drawn from a generator of its own: an expert
-trained with it in every world learnt to stand 7 m before a waiting pedestrian
-for good, where the suites' pedestrian waits for a car that would meet it."""
 
 
 @dataclass
@@ -207,10 +196,7 @@ class World:
     ``mixed-signals`` one of those, lights and green, each a fifth, and
     ``mixed-pedestrians`` the starts of ``mixed-signals`` with, in half the
     worlds, a sudden pedestrian crossing 35-80 m ahead of route 0's start
-    (``PEDESTRIAN_AHEAD_M``) besides the scenario's own;
-    ``mixed-pedestrians-near`` those, with every sudden pedestrian also
-    stepping out for a car within ``NEAR_STEP_OUT_M``, however slow, and
-    ``mixed-pedestrians-half-near`` the same in half the worlds."""
+    (``PEDESTRIAN_AHEAD_M``) besides the scenario's own."""
 
     def __init__(
         self,
@@ -306,7 +292,6 @@ class World:
                     break
             self.cars.append(car)
         self.pedestrians = []
-        near = np.random.default_rng([sc.seed, 17]).random() < NEAR_STEP_OUT_STARTS.get(start, 0.0)
         for k, spec in enumerate(pedestrians):
             route = routes[0]
             i = self._crossing_index(route, spec.at_m)
@@ -322,7 +307,7 @@ class World:
                 lane_s,
                 speed_mps=spec.speed_mps * (1.6 if spec.sudden else 1.0),
                 trigger_m=spec.trigger_m if spec.sudden else None,
-                step_out_m=NEAR_STEP_OUT_M if spec.sudden and near else None,
+                step_out_m=spec.step_out_m if spec.sudden else None,
                 wait_s=spec.wait_s,
             )
             self.pedestrians.append(Pedestrian(k, crossing))

@@ -80,12 +80,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         make,
         simulator=f"detrive_sim.sumo {args.backend} {args.width}x{args.height}",
         describe=describe,
+        suites_version=suites.VERSION,
         errors=ERRORS,
     )
 
 
 def cmd_list(args: argparse.Namespace) -> int:
     del args
+    print(f"suites version {suites.VERSION}")
     for split in suites.SUITES:
         print(f"{split}:")
         for sc in suites.suite(split):

@@ -17,9 +17,12 @@ import numpy as np
 
 from .network import Network, load
 
-__all__ = ["SUITES", "Scenario", "pick_routes", "scenario", "suite", "with_seed"]
+__all__ = ["SUITES", "VERSION", "Scenario", "pick_routes", "scenario", "suite", "with_seed"]
 
 SUITES = ("train", "validation", "test")
+VERSION = 1
+"""The suites' version, written into every run's summary (``results.json``);
+figures are comparable only within a version."""
 
 
 @dataclass(frozen=True)
