@@ -6,6 +6,7 @@ the validation suite."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import itertools
 import json
 import math
@@ -19,6 +20,7 @@ from detrive_sim import protocol as p
 from detrive_sim.bev import BevGrid
 from detrive_sim.episodes import RunOptions, run_episode
 from detrive_sim.mujoco import expert, groundtruth, layout, route, suites
+from detrive_sim.mujoco.layout import STEP_M
 from detrive_sim.mujoco.suites import EgoRoute, PedestrianSpec, Scenario
 from detrive_sim.mujoco.traffic import Lights
 from detrive_sim.mujoco.world import World
@@ -211,6 +213,58 @@ def test_a_car_that_creeps_up_and_yields_to_a_waiting_pedestrian_sees_it_cross(s
         events = drive(world, lambda w: p.Controls(0.0, 0.5, 0.0), 200)
         assert not only(events, p.Collision)
         assert float(np.linalg.norm(world.ego_pose(0)[0] - kerb)) > 20.0  # past the crossing
+    world.close()
+
+
+def test_two_traffic_cars_that_enter_a_junction_at_once_do_not_wait_for_each_other_for_ever() -> None:
+    """Each of two cars that meet inside a junction has the other in its path
+    ahead: without a rule that lets one go, both stand there for good (and a
+    test drive behind them, ``test-town2-long-1-rep2``, is blocked)."""
+    world = World(dataclasses.replace(suites.scenario("intersection-straight-0"), npcs=2))
+    lay = world.layout
+    # Straight through the junction: a road lane, its connector, the lane after.
+    through = [
+        (np.concatenate([a.points, c.points[1:], lay.lane(c.successors[0]).points[1:]]), c)
+        for a in lay.road_lanes()
+        for c in map(lay.lane, a.successors)
+        if c.road.endswith(":junction") and c.command == p.NavCommand.GO_STRAIGHT
+    ]
+
+    def direction(connector) -> np.ndarray:
+        d = connector.points[-1] - connector.points[0]
+        return d / np.linalg.norm(d)
+
+    # Two of them across the junction at right angles, and where they cross.
+    pa, pb = next(
+        (u[0], v[0])
+        for u, v in itertools.combinations(through, 2)
+        if abs(float(np.dot(direction(u[1]), direction(v[1])))) < 0.1
+    )
+    d = np.linalg.norm(pa[:, None] - pb[None], axis=2)
+    i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+    assert d[i, j] < 0.5
+    a, b = world.cars[:2]
+    for car, path, k in ((a, pa, i), (b, pb, j)):
+        car.path, car.lanes = path, np.zeros(len(path), dtype=int)
+        car.s, car.v = (k - 3) * STEP_M, 4.0  # 1.5 m before the crossing point, each
+    for _ in range(300):
+        world.apply(0, p.Controls.BRAKE)
+        world.step()
+    # Both are well past the point where they met.
+    assert a.s > i * STEP_M + 15.0, (a.s, i * STEP_M)
+    assert b.s > j * STEP_M + 15.0, (b.s, j * STEP_M)
+    world.close()
+
+
+def test_the_expert_drives_through_a_junction_two_traffic_cars_had_jammed() -> None:
+    """The drive where two traffic cars stood in a junction, each in the other's
+    way: the expert, turning off behind one of them, hit it and stood pinned
+    against it (blocked, DS 15.1)."""
+    name = "test-town2-long-1-rep2"
+    world = World(suites.repeated(suites.scenario("test-town2-long-1"), name, 1485934912))
+    events = drive(world, lambda w: expert.decide_for(w, 0).controls, 6000)
+    assert not only(events, p.Collision)
+    assert world.egos[0].monitor.ended == p.EndReason.ROUTE_COMPLETED
     world.close()
 
 

@@ -33,7 +33,9 @@ sudden pedestrian also steps out for a car that comes within
 ``NEAR_STEP_OUT_M``, however slow. In 1 it stepped out only for a car that
 would meet it in its lane, so a driver that yielded to it, standing or
 creeping near it, waited for ever (blocked), and one that crept past
-under 2.1 m/s was walked into where it sped up at the crossing."""
+under 2.1 m/s was walked into where it sped up at the crossing. Also in 2:
+two traffic cars that meet inside a junction, each in the other's path,
+no longer wait for each other for ever (the one listed first goes)."""
 
 NEAR_STEP_OUT_M = 8.0
 """A sudden pedestrian steps out when a car would reach the crossing as the

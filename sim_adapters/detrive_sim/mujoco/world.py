@@ -415,11 +415,16 @@ class World:
         movers = [(c.pose()[0], c.v) for c in self.cars] + [
             (xy, self.speed(i)) for i, xy in enumerate(egos_xy)
         ]
-        for car in self.cars:
+        leads = [self._leader_gap(car, movers) for car in self.cars]
+        for k, car in enumerate(self.cars):
             if car.s > (len(car.path) - 1) * STEP_M - 15.0:
                 self._respawn(car, egos_xy)
                 continue
-            gap, v_lead = self._leader_gap(car, movers)
+            gap, v_lead, j = leads[k]
+            if j is not None and j < len(self.cars) and leads[j][2] == k and k < j:
+                # Two cars that entered a junction at once, each in the other's
+                # path: each would wait for the other for ever. The first goes.
+                gap, v_lead, _ = self._leader_gap(car, movers, ignore=j)
             a = idm_acceleration(car.v, car.desired_mps, gap, v_lead)
             car.v = max(0.0, car.v + a * dt)
             car.s += car.v * dt
@@ -450,27 +455,31 @@ class World:
                     return True
         return False
 
-    def _leader_gap(self, car: TrafficCar, movers) -> tuple[float | None, float]:
-        """Distance to what is ahead on the car's path: vehicles, pedestrians, a red light."""
+    def _leader_gap(
+        self, car: TrafficCar, movers, ignore: int | None = None
+    ) -> tuple[float | None, float, int | None]:
+        """Distance to what is ahead on the car's path (vehicles, pedestrians, a
+        red light), its speed, and which of ``movers`` it is (``None``: no
+        vehicle); the mover ``ignore`` is not looked at."""
         i = int(car.s / STEP_M)
         ahead = car.path[i : i + int(40 / STEP_M)]
         if len(ahead) < 2:
-            return None, 0.0
-        best: tuple[float | None, float] = (None, 0.0)
+            return None, 0.0, None
+        best: tuple[float | None, float, int | None] = (None, 0.0, None)
 
-        def consider(gap: float, v: float) -> None:
+        def consider(gap: float, v: float, who: int | None = None) -> None:
             nonlocal best
             if best[0] is None or gap < best[0]:
-                best = (gap, v)
+                best = (gap, v, who)
 
         own = car.pose()[0]
-        for xy, v in movers:
-            if np.linalg.norm(xy - own) < 0.5:
+        for j, (xy, v) in enumerate(movers):
+            if j == ignore or np.linalg.norm(xy - own) < 0.5:
                 continue  # itself
             d = np.linalg.norm(ahead - xy, axis=1)
             k = int(np.argmin(d))
             if d[k] < 2.0 and k > 0:
-                consider(k * STEP_M - car.length_m, v)
+                consider(k * STEP_M - car.length_m, v, j)
         for ped in self.pedestrians:
             d = np.linalg.norm(ahead - ped.position(), axis=1)
             k = int(np.argmin(d))
