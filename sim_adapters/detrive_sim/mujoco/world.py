@@ -422,8 +422,8 @@ class World:
                 continue
             gap, v_lead, j = leads[k]
             if j is not None and j < len(self.cars) and leads[j][2] == k and k < j:
-                # Two cars that entered a junction at once, each in the other's
-                # path: each would wait for the other for ever. The first goes.
+                # Each in the other's path (two cars that entered a junction at
+                # once): each would wait for the other for ever. The first listed goes.
                 gap, v_lead, _ = self._leader_gap(car, movers, ignore=j)
             a = idm_acceleration(car.v, car.desired_mps, gap, v_lead)
             car.v = max(0.0, car.v + a * dt)
