@@ -563,6 +563,9 @@ fn print_table(results: &Value) {
             }
         );
     }
+    if let Some(version) = results["suites_version"].as_u64() {
+        eprintln!("suites version {version} (scores compare within a version)");
+    }
 }
 
 #[cfg(test)]

@@ -43,6 +43,8 @@ fn the_expert_scores_a_route_into_results_json() -> Result<()> {
     assert_eq!(results["global"]["route_completion"], 100.0);
     // Figures compare only within a version of the suites (MuJoCo's: 2).
     assert_eq!(results["suites_version"], 2, "{results:#}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("suites version 2 "), "{stderr}");
     let per_km = results["global"]["infractions_per_km"]
         .as_object()
         .cloned()
