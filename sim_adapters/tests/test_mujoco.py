@@ -198,7 +198,7 @@ def test_a_car_that_creeps_up_and_yields_to_a_waiting_pedestrian_sees_it_cross(s
             return p.Controls.BRAKE
         return p.Controls(0.0, 0.3 if w.speed(0) < 1.5 else 0.0, 0.0)
 
-    events = drive(world, creep_then_stand, 1400)  # about 37 s of creep, then 33 s standing
+    events = drive(world, creep_then_stand, 1400)  # about 33 s of creep, then 37 s standing
     standing_m = float(np.linalg.norm(world.ego_pose(0)[0] - kerb))
     assert 6.5 <= standing_m <= 7.5, standing_m
     assert world.speed(0) < 0.05
@@ -222,9 +222,15 @@ def test_two_traffic_cars_that_enter_a_junction_at_once_do_not_wait_for_each_oth
     test drive behind them, ``test-town2-long-1-rep2``, is blocked)."""
     world = World(dataclasses.replace(suites.scenario("intersection-straight-0"), npcs=2))
     lay = world.layout
+
     # Straight through the junction: a road lane, its connector, the lane after.
+    def chain(*lanes) -> tuple[np.ndarray, np.ndarray]:
+        points = [lanes[0].points] + [lane.points[1:] for lane in lanes[1:]]
+        ids = [np.full(len(q), lane.id) for q, lane in zip(points, lanes, strict=True)]
+        return np.concatenate(points), np.concatenate(ids)
+
     through = [
-        (np.concatenate([a.points, c.points[1:], lay.lane(c.successors[0]).points[1:]]), c)
+        (chain(a, c, lay.lane(c.successors[0])), c)
         for a in lay.road_lanes()
         for c in map(lay.lane, a.successors)
         if c.road.endswith(":junction") and c.command == p.NavCommand.GO_STRAIGHT
@@ -240,12 +246,12 @@ def test_two_traffic_cars_that_enter_a_junction_at_once_do_not_wait_for_each_oth
         for u, v in itertools.combinations(through, 2)
         if abs(float(np.dot(direction(u[1]), direction(v[1])))) < 0.1
     )
-    d = np.linalg.norm(pa[:, None] - pb[None], axis=2)
+    d = np.linalg.norm(pa[0][:, None] - pb[0][None], axis=2)
     i, j = np.unravel_index(int(np.argmin(d)), d.shape)
     assert d[i, j] < 0.5
     a, b = world.cars[:2]
-    for car, path, k in ((a, pa, i), (b, pb, j)):
-        car.path, car.lanes = path, np.zeros(len(path), dtype=int)
+    for car, (path, lanes), k in ((a, pa, i), (b, pb, j)):
+        car.path, car.lanes = path, lanes
         car.s, car.v = (k - 3) * STEP_M, 4.0  # 1.5 m before the crossing point, each
     for _ in range(300):
         world.apply(0, p.Controls.BRAKE)

@@ -298,8 +298,6 @@ DRAWN_STARTS = {
     "mixed-pedestrians": (*MIXED_STARTS, "lights", "green"),
 }
 """The starts that draw one of others per route and seed, and what they draw from."""
-PEDESTRIAN_STARTS = ("mixed-pedestrians",)
-"""The starts that also draw a pedestrian ahead of the start (``World``)."""
 STARTS = (*MIXED_STARTS, "lights", "green", *DRAWN_STARTS)
 """Where a world starts its routes (``World(start=...)``, ``run --start``)."""
 

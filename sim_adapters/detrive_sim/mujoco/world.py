@@ -26,7 +26,7 @@ from . import layout as layout_mod
 from . import scene as scene_mod
 from .layout import JUNCTION_CLEARANCE_M, STEP_M
 from .route import Route, plan, stops
-from .suites import DRAWN_STARTS, PEDESTRIAN_STARTS, STARTS, PedestrianSpec, Scenario
+from .suites import DRAWN_STARTS, STARTS, PedestrianSpec, Scenario
 from .traffic import (
     CYCLE_S,
     GREEN_S,
@@ -238,7 +238,7 @@ class World:
             routes.append(route)
             starts.append((k, *route.points[k], route.heading(k)))
         pedestrians = sc.pedestrians
-        if start in PEDESTRIAN_STARTS:
+        if start == "mixed-pedestrians":
             pedestrians += _drawn_pedestrians(routes[0], float(routes[0].s[starts[0][0]]), [sc.seed, 11])
         self.scene = scene_mod.build(
             self.layout,
