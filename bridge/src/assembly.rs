@@ -298,6 +298,11 @@ impl Assembler {
         self.ready.is_some()
     }
 
+    /// Whether an observation has some of its parts and waits for the rest.
+    pub fn is_assembling(&self) -> bool {
+        self.partial.is_some()
+    }
+
     /// The counters so far.
     pub fn counts(&self) -> AssemblyCounts {
         self.counts
@@ -305,7 +310,7 @@ impl Assembler {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use std::borrow::Cow;
 
     use detrive_protocol::{
@@ -325,7 +330,7 @@ mod tests {
         }
     }
 
-    fn sensors() -> Vec<SensorSpec> {
+    pub(crate) fn sensors() -> Vec<SensorSpec> {
         vec![
             SensorSpec::Camera {
                 sensor: SensorId::new("front").unwrap(),
@@ -338,7 +343,7 @@ mod tests {
         ]
     }
 
-    fn camera(episode: u64, step: u64, name: &str) -> Part {
+    pub(crate) fn camera(episode: u64, step: u64, name: &str) -> Part {
         Part::Camera(CameraFrame {
             header: header(episode, step),
             sensor: SensorId::new(name).unwrap(),
@@ -349,14 +354,14 @@ mod tests {
         })
     }
 
-    fn speed(episode: u64, step: u64) -> Part {
+    pub(crate) fn speed(episode: u64, step: u64) -> Part {
         Part::Speed(Speed {
             header: header(episode, step),
             speed_mps: step as f32,
         })
     }
 
-    fn route(episode: u64, step: u64) -> Part {
+    pub(crate) fn route(episode: u64, step: u64) -> Part {
         Part::Route(Route {
             header: header(episode, step),
             command: NavCommand::FollowLane,

@@ -31,6 +31,13 @@ pub struct ServeArgs {
     #[arg(long, value_name = "MS")]
     pub batch_window_ms: Option<u64>,
 
+    /// Once an observation starts to arrive, the policy thread spins this
+    /// long for its last part instead of sleeping, which takes the wake-up
+    /// of a sleeping thread (20-35 us on a small VM) off the step; it costs
+    /// at most this much CPU per step. 0: sleep at once.
+    #[arg(long, value_name = "US", default_value_t = crate::serve::DEFAULT_SPIN.as_micros() as u64)]
+    pub spin_us: u64,
+
     /// How long to wait for the simulator to appear.
     #[arg(long, default_value_t = 30.0, value_name = "SECONDS")]
     pub wait_s: f64,
@@ -72,6 +79,7 @@ impl ServeArgs {
         let mut config = ServeConfig::new(agent, self.world.clone());
         config.vehicles = self.vehicles.clone();
         config.batch_window = self.batch_window_ms.map(Duration::from_millis);
+        config.spin = Duration::from_micros(self.spin_us);
         config.discovery_timeout = Duration::from_secs_f64(self.wait_s.max(0.0));
         config.exit_with_world = self.exit_with_world;
         config.exit_grace = Duration::from_secs_f64(self.exit_grace_s.max(0.0));

@@ -2,10 +2,19 @@
 //! process layout as `detrive serve`, but no protocol. Every sample on the
 //! request key is answered with a fixed small payload on the reply key;
 //! whatever the bridge adds on top shows as the ratio between the two.
+//!
+//! The reply is put from the subscriber's callback, on the thread that
+//! received the sample: the tightest loop bare Zenoh allows. (Receiving
+//! through the subscriber's channel instead adds a wake-up of the task that
+//! waits on it, 20-40 us on a small VM, which the bridge's own loop mostly
+//! avoids; a baseline that paid it would flatter the bridge.)
 
 use std::future::Future;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use zenoh::Session;
+use zenoh::Wait;
 use zenoh::qos::{CongestionControl, Priority};
 
 use crate::error::{BridgeError, zenoh_err};
@@ -26,32 +35,37 @@ pub async fn run(
         .express(true)
         .await
         .map_err(zenoh_err("declaring the reply publisher"))?;
-    let subscriber = session
-        .declare_subscriber(request_key.to_owned())
-        .await
-        .map_err(zenoh_err("declaring the request subscriber"))?;
+    let reply = vec![0x5a_u8; reply_bytes];
+    let answered = Arc::new(AtomicU64::new(0));
+    let failed = Arc::new(AtomicU64::new(0));
+    let subscriber = {
+        let (answered, failed) = (answered.clone(), failed.clone());
+        session
+            .declare_subscriber(request_key.to_owned())
+            .callback(move |sample| {
+                // Look at the payload as the bridge does: one contiguous view.
+                let _ = sample.payload().to_bytes();
+                match publisher.put(reply.clone()).wait() {
+                    Ok(()) => answered.fetch_add(1, Ordering::Relaxed),
+                    Err(_) => failed.fetch_add(1, Ordering::Relaxed),
+                };
+            })
+            .await
+            .map_err(zenoh_err("declaring the request subscriber"))?
+    };
     let _ready = session
         .liveliness()
         .declare_token(format!("{reply_key}/ready"))
         .await
         .map_err(zenoh_err("declaring the ready token"))?;
-    let reply = vec![0x5a_u8; reply_bytes];
-    let mut answered = 0;
-    tokio::pin!(shutdown);
-    loop {
-        tokio::select! {
-            () = &mut shutdown => break,
-            sample = subscriber.recv_async() => {
-                let Ok(sample) = sample else { break };
-                // Look at the payload as the bridge does: one contiguous view.
-                let _ = sample.payload().to_bytes();
-                publisher
-                    .put(reply.clone())
-                    .await
-                    .map_err(zenoh_err("publishing a reply"))?;
-                answered += 1;
-            }
-        }
+    shutdown.await;
+    drop(subscriber);
+    let failed = failed.load(Ordering::Relaxed);
+    if failed > 0 {
+        return Err(BridgeError::Zenoh {
+            what: "publishing a reply",
+            reason: format!("{failed} replies could not be put"),
+        });
     }
-    Ok(answered)
+    Ok(answered.load(Ordering::Relaxed))
 }

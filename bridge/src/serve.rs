@@ -9,6 +9,7 @@
 
 use std::collections::{BTreeMap, HashSet};
 use std::future::Future;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
@@ -22,7 +23,7 @@ use zenoh::pubsub::Publisher;
 use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
 
-use crate::assembly::{Assembler, Part};
+use crate::assembly::{Assembler, Part, Ready};
 use crate::batcher::{Batcher, Wake};
 use crate::discovery::{VehicleSelection, Withdrawal, claim, find_world, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
@@ -31,6 +32,11 @@ use crate::policy::Policy;
 
 /// The Zenoh encoding Detrive's publishers set, for tools that display it.
 pub const ENCODING: &str = "application/x-detrive";
+
+/// [`ServeConfig::spin`]'s default: longer than the bench's frame takes to
+/// follow its speed and route (27 us with shared memory, 120-150 us
+/// without, 256x256 RGB), short against a step at 20 Hz.
+pub const DEFAULT_SPIN: Duration = Duration::from_micros(250);
 
 /// How an agent serves a world.
 #[derive(Debug, Clone)]
@@ -44,6 +50,11 @@ pub struct ServeConfig {
     /// How long the first ready observation of a batch waits for the other
     /// vehicles; `None` picks 5 ms in lockstep and 1 ms in real time.
     pub batch_window: Option<Duration>,
+    /// How long the policy thread spins, once an observation has started to
+    /// arrive, for its last part before it parks (zero: parks at once).
+    /// Spinning saves the wake-up of a parked thread on the step's path
+    /// and costs at most this much of a core per step.
+    pub spin: Duration,
     /// How long to wait for the simulator to appear.
     pub discovery_timeout: Duration,
     /// Log a metrics line this often (`None`: only at the end).
@@ -73,6 +84,7 @@ impl ServeConfig {
             world,
             vehicles: VehicleSelection::All,
             batch_window: None,
+            spin: DEFAULT_SPIN,
             discovery_timeout: Duration::from_secs(30),
             report_interval: Some(Duration::from_secs(10)),
             metrics_window: 8192,
@@ -95,14 +107,63 @@ pub(crate) struct VehicleSlot {
 pub(crate) struct Shared {
     world: WorldId,
     pub(crate) vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
+    /// How many vehicles have a ready observation (kept under each slot's
+    /// lock by the callbacks and the loop; a hint for the heads-up, never
+    /// trusted for a batch).
+    pub(crate) ready: AtomicUsize,
     /// Keys whose bad payloads were already logged (logged once per source).
     logged_bad_sources: Mutex<HashSet<String>>,
+}
+
+/// What the arrival of a part tells the batching loop.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) enum Signal {
+    /// It completed an observation: ring.
+    Ring,
+    /// It started (or added to) the one observation the batch still waits
+    /// for: a heads-up, so that the loop is awake when the rest arrives.
+    HeadsUp,
+    Nothing,
 }
 
 impl Shared {
     /// The slot of `vehicle`, locked; `None` if it is not served here.
     pub(crate) fn slot(&self, vehicle: &VehicleId) -> Option<MutexGuard<'_, VehicleSlot>> {
         self.vehicles.get(vehicle).map(lock)
+    }
+
+    /// Feeds `part` to the assembler of `slot` (one of these vehicles',
+    /// locked), keeping the count of ready vehicles.
+    pub(crate) fn push(&self, slot: &mut VehicleSlot, part: Part, now: Instant) -> Signal {
+        let had_ready = slot.assembler.has_ready();
+        if slot.assembler.push(part, now) {
+            if !had_ready {
+                self.ready.fetch_add(1, Ordering::Relaxed);
+            }
+            Signal::Ring
+        } else if !had_ready
+            && slot.assembler.is_assembling()
+            && self.ready.load(Ordering::Relaxed) + 1 == self.vehicles.len()
+        {
+            Signal::HeadsUp
+        } else {
+            Signal::Nothing
+        }
+    }
+
+    /// Every vehicle's ready observation, taken.
+    pub(crate) fn take_ready(&self) -> Vec<Ready> {
+        self.vehicles
+            .values()
+            .filter_map(|slot| {
+                let mut slot = lock(slot);
+                let ready = slot.assembler.take_ready();
+                if ready.is_some() {
+                    self.ready.fetch_sub(1, Ordering::Relaxed);
+                }
+                ready
+            })
+            .collect()
     }
 }
 
@@ -195,11 +256,11 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
         return;
     };
     match result {
-        Ok(Incoming::Part(part)) => {
-            if slot.assembler.push(part, now) {
-                wake.ring();
-            }
-        }
+        Ok(Incoming::Part(part)) => match shared.push(&mut slot, part, now) {
+            Signal::Ring => wake.ring(),
+            Signal::HeadsUp => wake.heads_up(),
+            Signal::Nothing => {}
+        },
         Ok(Incoming::Event(event)) => slot.assembler.push_event(event),
         Ok(Incoming::Episode(episode)) => slot.assembler.push_episode(episode),
         Err(reason) => {
@@ -255,9 +316,10 @@ pub async fn serve<P: Policy>(
     let shared = Arc::new(Shared {
         world: config.world.clone(),
         vehicles,
+        ready: AtomicUsize::new(0),
         logged_bad_sources: Mutex::new(HashSet::new()),
     });
-    let wake = Arc::new(Wake::default());
+    let wake = Arc::new(Wake::new(config.spin));
     let (io, publishers) = Io::declare(session, &config, &chosen, &shared, &wake).await?;
     tracing::info!(
         world = %config.world,
@@ -384,5 +446,73 @@ impl Io {
             _claims: claims,
         };
         Ok((io, publishers))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::tests::{camera, route, sensors, speed};
+
+    fn shared(vehicles: &[&str]) -> Shared {
+        let vehicles = vehicles
+            .iter()
+            .map(|v| {
+                let slot = VehicleSlot {
+                    assembler: Assembler::new(&sensors()),
+                    metrics: VehicleMetrics::new(16),
+                };
+                (VehicleId::new(*v).unwrap(), Mutex::new(slot))
+            })
+            .collect();
+        Shared {
+            world: WorldId::new("w").unwrap(),
+            vehicles,
+            ready: AtomicUsize::new(0),
+            logged_bad_sources: Mutex::new(HashSet::new()),
+        }
+    }
+
+    fn push(shared: &Shared, vehicle: &str, part: Part) -> Signal {
+        let mut slot = shared.slot(&VehicleId::new(vehicle).unwrap()).unwrap();
+        shared.push(&mut slot, part, Instant::now())
+    }
+
+    #[test]
+    fn one_vehicle_gets_a_heads_up_with_its_first_part_and_a_ring_with_its_last() {
+        let s = shared(&["a"]);
+        assert_eq!(push(&s, "a", speed(0, 1)), Signal::HeadsUp);
+        assert_eq!(push(&s, "a", route(0, 1)), Signal::HeadsUp);
+        assert_eq!(push(&s, "a", camera(0, 1, "front")), Signal::Ring);
+        // The next step starts while this one is ready: nothing to say.
+        assert_eq!(push(&s, "a", speed(0, 2)), Signal::Nothing);
+        assert_eq!(s.take_ready().len(), 1);
+        assert_eq!(s.ready.load(Ordering::Relaxed), 0);
+        assert_eq!(push(&s, "a", route(0, 2)), Signal::HeadsUp);
+    }
+
+    #[test]
+    fn a_fleet_gets_its_heads_up_only_from_the_last_vehicle_it_waits_for() {
+        let s = shared(&["a", "b", "c"]);
+        assert_eq!(push(&s, "a", speed(0, 1)), Signal::Nothing);
+        assert_eq!(push(&s, "b", speed(0, 1)), Signal::Nothing);
+        assert_eq!(push(&s, "a", route(0, 1)), Signal::Nothing);
+        assert_eq!(push(&s, "a", camera(0, 1, "front")), Signal::Ring);
+        assert_eq!(push(&s, "c", speed(0, 1)), Signal::Nothing);
+        assert_eq!(push(&s, "c", route(0, 1)), Signal::Nothing);
+        assert_eq!(push(&s, "c", camera(0, 1, "front")), Signal::Ring);
+        assert_eq!(s.ready.load(Ordering::Relaxed), 2);
+        // b is the one left.
+        assert_eq!(push(&s, "b", route(0, 1)), Signal::HeadsUp);
+        assert_eq!(push(&s, "b", camera(0, 1, "front")), Signal::Ring);
+        // A newer step replacing a ready one counts once.
+        for part in [speed(0, 2), route(0, 2), camera(0, 2, "front")] {
+            push(&s, "a", part);
+        }
+        assert_eq!(s.ready.load(Ordering::Relaxed), 3);
+        assert_eq!(s.take_ready().len(), 3);
+        assert_eq!(s.ready.load(Ordering::Relaxed), 0);
+        assert!(s.take_ready().is_empty());
+        assert_eq!(s.ready.load(Ordering::Relaxed), 0);
     }
 }
