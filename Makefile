@@ -99,7 +99,8 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	$(T) codec cargo bench --workspace --bench codec -- --warm-up-time 1 --measurement-time 2 --nresamples 10000
 	$(T) codec-python -C sim_adapters ../$(PY) -m detrive_sim.bench_codec --json ../bench/out/codec-python.json
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
-	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --json ../bench/out/bridge.json
+	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --repeats 5 --spin-us 250 \
+	    --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
 	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json

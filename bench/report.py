@@ -83,12 +83,13 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
     if b is None:
         goals.append(_goal(name, "not measured", None, {}))
     else:
+        ratio = _paired(b, "")
         goals.append(
             _goal(
                 f"{name} (shared memory off)",
-                f"p50 {b['bridge_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: {b['ratio_p50']:.2f}x "
-                f"(p99 {b['ratio_p99']:.2f}x)",
-                b["ratio_p50"] <= 1.2,
+                f"p50 {b['bridge_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: {ratio:.2f}x "
+                f"{_each(b, '')}(p99 {_paired(b, '', 'p99'):.2f}x)",
+                ratio <= 1.2,
                 {"bridge": b},
             )
         )
@@ -103,21 +104,41 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
             )
         )
     else:
+        ratio = _paired(b, "_shm")
         goals.append(
             _goal(
                 name,
                 f"p50 {b['bridge_shm_p50_ms']:.3f} ms vs raw {b['raw_shm_p50_ms']:.3f} ms: "
-                f"{b['ratio_shm_p50']:.2f}x (p99 {b['ratio_shm_p99']:.2f}x); the bridge step on / off "
-                f"shared memory: {b['bridge_shm_p50_ms'] / b['bridge_p50_ms']:.2f}x the time",
-                b["ratio_shm_p50"] <= 1.2,
+                f"{ratio:.2f}x {_each(b, '_shm')}(p99 {_paired(b, '_shm', 'p99'):.2f}x); "
+                "the bridge step on / off shared memory: "
+                f"{b['bridge_shm_p50_ms'] / b['bridge_p50_ms']:.2f}x the time",
+                ratio <= 1.2,
                 {},
             )
         )
     return goals
 
 
+def _paired(b: dict[str, Any], suffix: str, q: str = "p50") -> float:
+    """The ratio to judge: the median of each repeat's bridge / raw (raw and
+    bridge run back to back, so the machine's drift cancels), or the ratio
+    of the medians from a bench_bridge that did not pair them."""
+    return b.get(f"paired_ratio{suffix}_{q}", b[f"ratio{suffix}_{q}"])
+
+
+def _each(b: dict[str, Any], suffix: str) -> str:
+    each = b.get(f"paired_ratio{suffix}_p50_each")
+    text = f"[repeats {', '.join(f'{r:.2f}' for r in each)}] " if each else ""
+    spin = b.get(f"spin_paired_ratio{suffix}_p50")
+    if spin is not None:
+        text += f"[policy thread spinning, --spin-us: {spin:.2f}x] "
+    return text
+
+
 def policy_goals(out: Path) -> list[dict[str, Any]]:
-    rows = (_load(out / "models-sweep.json") or {}).get("results", [])
+    sweep = _load(out / "models-sweep.json") or {}
+    rows = sweep.get("results", [])
+    peak = sweep.get("matmul_peak_gflops")
     name_ratio = "policy (compact): tch <= 1.0x the PyTorch twin at batch 1, 4, 16, 32"
     name_fall = "policy (compact): per-vehicle time falls with the batch size"
     if not rows:
@@ -142,11 +163,20 @@ def policy_goals(out: Path) -> list[dict[str, Any]]:
         ),
         _goal(
             name_fall,
-            " -> ".join(f"{per[b]:.1f}" for b in batches) + " ms per vehicle",
+            " -> ".join(f"{per[b]:.1f}" for b in batches) + " ms per vehicle" + _roof(rows, peak),
             falling,
-            {},
+            {"matmul_peak_gflops": peak} if peak else {},
         ),
     ]
+
+
+def _roof(rows: list[dict[str, Any]], peak: float | None) -> str:
+    """The arithmetic rate per batch against the fp32 matmul on the same
+    threads, when the sweep measured both."""
+    if not peak or not all("tch_gflops_per_s" in r for r in rows):
+        return ""
+    shares = ", ".join(f"b{r['batch']} {r['tch_gflops_per_s'] / peak:.0%}" for r in rows)
+    return f"; of a {peak:.0f} GFLOP/s fp32 matmul: {shares}"
 
 
 def fleet_goal(out: Path) -> list[dict[str, Any]]:

@@ -120,6 +120,11 @@ pub struct EvalArgs {
     /// and made the compact policy's step 2.5x slower (p50 21 -> 54 ms).
     #[arg(long, default_value_t = 1)]
     threads: i32,
+    /// How long the agent's policy thread spins for an observation's last
+    /// part before it sleeps (`detrive serve --spin-us`); 0: sleep at once,
+    /// the better choice when the simulator renders on the same 2 cores.
+    #[arg(long, value_name = "US", default_value_t = detrive_bridge::serve::DEFAULT_SPIN.as_micros() as u64)]
+    spin_us: u64,
     #[command(flatten)]
     video: VideoArgs,
     /// Write no videos.
@@ -249,13 +254,15 @@ impl Drop for ChildEndpoint {
 pub const CHILD_START: Duration = Duration::from_secs(120);
 
 /// Serves `world` at `endpoint` with `model` until the simulator leaves;
-/// writes the agent's final metrics to `report`.
+/// writes the agent's final metrics to `report`. `spin`: the policy
+/// thread's spin for a last part ([`detrive_bridge::ServeConfig::spin`]).
 pub fn serve_child_world(
     endpoint: &ChildEndpoint,
     world: &str,
     policy: impl Policy,
     report: &Path,
     ground_truth: bool,
+    spin: Duration,
 ) -> anyhow::Result<()> {
     let zenoh = endpoint.server_session();
     // The serving flags' own defaults, with these set: parsed like the command line.
@@ -273,6 +280,8 @@ pub fn serve_child_world(
         &CHILD_START.as_secs().to_string(),
         "--report-every-s",
         "60",
+        "--spin-us",
+        &spin.as_micros().to_string(),
     ])?
     .serve;
     let json = crate::serve_report(zenoh, &serve, policy, None, ground_truth)?;
@@ -425,6 +434,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             policy,
             &args.out.join("agent.json"),
             false,
+            Duration::from_micros(args.spin_us),
         )?;
     } else if let Some(policy) = rl_policy {
         serve_child_world(
@@ -433,6 +443,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             policy,
             &args.out.join("agent.json"),
             true,
+            Duration::from_micros(args.spin_us),
         )?;
     }
     wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;

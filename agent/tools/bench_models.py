@@ -7,7 +7,10 @@ writes JSON; the ratio is tch / PyTorch per batch size (<= 1.0 means tch is
 at least as fast). A figure, never a gate. The tch side is timed as a
 policy serves the model, its batch norms folded into the convolutions; in
 inference runs it is also timed unfolded (``tch_unfolded_ms``), the same
-network as the twin's, layer for layer.
+network as the twin's, layer for layer, and the GFLOP/s it reaches are set
+against a large fp32 matrix product on the same threads
+(``matmul_peak_gflops``): where per-vehicle time stops falling with the
+batch, that share says whether the arithmetic is the limit.
 
     python agent/tools/bench_models.py --configs compact,released-ii --batch 1,8
 
@@ -29,6 +32,33 @@ ROOT = Path(__file__).resolve().parents[2]
 def bench(command: list[str]) -> dict:
     out = subprocess.run(command, check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+MATMUL_N = 1536
+
+
+def matmul_peak_gflops(threads: int, reps: int = 10) -> float:
+    """GFLOP/s of a square fp32 matrix product of side ``MATMUL_N`` in
+    libtorch on ``threads`` threads (the best of ``reps``), in a process of
+    its own: the rate the networks' convolutions are set against. Each
+    product is 2 n^3 FLOP. Not a strict ceiling: a convolution that oneDNN
+    computes with fewer multiplications than its nominal count, or a noisy
+    minute during the product, puts a network above 100 %."""
+    code = f"""
+import time, torch
+torch.set_num_threads({threads})
+a, b = torch.randn({MATMUL_N}, {MATMUL_N}), torch.randn({MATMUL_N}, {MATMUL_N})
+for _ in range(2):
+    a @ b
+times = []
+for _ in range({reps}):
+    t = time.perf_counter()
+    a @ b
+    times.append(time.perf_counter() - t)
+print(2 * {MATMUL_N} ** 3 / min(times) / 1e9)
+"""
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    return float(out.stdout.strip().splitlines()[-1])
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -71,6 +101,7 @@ def main(argv: list[str] | None = None) -> None:
                     "pytorch_range_ms": [t["min_ms"], t["max_ms"]],
                     "tch_ms_per_frame": r["median_ms"] / r["batch"],
                     "tch_samples_per_s": 1e3 * r["batch"] / r["median_ms"],
+                    "tch_gflops_per_s": torch["gflops_per_frame"] * r["batch"] / (r["median_ms"] / 1e3),
                     "pytorch_samples_per_s": 1e3 * t["batch"] / t["median_ms"],
                     "ratio": r["median_ms"] / t["median_ms"],
                     "tch_unfolded_ms": u and u["median_ms"],
@@ -79,6 +110,7 @@ def main(argv: list[str] | None = None) -> None:
                     "pytorch_peak_rss_mib": torch["peak_rss_mib"],
                 }
             )
+    peak = None if args.train else matmul_peak_gflops(args.threads)
     columns = ("config", 12), ("params", 11), ("GFLOP", 6), ("batch", 5), ("tch ms", 8)
     columns += ("unfolded", 9), ("torch ms", 9), ("ms/frame", 9), ("ratio", 6)
     columns += (("samples/s tch/torch", 20),)
@@ -95,12 +127,18 @@ def main(argv: list[str] | None = None) -> None:
             f" {row['tch_samples_per_s']:>9.1f}/{row['pytorch_samples_per_s']:<10.1f}"
             f" {row['tch_peak_rss_mib']:>9.0f}/{row['pytorch_peak_rss_mib']:<8.0f}"
         )
+    if peak is not None:
+        print(f"fp32 matmul {MATMUL_N}x{MATMUL_N}, {args.threads} threads: {peak:.0f} GFLOP/s; tch reaches")
+        for row in results:
+            rate = row["tch_gflops_per_s"]
+            print(f"  {row['config']} batch {row['batch']}: {rate:.0f} GFLOP/s ({rate / peak:.0%})")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         mode = "train" if args.train else "inference"
-        args.json.write_text(
-            json.dumps({"threads": args.threads, "mode": mode, "results": results}, indent=2)
-        )
+        figures = {"threads": args.threads, "mode": mode, "results": results}
+        if peak is not None:
+            figures["matmul_peak_gflops"] = peak
+        args.json.write_text(json.dumps(figures, indent=2))
 
 
 if __name__ == "__main__":

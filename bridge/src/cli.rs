@@ -31,10 +31,13 @@ pub struct ServeArgs {
     #[arg(long, value_name = "MS")]
     pub batch_window_ms: Option<u64>,
 
-    /// Once an observation starts to arrive, the policy thread spins this
-    /// long for its last part instead of sleeping, which takes the wake-up
-    /// of a sleeping thread (20-35 us on a small VM) off the step; it costs
-    /// at most this much CPU per step. 0: sleep at once.
+    /// When the one observation a batch still waits for starts to arrive,
+    /// the policy thread spins this long for its last part instead of
+    /// sleeping (yielding the core to any other thread that wants it). That
+    /// takes the wake-up of a sleeping thread (about 35 us on a 2-core VM)
+    /// off each step, for at most this much CPU per step: worth it where
+    /// the agent has cores to spare (250 is a fit for 256x256 frames), not
+    /// where it shares two with a rendering simulator. 0: sleep at once.
     #[arg(long, value_name = "US", default_value_t = crate::serve::DEFAULT_SPIN.as_micros() as u64)]
     pub spin_us: u64,
 

@@ -33,10 +33,15 @@ use crate::policy::Policy;
 /// The Zenoh encoding Detrive's publishers set, for tools that display it.
 pub const ENCODING: &str = "application/x-detrive";
 
-/// [`ServeConfig::spin`]'s default: longer than the bench's frame takes to
-/// follow its speed and route (27 us with shared memory, 120-150 us
-/// without, 256x256 RGB), short against a step at 20 Hz.
-pub const DEFAULT_SPIN: Duration = Duration::from_micros(250);
+/// [`ServeConfig::spin`]'s default: none. On a 2-core machine the
+/// spinning thread takes the core the simulator needs: with MuJoCo
+/// rendering there, 250 us of spin made a 400-step evaluation no faster
+/// (wall 8.9-9.9 s against 8.8-9.3 s), while the bare bridge loop gained
+/// (step p50 0.24-0.35 ms against 0.31-0.39 with shared memory). It pays
+/// where the agent has cores to itself: `--spin-us 250` (longer than a
+/// 256x256 frame takes to follow its speed and route, 27 us with shared
+/// memory and 120-150 us without, and short against a step at 20 Hz).
+pub const DEFAULT_SPIN: Duration = Duration::ZERO;
 
 /// How an agent serves a world.
 #[derive(Debug, Clone)]

@@ -8,6 +8,9 @@ Both runs: this Python process listens on loopback, a Rust process connects.
 * **bridge**: the simulator runtime publishes a real camera frame, speed and
   route for one vehicle in lockstep and waits for the action of
   ``detrive serve --policy echo-step``.
+* **bridge_spin** (with ``--spin-us US``): the same with ``detrive serve
+  --spin-us US``, its policy thread spinning for the step's last part
+  instead of sleeping.
 
 Each figure is the median (and p99) of the per-step round trip over
 ``--steps`` steps after ``--warmup``, repeated ``--repeats`` times; the table
@@ -27,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import itertools
 import json
 import math
 import socket
@@ -70,6 +74,11 @@ def _camera(width: int, height: int) -> tuple[p.ImageFormat, p.Intrinsics, p.Pos
         p.Intrinsics.from_hfov(width, height, math.radians(100)),
         p.Pose3.identity(),
     )
+
+
+# The bridge's runs: the agent as it serves by default, and (--spin-us) with
+# its policy thread spinning; the prefix of their ratios' keys.
+VARIANTS = (("bridge", ""), ("bridge_spin", "spin_"))
 
 
 def shm_config(directory: Path, enabled: bool) -> Path:
@@ -128,15 +137,29 @@ def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int, config: P
 
 
 def run_bridge(
-    detrive: str, width: int, height: int, steps: int, warmup: int, config: Path
+    detrive: str,
+    width: int,
+    height: int,
+    steps: int,
+    warmup: int,
+    config: Path,
+    serve_args: tuple[str, ...] = (),
 ) -> tuple[dict[str, float], dict[str, float]]:
     """See :func:`_run_bridge`; the agent's metrics go to a temporary file."""
     with tempfile.TemporaryDirectory() as tmp:
-        return _run_bridge(detrive, width, height, steps, warmup, config, Path(tmp) / "agent.json")
+        metrics = Path(tmp) / "agent.json"
+        return _run_bridge(detrive, width, height, steps, warmup, config, metrics, serve_args)
 
 
 def _run_bridge(
-    detrive: str, width: int, height: int, steps: int, warmup: int, config: Path, metrics: Path
+    detrive: str,
+    width: int,
+    height: int,
+    steps: int,
+    warmup: int,
+    config: Path,
+    metrics: Path,
+    serve_args: tuple[str, ...],
 ) -> tuple[dict[str, float], dict[str, float]]:
     """The round trip's percentiles, and the median of where it goes:
     ``publish_ms`` (this process: make the three messages, encode them and
@@ -179,6 +202,7 @@ def _run_bridge(
             str(config),
             "--connect",
             f"tcp/127.0.0.1:{port}",
+            *serve_args,
         ],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
@@ -342,6 +366,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--warmup", type=int, default=100)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument(
+        "--spin-us",
+        type=int,
+        metavar="US",
+        help="also run the bridge with detrive serve --spin-us US (row bridge_spin)",
+    )
     ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
     ap.add_argument(
         "--shm",
@@ -385,11 +415,15 @@ def main(argv: list[str] | None = None) -> int:
                 runs.setdefault(f"raw{suffix}", []).append(
                     run_raw(args.detrive, protocol_bytes, args.steps, args.warmup, config)
                 )
-                trip, where = run_bridge(
-                    args.detrive, args.width, args.height, args.steps, args.warmup, config
-                )
-                runs.setdefault(f"bridge{suffix}", []).append(trip)
-                parts.setdefault(f"bridge{suffix}", []).append(where)
+                variants = [("bridge", ())]
+                if args.spin_us is not None:
+                    variants.append(("bridge_spin", ("--spin-us", str(args.spin_us))))
+                for variant, serve_args in variants:
+                    trip, where = run_bridge(
+                        args.detrive, args.width, args.height, args.steps, args.warmup, config, serve_args
+                    )
+                    runs.setdefault(f"{variant}{suffix}", []).append(trip)
+                    parts.setdefault(f"{variant}{suffix}", []).append(where)
     summary: dict[str, object] = {
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
@@ -402,22 +436,32 @@ def main(argv: list[str] | None = None) -> int:
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
     for name, ps in parts.items():
         summary[f"{name}_parts_p50_ms"] = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
-    for suffix in ("", "_shm"):
-        if f"raw{suffix}" not in runs:
+    # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
+    # spin_ratio_p50 (bridge_spin / raw), ...; paired_* the same per repeat.
+    for suffix, (variant, prefix) in itertools.product(("", "_shm"), VARIANTS):
+        if f"raw{suffix}" not in runs or f"{variant}{suffix}" not in runs:
             continue
         for q in ("p50", "p99"):
-            summary[f"ratio{suffix}_{q}"] = summary[f"bridge{suffix}_{q}_ms"] / summary[f"raw{suffix}_{q}_ms"]  # type: ignore[operator]
+            raw, bridge = summary[f"raw{suffix}_{q}_ms"], summary[f"{variant}{suffix}_{q}_ms"]
+            summary[f"{prefix}ratio{suffix}_{q}"] = bridge / raw  # type: ignore[operator]
+            # Each repeat runs the raw loop and then the bridge: their ratio
+            # is measured within seconds, so the machine's drift over the
+            # whole run cancels; the median of those is the figure to judge.
+            pairs = zip(runs[f"raw{suffix}"], runs[f"{variant}{suffix}"], strict=True)
+            paired = [b[f"{q}_ms"] / r[f"{q}_ms"] for r, b in pairs]
+            summary[f"{prefix}paired_ratio{suffix}_{q}"] = statistics.median(paired)
+            summary[f"{prefix}paired_ratio{suffix}_{q}_each"] = paired
     print(
         f"step round trip, {args.width}x{args.height} RGB8 ({protocol_bytes} bytes), "
         f"{args.steps} steps x {args.repeats} repeats, median [min, max] of the repeats"
     )
-    print(f"{'':11} {'p50 ms':>22} {'p99 ms':>22}")
+    print(f"{'':15} {'p50 ms':>22} {'p99 ms':>22}")
     for name in runs:
         cells = []
         for q in ("p50_ms", "p99_ms"):
             lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
             cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
-        print(f"{name:11} {cells[0]:>22} {cells[1]:>22}")
+        print(f"{name:15} {cells[0]:>22} {cells[1]:>22}")
     for name in parts:
         where = summary[f"{name}_parts_p50_ms"]
         after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]
@@ -429,11 +473,17 @@ def main(argv: list[str] | None = None) -> int:
             f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
             f"the rest (transport, delivery) {rest:.3f} ms"
         )
-    for suffix, label in (("", "shared memory off"), ("_shm", "shared memory on")):
-        if f"ratio{suffix}_p50" in summary:
+    for (suffix, label), (variant, prefix) in itertools.product(
+        (("", "shared memory off"), ("_shm", "shared memory on")), VARIANTS
+    ):
+        key = f"{prefix}paired_ratio{suffix}"
+        if f"{key}_p50" in summary:
+            each = ", ".join(f"{r:.2f}" for r in summary[f"{key}_p50_each"])  # type: ignore[union-attr]
             print(
-                f"ratio bridge / raw, {label}: p50 {summary[f'ratio{suffix}_p50']:.2f}, "
-                f"p99 {summary[f'ratio{suffix}_p99']:.2f}"
+                f"ratio {variant} / raw, {label}: p50 {summary[f'{key}_p50']:.2f} "
+                f"(median of each repeat's ratio: {each}), p99 {summary[f'{key}_p99']:.2f}; "
+                f"of the medians: p50 {summary[f'{prefix}ratio{suffix}_p50']:.2f}, "
+                f"p99 {summary[f'{prefix}ratio{suffix}_p99']:.2f}"
             )
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)

@@ -198,8 +198,14 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
                     out.join(format!("agent-{world}.json"))
                 };
                 scope.spawn(move || {
-                    let served =
-                        crate::eval_cmd::serve_child_world(endpoint, world, policy, &report, true);
+                    let served = crate::eval_cmd::serve_child_world(
+                        endpoint,
+                        world,
+                        policy,
+                        &report,
+                        true,
+                        detrive_bridge::serve::DEFAULT_SPIN,
+                    );
                     if let Err(e) = &served {
                         eprintln!(
                             "serving {world} failed: {e:#}; collector log: {}",
