@@ -116,13 +116,14 @@ class Simulator:
 
     # --- set-up -------------------------------------------------------------
 
-    def _publisher(self, key: str, *, drop: bool) -> zenoh.Publisher:
+    def _publisher(self, key: str, *, drop: bool, express: bool = False) -> zenoh.Publisher:
         pub = self._publishers.get(key)
         if pub is None:
             pub = self.session.declare_publisher(
                 key,
                 encoding=_ENCODING,
                 congestion_control=zenoh.CongestionControl.DROP if drop else zenoh.CongestionControl.BLOCK,
+                express=express,
             )
             self._publishers[key] = pub
         return pub
@@ -141,7 +142,14 @@ class Simulator:
                     # Real time: a late frame is worthless, drop under congestion.
                     # Lockstep: the simulator waits anyway, and a dropped frame costs the step.
                     drop = not isinstance(self.mode, p.Lockstep)
-                    v.cameras[spec.sensor] = self._publisher(keys.camera(w, vehicle, spec.sensor), drop=drop)
+                    # Express: the frame, published after its step's speed and
+                    # route, sends the batch at once. Batched, the three small
+                    # messages of a step over shared memory waited about 1.2 ms
+                    # in 1-2.5 % of steps (bench_bridge, p99 1.3-1.6 ms against
+                    # 0.37-0.41 ms express, p50 no worse).
+                    v.cameras[spec.sensor] = self._publisher(
+                        keys.camera(w, vehicle, spec.sensor), drop=drop, express=True
+                    )
             v.speed = self._publisher(keys.speed(w, vehicle), drop=False)
             v.route = self._publisher(keys.route(w, vehicle), drop=False)
         self.session.put(keys.world_info(w), self._info_payload, encoding=_ENCODING)
@@ -431,7 +439,9 @@ class Simulator:
         """
         topic = self._PRIVILEGED_TOPICS[type(message)]
         key = keys.privileged(self.world, message.header.vehicle, topic)
-        pub = self._publisher(key, drop=False)
+        # Express, as the frames: ground truth follows its step's sensors,
+        # and an agent that asked for it waits for it last.
+        pub = self._publisher(key, drop=False, express=True)
         pub.put(p.encode(message))
 
     def publish_episode(self, header: p.Header, phase: p.EpisodePhase) -> None:
