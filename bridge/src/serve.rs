@@ -55,10 +55,11 @@ pub struct ServeConfig {
     /// How long the first ready observation of a batch waits for the other
     /// vehicles; `None` picks 5 ms in lockstep and 1 ms in real time.
     pub batch_window: Option<Duration>,
-    /// How long the policy thread spins, once an observation has started to
-    /// arrive, for its last part before it parks (zero: parks at once).
-    /// Spinning saves the wake-up of a parked thread on the step's path
-    /// and costs at most this much of a core per step.
+    /// How long the policy thread spins for the last part of the one
+    /// observation a batch still waits for, once that observation has
+    /// started to arrive, before it parks ([`DEFAULT_SPIN`], zero: parks at
+    /// once). Spinning saves the wake-up of a parked thread on the step's
+    /// path and costs at most this much of a core per batch.
     pub spin: Duration,
     /// How long to wait for the simulator to appear.
     pub discovery_timeout: Duration,
