@@ -145,22 +145,6 @@ def run_bridge(
     config: Path,
     serve_args: tuple[str, ...] = (),
 ) -> tuple[dict[str, float], dict[str, float]]:
-    """See :func:`_run_bridge`; the agent's metrics go to a temporary file."""
-    with tempfile.TemporaryDirectory() as tmp:
-        metrics = Path(tmp) / "agent.json"
-        return _run_bridge(detrive, width, height, steps, warmup, config, metrics, serve_args)
-
-
-def _run_bridge(
-    detrive: str,
-    width: int,
-    height: int,
-    steps: int,
-    warmup: int,
-    config: Path,
-    metrics: Path,
-    serve_args: tuple[str, ...],
-) -> tuple[dict[str, float], dict[str, float]]:
     """The round trip's percentiles, and the median of where it goes:
     ``publish_ms`` (this process: make the three messages, encode them and
     put them; of which ``encode_ms`` encoding and ``put_ms`` the puts, from
@@ -185,62 +169,65 @@ def _run_bridge(
             p.RouteSensor(),
         ],
     )
-    agent = subprocess.Popen(
-        [
-            detrive,
-            "serve",
-            "--world",
-            "bench",
-            "--policy",
-            "echo-step",
-            "--exit-with-world",
-            "--report-every-s",
-            "0",
-            "--metrics-json",
-            str(metrics),
-            "--zenoh-config",
-            str(config),
-            "--connect",
-            f"tcp/127.0.0.1:{port}",
-            *serve_args,
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    pixels = (np.arange(width * height * 3, dtype=np.uint32) % 251).astype(np.uint8).reshape(height, width, 3)
-    try:
-        with Simulator(
-            session,
-            world=world,
-            vehicles=[spec],
-            mode=p.Lockstep(5000, p.Fallback.BRAKE),
-            control_rate_hz=20.0,
-            simulator="bench",
-        ) as sim:
-            if not sim.wait_for_claims(30):
-                raise RuntimeError("detrive serve did not claim the vehicle")
-            publish_ms = []
-            for step in range(warmup + steps):
-                h = p.Header(world, spec.vehicle, 0, step, step * 0.05, time.time_ns())
-                t0 = time.perf_counter()
-                sim.publish_step(
-                    header=h,
-                    cameras=[_frame(width, height, h, pixels)],
-                    speed=p.Speed(h, 3.0),
-                    route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
-                )
-                if step >= warmup:
-                    publish_ms.append((time.perf_counter() - t0) * 1e3)
-                if sim.collect()[spec.vehicle].action is None:
-                    raise RuntimeError(f"step {step} got no action")
-            counters = sim.counters()[spec.vehicle]
-            samples = list(counters.round_trip_ms)[warmup:]
-            encode_ms = list(counters.encode_ms)[warmup:]
-            put_ms = list(counters.put_ms)[warmup:]
-    finally:
-        session.close()
-        agent.wait(30)
-    vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
+    with tempfile.TemporaryDirectory() as tmp:
+        metrics = Path(tmp) / "agent.json"  # the agent's final metrics
+        agent = subprocess.Popen(
+            [
+                detrive,
+                "serve",
+                "--world",
+                "bench",
+                "--policy",
+                "echo-step",
+                "--exit-with-world",
+                "--report-every-s",
+                "0",
+                "--metrics-json",
+                str(metrics),
+                "--zenoh-config",
+                str(config),
+                "--connect",
+                f"tcp/127.0.0.1:{port}",
+                *serve_args,
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        pixels = np.arange(width * height * 3, dtype=np.uint32) % 251
+        pixels = pixels.astype(np.uint8).reshape(height, width, 3)
+        try:
+            with Simulator(
+                session,
+                world=world,
+                vehicles=[spec],
+                mode=p.Lockstep(5000, p.Fallback.BRAKE),
+                control_rate_hz=20.0,
+                simulator="bench",
+            ) as sim:
+                if not sim.wait_for_claims(30):
+                    raise RuntimeError("detrive serve did not claim the vehicle")
+                publish_ms = []
+                for step in range(warmup + steps):
+                    h = p.Header(world, spec.vehicle, 0, step, step * 0.05, time.time_ns())
+                    t0 = time.perf_counter()
+                    sim.publish_step(
+                        header=h,
+                        cameras=[_frame(width, height, h, pixels)],
+                        speed=p.Speed(h, 3.0),
+                        route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
+                    )
+                    if step >= warmup:
+                        publish_ms.append((time.perf_counter() - t0) * 1e3)
+                    if sim.collect()[spec.vehicle].action is None:
+                        raise RuntimeError(f"step {step} got no action")
+                counters = sim.counters()[spec.vehicle]
+                samples = list(counters.round_trip_ms)[warmup:]
+                encode_ms = list(counters.encode_ms)[warmup:]
+                put_ms = list(counters.put_ms)[warmup:]
+        finally:
+            session.close()
+            agent.wait(30)
+        vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
     parts = {
         "publish_ms": statistics.median(publish_ms),
         "encode_ms": statistics.median(encode_ms),
