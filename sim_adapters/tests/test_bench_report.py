@@ -1,0 +1,76 @@
+"""bench/report.py's judgement of the bridge and policy goals, on figures
+written here (nothing is timed)."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+_spec = importlib.util.spec_from_file_location("bench_report", ROOT / "bench/report.py")
+assert _spec is not None
+assert _spec.loader is not None
+report = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(report)
+
+
+def _bridge(**extra: object) -> dict[str, object]:
+    # Medians: raw 0.30 ms, bridge 0.35 ms (1.17x of the medians).
+    figures: dict[str, object] = {
+        "raw_p50_ms": 0.30,
+        "bridge_p50_ms": 0.35,
+        "ratio_p50": 0.35 / 0.30,
+        "ratio_p99": 1.5,
+        "raw_shm_p50_ms": 0.20,
+        "bridge_shm_p50_ms": 0.22,
+        "ratio_shm_p50": 1.1,
+        "ratio_shm_p99": 1.4,
+    }
+    figures.update(extra)
+    return figures
+
+
+def test_the_bridge_goal_is_judged_on_each_repeats_own_ratio(tmp_path: Path) -> None:
+    # The repeats' own ratios say 1.25x where the medians say 1.17x.
+    bridge = _bridge(
+        paired_ratio_p50=1.25,
+        paired_ratio_p50_each=[1.1, 1.25, 1.3],
+        paired_ratio_p99=1.6,
+        paired_ratio_shm_p50=1.05,
+        paired_ratio_shm_p50_each=[1.0, 1.05, 1.1],
+        paired_ratio_shm_p99=1.3,
+        spin_paired_ratio_p50=0.98,
+    )
+    (tmp_path / "bridge.json").write_text(json.dumps(bridge))
+    off, on = report.bridge_goals(tmp_path)
+    assert off["met"] is False
+    assert "1.25x [repeats 1.10, 1.25, 1.30]" in off["figure"]
+    assert "--spin-us: 0.98x" in off["figure"]
+    assert "(p99 1.60x)" in off["figure"]
+    assert on["met"] is True
+    assert "1.05x [repeats 1.00, 1.05, 1.10]" in on["figure"]
+    assert "spin" not in on["figure"]
+
+
+def test_a_bridge_run_without_pairs_is_judged_on_the_medians(tmp_path: Path) -> None:
+    (tmp_path / "bridge.json").write_text(json.dumps(_bridge()))
+    off, on = report.bridge_goals(tmp_path)
+    assert off["met"] is True
+    assert ": 1.17x (p99 1.50x)" in off["figure"]
+    assert on["met"] is True
+
+
+def test_the_per_vehicle_goal_reports_the_share_of_the_matmul(tmp_path: Path) -> None:
+    rows = [
+        {"batch": b, "ratio": 0.8, "tch_ms_per_frame": ms, "tch_gflops_per_s": rate}
+        for b, ms, rate in ((1, 6.0, 60.0), (4, 3.0, 120.0), (16, 3.0, 150.0))
+    ]
+    (tmp_path / "models-sweep.json").write_text(json.dumps({"results": rows, "matmul_peak_gflops": 150.0}))
+    _, falling = report.policy_goals(tmp_path)
+    assert falling["met"] is False  # flat from batch 4
+    assert falling["figure"].endswith("of a 150 GFLOP/s fp32 matmul: b1 40%, b4 80%, b16 100%")
+    del rows[0]["tch_gflops_per_s"]  # a sweep from before the matmul: no share
+    (tmp_path / "models-sweep.json").write_text(json.dumps({"results": rows, "matmul_peak_gflops": 150.0}))
+    _, falling = report.policy_goals(tmp_path)
+    assert falling["figure"] == "6.0 -> 3.0 -> 3.0 ms per vehicle"
