@@ -236,8 +236,7 @@ impl<P: Policy> Batcher<P> {
                 Woke::Rung => {}
             }
         }
-        let batch = self.shared.take_ready();
-        Some(batch)
+        Some(self.shared.take_ready())
     }
 
     fn serve_batch(&mut self, batch: Vec<Ready>) -> Result<(), BridgeError> {
