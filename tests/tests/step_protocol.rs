@@ -52,33 +52,49 @@ fn drive(world: &str, sim_args: &[&str], agent_args: &[&str]) -> Result<(Value, 
 #[test]
 fn lockstep_every_action_carries_its_step() -> Result<()> {
     for vehicles in [1u64, 8, 32] {
-        let n = vehicles.to_string();
-        let world = format!("lockstep-{vehicles}");
-        let (sim, agent) = drive(
-            &world,
-            &[
-                "--vehicles",
-                &n,
-                "--steps",
-                "60",
-                "--expect",
-                "echo-step",
-                "--require-all",
-            ],
-            &["--policy", "echo-step"],
-        )?;
-        let expected = vehicles * 60;
-        assert_eq!(num(&sim, "applied"), expected, "{sim:#}");
-        assert_eq!(num(&sim, "mismatches"), 0, "{sim:#}");
-        assert_eq!(num(&sim, "missed_deadlines"), 0, "{sim:#}");
-        assert_eq!(num(&sim, "stale"), 0, "{sim:#}");
-        assert_eq!(num(&agent, "steps_served"), expected, "{agent:#}");
-        // One forward pass serves many vehicles: batches average more than one vehicle.
-        let batches = num(&agent, "batches");
-        assert!(batches >= 60, "{agent:#}");
-        if vehicles > 1 {
-            assert!(batches < expected, "no batching happened: {agent:#}");
-        }
+        lockstep_checked("lockstep", vehicles, &[])?;
+    }
+    Ok(())
+}
+
+/// The same with the policy thread spinning for each batch's last part
+/// (`--spin-us`): the heads-up and the ring that finds the loop awake lose
+/// no step and answer none twice.
+#[test]
+fn lockstep_with_the_policy_thread_spinning_every_action_carries_its_step() -> Result<()> {
+    for vehicles in [1u64, 8] {
+        lockstep_checked("lockstep-spin", vehicles, &["--spin-us", "250"])?;
+    }
+    Ok(())
+}
+
+fn lockstep_checked(name: &str, vehicles: u64, agent_args: &[&str]) -> Result<()> {
+    let n = vehicles.to_string();
+    let world = format!("{name}-{vehicles}");
+    let (sim, agent) = drive(
+        &world,
+        &[
+            "--vehicles",
+            &n,
+            "--steps",
+            "60",
+            "--expect",
+            "echo-step",
+            "--require-all",
+        ],
+        &[&["--policy", "echo-step"], agent_args].concat(),
+    )?;
+    let expected = vehicles * 60;
+    assert_eq!(num(&sim, "applied"), expected, "{sim:#}");
+    assert_eq!(num(&sim, "mismatches"), 0, "{sim:#}");
+    assert_eq!(num(&sim, "missed_deadlines"), 0, "{sim:#}");
+    assert_eq!(num(&sim, "stale"), 0, "{sim:#}");
+    assert_eq!(num(&agent, "steps_served"), expected, "{agent:#}");
+    // One forward pass serves many vehicles: batches average more than one vehicle.
+    let batches = num(&agent, "batches");
+    assert!(batches >= 60, "{agent:#}");
+    if vehicles > 1 {
+        assert!(batches < expected, "no batching happened: {agent:#}");
     }
     Ok(())
 }
