@@ -110,7 +110,8 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	    --json bench/out/models.json
 	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
 	    --json bench/out/models-released.json
-	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --json bench/out/models-sweep.json
+	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --matmul \
+	    --json bench/out/models-sweep.json
 	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
 	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --steps 100 --summary-json ../bench/out/sumo.json
 	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json

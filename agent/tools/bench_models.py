@@ -8,8 +8,8 @@ at least as fast). A figure, never a gate. The tch side is timed as a
 policy serves the model, its batch norms folded into the convolutions; in
 inference runs it is also timed unfolded (``tch_unfolded_ms``), the same
 network as the twin's, layer for layer, and the GFLOP/s it reaches are set
-against a large fp32 matrix product on the same threads
-(``matmul_peak_gflops``): where per-vehicle time stops falling with the
+against a large fp32 matrix product on the same threads (``--matmul``,
+``matmul_peak_gflops``): where per-vehicle time stops falling with the
 batch, that share says whether the arithmetic is the limit.
 
     python agent/tools/bench_models.py --configs compact,released-ii --batch 1,8
@@ -71,6 +71,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--detrive", type=Path, default=ROOT / "target/release/detrive")
     parser.add_argument("--json", type=Path, help="write the results here")
     parser.add_argument("--train", action="store_true", help="time training steps, not inference")
+    parser.add_argument(
+        "--matmul",
+        action="store_true",
+        help="also time a large fp32 matmul and report each network's share of its rate",
+    )
     args = parser.parse_args(argv)
     common = ["--batch", args.batch, "--iters", str(args.iters), "--warmup", str(args.warmup)]
     common += ["--threads", str(args.threads)]
@@ -110,7 +115,7 @@ def main(argv: list[str] | None = None) -> None:
                     "pytorch_peak_rss_mib": torch["peak_rss_mib"],
                 }
             )
-    peak = None if args.train else matmul_peak_gflops(args.threads)
+    peak = matmul_peak_gflops(args.threads) if args.matmul and not args.train else None
     columns = ("config", 12), ("params", 11), ("GFLOP", 6), ("batch", 5), ("tch ms", 8)
     columns += ("unfolded", 9), ("torch ms", 9), ("ms/frame", 9), ("ratio", 6)
     columns += (("samples/s tch/torch", 20),)
