@@ -145,7 +145,7 @@ class Simulator:
                     # Express: the frame, published after its step's speed and
                     # route, sends the batch at once. Batched, the three small
                     # messages of a step over shared memory waited about 1.2 ms
-                    # in 1-2.5 % of steps (bench_bridge, p99 1.3-1.6 ms against
+                    # in 1.2-2.6 % of steps (bench_bridge, p99 1.3-1.6 ms against
                     # 0.37-0.41 ms express, p50 no worse).
                     v.cameras[spec.sensor] = self._publisher(
                         keys.camera(w, vehicle, spec.sensor), drop=drop, express=True
