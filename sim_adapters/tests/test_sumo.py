@@ -154,6 +154,36 @@ def test_the_camera_sees_road_sky_a_car_ahead_and_the_signal_colour() -> None:
         world.close()
 
 
+def bare_step(net: network.Network) -> None:
+    """One step of a simulation with no vehicles in this process's libsumo."""
+    import libsumo
+
+    libsumo.start(["sumo", "-n", str(net.path), "--no-step-log", "true"])
+    try:
+        libsumo.simulationStep()
+    finally:
+        libsumo.close()
+
+
+def test_a_world_closed_before_its_first_step_leaves_libsumo_clean(capfd) -> None:
+    # libsumo keeps each vehicle moveToXY placed until the next step, across
+    # close(): the next simulation's first step then follows a pointer into the
+    # freed one (CI's segfault). SUMO warns when such a vehicle is gone.
+    world = straight_through()
+    world.close()
+    bare_step(world.net)
+    assert "controlled by TraCI" not in capfd.readouterr().err
+
+
+def test_a_world_that_fails_to_start_leaves_libsumo_closed() -> None:
+    import libsumo
+
+    sc = suites.Scenario("t-bad", "grid3", (("A0A1", "A1A2"), ("A0A1", "nope")), traffic_per_s=0.0)
+    with pytest.raises(network.NetworkError, match="unknown edge 'nope' in grid3"):
+        SumoWorld(sc)  # fails after libsumo started and the first ego was added
+    assert not libsumo.isLoaded()
+
+
 # --- forced infractions ----------------------------------------------------------------
 
 

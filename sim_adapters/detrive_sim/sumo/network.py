@@ -120,6 +120,9 @@ class Network:
 
     def shortest_path(self, start: str, end: str) -> list[str]:
         net = self._sumolib_net
+        for edge in (start, end):
+            if not net.hasEdge(edge):  # type: ignore[attr-defined]
+                raise NetworkError(f"unknown edge {edge!r} in {self.name}")
         path, _cost = net.getShortestPath(net.getEdge(start), net.getEdge(end))  # type: ignore[attr-defined]
         if not path:
             raise NetworkError(f"no route from edge {start!r} to edge {end!r} in {self.name}")

@@ -188,24 +188,30 @@ class SumoWorld:
 
             routes += pick_routes(self.net, n - len(routes), seed=sc.seed + 1, avoid=[r[0] for r in routes])
         routes = routes[:n]
+        self._backend = backend
+        self._placed_since_step = False
         self.sumo = _start(backend, self._sumo_args(sc), label=f"detrive-{id(self)}")
         self._tls_state: dict[str, str] = {}
         self._ids: dict[str, int] = {}
         self._sizes: dict[str, tuple[float, float]] = {}
-        limits = limits or Limits(outside_lane_m=3.2 / 2 + 0.15)
-        self._warm_up()
         self.egos: list[Ego] = []
-        for i, (start, end) in enumerate(routes):
-            plan = route_mod.plan(self.net, self.net.shortest_path(start, end))
-            name = f"ego{i}"
-            xy = plan.route.points[0].copy()
-            yaw = plan.route.heading(0)
-            self.egos.append(Ego(name, plan, Monitor(plan.route, plan.stops, limits), xy, yaw))
-            self._add_ego(name, plan, xy, yaw)
-        self.sumo.simulationStep()
-        for ego in self.egos:
-            self._place(ego)
-        self._read_traffic()
+        try:
+            self._warm_up()
+            limits = limits or Limits(outside_lane_m=3.2 / 2 + 0.15)
+            for i, (start, end) in enumerate(routes):
+                plan = route_mod.plan(self.net, self.net.shortest_path(start, end))
+                name = f"ego{i}"
+                xy = plan.route.points[0].copy()
+                yaw = plan.route.heading(0)
+                self.egos.append(Ego(name, plan, Monitor(plan.route, plan.stops, limits), xy, yaw))
+                self._add_ego(name, plan, xy, yaw)
+            self.sumo.simulationStep()
+            for ego in self.egos:
+                self._place(ego)
+            self._read_traffic()
+        except BaseException:
+            self.close()  # libsumo runs one simulation per process: never leave it started
+            raise
 
     # --- set-up -------------------------------------------------------------------
 
@@ -295,6 +301,7 @@ class SumoWorld:
                 )
                 self._place(ego)
         self.sumo.simulationStep()
+        self._placed_since_step = False
         self.time_s += CONTROL_DT_S
         self._read_traffic()
         sumo_hits = self._sumo_collisions()
@@ -325,6 +332,7 @@ class SumoWorld:
         ts.vehicle.moveToXY(
             ego.name, "", -1, float(front[0]), float(front[1]), _sumo_angle(ego.yaw), keepRoute=2
         )
+        self._placed_since_step = True
         # Free placement may replace the planned route: put it back from the current edge on.
         road = ts.vehicle.getRoadID(ego.name)
         edges = ego.plan.edges
@@ -476,6 +484,16 @@ class SumoWorld:
         )
 
     def close(self) -> None:
+        if self._backend == "libsumo" and self._placed_since_step:
+            # libsumo keeps each vehicle moveToXY placed in a process-wide map
+            # until the next step, and its close() leaves the map as it is: the
+            # next simulation's first step would follow those pointers into
+            # this freed one, a segfault once the heap is reused. A world
+            # closed before it ever stepped must step once.
+            try:
+                self.sumo.simulationStep()
+            except Exception as e:
+                log.warning("stepping SUMO before closing it: %s", e)
         try:
             self.sumo.close()
         except Exception as e:  # a traci connection that already died
