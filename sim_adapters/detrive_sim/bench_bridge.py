@@ -13,7 +13,8 @@ Both runs: this Python process listens on loopback, a Rust process connects.
   instead of sleeping.
 
 Each figure is the median (and p99) of the per-step round trip over
-``--steps`` steps after ``--warmup``, repeated ``--repeats`` times; the table
+``--steps`` steps after ``--warmup``, repeated ``--repeats`` times on the
+same processes (each repeat times the raw loop, then each bridge); the table
 gives the median of the repeats and their spread. Figures, not gates.
 
 Both runs are made with Zenoh's shared memory off and on (``--shm``): on,
@@ -29,6 +30,7 @@ socket, and ``--shm on`` then measures the socket again).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import functools
 import itertools
 import json
@@ -85,105 +87,121 @@ def shm_config(directory: Path, enabled: bool) -> Path:
     """A Zenoh config file with shared memory on or off (and scouting off)."""
     path = directory / f"zenoh-shm-{'on' if enabled else 'off'}.json5"
     config = {
-        "scouting": {"multicast": {"enabled": False}},
+        # No gossip either: the loops of one run are up at once, and each
+        # must keep its one link (peers would otherwise connect to each other).
+        "scouting": {"multicast": {"enabled": False}, "gossip": {"enabled": False}},
         "transport": {"shared_memory": {"enabled": enabled}},
     }
     path.write_text(json.dumps(config))
     return path
 
 
-def run_raw(detrive: str, payload_bytes: int, steps: int, warmup: int, config: Path) -> dict[str, float]:
-    port = _free_port()
-    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
-    echo = subprocess.Popen(
-        [
-            detrive,
-            "raw-echo",
-            "--zenoh-config",
-            str(config),
-            "--connect",
-            f"tcp/127.0.0.1:{port}",
-            "--reply-bytes",
-            "96",
-        ],
-        stderr=subprocess.DEVNULL,
-    )
-    got = threading.Event()
-    ready = threading.Event()
-    try:
-        sub = session.declare_subscriber(REPLY, lambda _s: got.set())
-        live = session.liveliness().declare_subscriber(f"{REPLY}/ready", lambda _s: ready.set(), history=True)
+class RawLoop:
+    """``detrive raw-echo`` connected to a session of this process: each
+    :meth:`measure` times a window of round trips on the same processes."""
+
+    def __init__(self, detrive: str, payload_bytes: int, config: Path) -> None:
+        port = _free_port()
+        self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
+        self._echo = subprocess.Popen(
+            [
+                detrive,
+                "raw-echo",
+                "--zenoh-config",
+                str(config),
+                "--connect",
+                f"tcp/127.0.0.1:{port}",
+                "--reply-bytes",
+                "96",
+            ],
+            stderr=subprocess.DEVNULL,
+        )
+        self._got = threading.Event()
+        ready = threading.Event()
+        self._sub = self._session.declare_subscriber(REPLY, lambda _s: self._got.set())
+        self._live = self._session.liveliness().declare_subscriber(
+            f"{REPLY}/ready", lambda _s: ready.set(), history=True
+        )
         if not ready.wait(30):
+            self.close()
             raise RuntimeError("detrive raw-echo did not come up")
-        pub = session.declare_publisher(REQUEST, congestion_control=zenoh.CongestionControl.BLOCK)
-        data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
+        self._pub = self._session.declare_publisher(REQUEST, congestion_control=zenoh.CongestionControl.BLOCK)
+        self._data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
+
+    def measure(self, steps: int, warmup: int) -> dict[str, float]:
         samples = []
         for i in range(warmup + steps):
-            got.clear()
+            self._got.clear()
             t0 = time.perf_counter()
-            pub.put(data)
-            if not got.wait(5):
+            self._pub.put(self._data)
+            if not self._got.wait(5):
                 raise RuntimeError("raw echo reply lost")
             if i >= warmup:
                 samples.append((time.perf_counter() - t0) * 1e3)
-        pub.undeclare()
-        sub.undeclare()
-        live.undeclare()
         return percentiles(samples)
-    finally:
-        echo.terminate()
-        echo.wait(10)
-        session.close()
+
+    def close(self) -> None:
+        self._echo.terminate()
+        self._echo.wait(10)
+        self._session.close()
 
 
-def run_bridge(
-    detrive: str,
-    width: int,
-    height: int,
-    steps: int,
-    warmup: int,
-    config: Path,
-    serve_args: tuple[str, ...] = (),
-) -> tuple[dict[str, float], dict[str, float]]:
-    """The round trip's percentiles, and the median of where it goes:
-    ``publish_ms`` (this process: make the three messages, encode them and
-    put them; of which ``encode_ms`` encoding and ``put_ms`` the puts, from
-    the runtime's counters),
-    ``agent_ms`` (the agent: first part received to action put, its
-    ``end_to_end``) and ``assembly_ms`` (first part to last part, in there).
-    The first parts arrive while the frame is still being encoded, so only
-    the agent's last part to action put (``agent_ms - assembly_ms``) adds
-    to the publishing; the rest of the round trip is the frame's transport,
-    the action's way back and its delivery to the simulator."""
-    port = _free_port()
-    session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
-    world = p.WorldId("bench")
-    fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
-    spec = p.VehicleSpec(
-        p.VehicleId("ego0"),
-        [
-            p.CameraSensor(
-                p.SensorId("front"), fmt, p.Intrinsics.from_hfov(width, height, 1.7), p.Pose3.identity()
-            ),
-            p.SpeedSensor(),
-            p.RouteSensor(),
-        ],
-    )
-    with tempfile.TemporaryDirectory() as tmp:
-        metrics = Path(tmp) / "agent.json"  # the agent's final metrics
-        agent = subprocess.Popen(
+class BridgeLoop:
+    """The simulator runtime and ``detrive serve --policy echo-step`` for one
+    vehicle of world ``world`` in lockstep: each :meth:`measure` times a
+    window of steps on the same processes.
+
+    :meth:`measure` gives the round trip's percentiles and the window's
+    medians of ``publish_ms`` (this process: make the three messages, encode
+    them and put them; of which ``encode_ms`` encoding and ``put_ms`` the
+    puts, from the runtime's counters). :meth:`close` stops the agent and
+    gives the medians of the agent's part over its whole run: ``agent_ms``
+    (first part received to action put, its ``end_to_end``) and
+    ``assembly_ms`` (first part to last part, in there). The first parts
+    arrive while the frame is still being encoded, so only the agent's last
+    part to action put (``agent_ms - assembly_ms``) adds to the publishing;
+    the rest of the round trip is the frame's transport, the action's way
+    back and its delivery to the simulator."""
+
+    def __init__(
+        self,
+        detrive: str,
+        width: int,
+        height: int,
+        config: Path,
+        world: str,
+        serve_args: tuple[str, ...] = (),
+    ) -> None:
+        self._width, self._height = width, height
+        port = _free_port()
+        self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
+        self._world = p.WorldId(world)
+        fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
+        self._spec = p.VehicleSpec(
+            p.VehicleId("ego0"),
+            [
+                p.CameraSensor(
+                    p.SensorId("front"), fmt, p.Intrinsics.from_hfov(width, height, 1.7), p.Pose3.identity()
+                ),
+                p.SpeedSensor(),
+                p.RouteSensor(),
+            ],
+        )
+        self._tmp = tempfile.TemporaryDirectory()
+        self._metrics = Path(self._tmp.name) / "agent.json"  # the agent's final metrics
+        self._agent = subprocess.Popen(
             [
                 detrive,
                 "serve",
                 "--world",
-                "bench",
+                world,
                 "--policy",
                 "echo-step",
                 "--exit-with-world",
                 "--report-every-s",
                 "0",
                 "--metrics-json",
-                str(metrics),
+                str(self._metrics),
                 "--zenoh-config",
                 str(config),
                 "--connect",
@@ -194,48 +212,65 @@ def run_bridge(
             stderr=subprocess.DEVNULL,
         )
         pixels = np.arange(width * height * 3, dtype=np.uint32) % 251
-        pixels = pixels.astype(np.uint8).reshape(height, width, 3)
+        self._pixels = pixels.astype(np.uint8).reshape(height, width, 3)
+        self._step = 0
+        self._sim = Simulator(
+            self._session,
+            world=self._world,
+            vehicles=[self._spec],
+            mode=p.Lockstep(5000, p.Fallback.BRAKE),
+            control_rate_hz=20.0,
+            simulator="bench",
+        )
+        if not self._sim.wait_for_claims(30):
+            self._sim.close()
+            self._session.close()
+            self._agent.kill()
+            self._agent.wait()
+            self._tmp.cleanup()
+            raise RuntimeError("detrive serve did not claim the vehicle")
+
+    def measure(self, steps: int, warmup: int) -> tuple[dict[str, float], dict[str, float]]:
+        sim, vehicle = self._sim, self._spec.vehicle
+        publish_ms = []
+        for i in range(warmup + steps):
+            step = self._step
+            self._step += 1
+            h = p.Header(self._world, vehicle, 0, step, step * 0.05, time.time_ns())
+            t0 = time.perf_counter()
+            sim.publish_step(
+                header=h,
+                cameras=[_frame(self._width, self._height, h, self._pixels)],
+                speed=p.Speed(h, 3.0),
+                route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
+            )
+            if i >= warmup:
+                publish_ms.append((time.perf_counter() - t0) * 1e3)
+            if sim.collect()[vehicle].action is None:
+                raise RuntimeError(f"step {step} got no action")
+        # The counters keep the last 8,192 steps: this window's are the last.
+        counters = sim.counters()[vehicle]
+        parts = {
+            "publish_ms": statistics.median(publish_ms),
+            "encode_ms": statistics.median(list(counters.encode_ms)[-steps:]),
+            "put_ms": statistics.median(list(counters.put_ms)[-steps:]),
+        }
+        return percentiles(list(counters.round_trip_ms)[-steps:]), parts
+
+    def close(self) -> dict[str, float]:
         try:
-            with Simulator(
-                session,
-                world=world,
-                vehicles=[spec],
-                mode=p.Lockstep(5000, p.Fallback.BRAKE),
-                control_rate_hz=20.0,
-                simulator="bench",
-            ) as sim:
-                if not sim.wait_for_claims(30):
-                    raise RuntimeError("detrive serve did not claim the vehicle")
-                publish_ms = []
-                for step in range(warmup + steps):
-                    h = p.Header(world, spec.vehicle, 0, step, step * 0.05, time.time_ns())
-                    t0 = time.perf_counter()
-                    sim.publish_step(
-                        header=h,
-                        cameras=[_frame(width, height, h, pixels)],
-                        speed=p.Speed(h, 3.0),
-                        route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
-                    )
-                    if step >= warmup:
-                        publish_ms.append((time.perf_counter() - t0) * 1e3)
-                    if sim.collect()[spec.vehicle].action is None:
-                        raise RuntimeError(f"step {step} got no action")
-                counters = sim.counters()[spec.vehicle]
-                samples = list(counters.round_trip_ms)[warmup:]
-                encode_ms = list(counters.encode_ms)[warmup:]
-                put_ms = list(counters.put_ms)[warmup:]
+            self._sim.close()
         finally:
-            session.close()
-            agent.wait(30)
-        vehicle = json.loads(metrics.read_text())["vehicles"][spec.vehicle]
-    parts = {
-        "publish_ms": statistics.median(publish_ms),
-        "encode_ms": statistics.median(encode_ms),
-        "put_ms": statistics.median(put_ms),
-        "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
-        "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
-    }
-    return percentiles(samples), parts
+            self._session.close()
+            self._agent.wait(30)
+        try:
+            vehicle = json.loads(self._metrics.read_text())["vehicles"][self._spec.vehicle]
+        finally:
+            self._tmp.cleanup()
+        return {
+            "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
+            "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
+        }
 
 
 def run_fleet(
@@ -392,25 +427,39 @@ def main(argv: list[str] | None = None) -> int:
         + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
     )
     modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
+    variants = [("bridge", ())]
+    if args.spin_us is not None:
+        variants.append(("bridge_spin", ("--spin-us", str(args.spin_us))))
     runs: dict[str, list[dict[str, float]]] = {}
     parts: dict[str, list[dict[str, float]]] = {}
+    agent_parts: dict[str, dict[str, float]] = {}  # from each agent's metrics, at its exit
+
+    def close_bridge(name: str, loop: BridgeLoop) -> None:
+        agent_parts[name] = loop.close()
+
     with tempfile.TemporaryDirectory() as tmp:
         for shm in modes:
             config = shm_config(Path(tmp), shm)
             suffix = "_shm" if shm else ""
-            for _ in range(args.repeats):
-                runs.setdefault(f"raw{suffix}", []).append(
-                    run_raw(args.detrive, protocol_bytes, args.steps, args.warmup, config)
-                )
-                variants = [("bridge", ())]
-                if args.spin_us is not None:
-                    variants.append(("bridge_spin", ("--spin-us", str(args.spin_us))))
+            # Each loop's processes start once per mode and serve every repeat
+            # (a start takes about a second, a window a third of one); each
+            # repeat times the raw loop and then each bridge, back to back.
+            with contextlib.ExitStack() as stack:
+                raw = RawLoop(args.detrive, protocol_bytes, config)
+                stack.callback(raw.close)
+                bridges = {}
                 for variant, serve_args in variants:
-                    trip, where = run_bridge(
-                        args.detrive, args.width, args.height, args.steps, args.warmup, config, serve_args
+                    loop = BridgeLoop(
+                        args.detrive, args.width, args.height, config, f"bench-{variant}", serve_args
                     )
-                    runs.setdefault(f"{variant}{suffix}", []).append(trip)
-                    parts.setdefault(f"{variant}{suffix}", []).append(where)
+                    bridges[variant] = loop
+                    stack.callback(close_bridge, f"{variant}{suffix}", loop)
+                for _ in range(args.repeats):
+                    runs.setdefault(f"raw{suffix}", []).append(raw.measure(args.steps, args.warmup))
+                    for variant, loop in bridges.items():
+                        trip, where = loop.measure(args.steps, args.warmup)
+                        runs.setdefault(f"{variant}{suffix}", []).append(trip)
+                        parts.setdefault(f"{variant}{suffix}", []).append(where)
     summary: dict[str, object] = {
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
@@ -422,7 +471,8 @@ def main(argv: list[str] | None = None) -> int:
             summary[f"{name}_{q}"] = statistics.median(values)
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
     for name, ps in parts.items():
-        summary[f"{name}_parts_p50_ms"] = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
+        where = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
+        summary[f"{name}_parts_p50_ms"] = where | agent_parts[name]
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
     # spin_ratio_p50 (bridge_spin / raw), ...; paired_* the same per repeat.
     for suffix, (variant, prefix) in itertools.product(("", "_shm"), VARIANTS):

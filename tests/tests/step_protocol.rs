@@ -479,3 +479,63 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
     );
     Ok(())
 }
+
+/// `make bench`'s bridge benchmark, cut to a few steps: its loops keep their
+/// processes across repeats (raw-echo, `detrive serve` and its spinning
+/// twin up at once, each on its own link), every step gets its action, and
+/// the figures the report judges are there for each repeat.
+#[test]
+fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
+    let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
+    let out =
+        std::env::temp_dir().join(format!("detrive-bench-bridge-{}.json", std::process::id()));
+    let mut cmd = std::process::Command::new(detrive_tests::python().map_err(|e| anyhow!(e))?);
+    cmd.args([
+        "-m",
+        "detrive_sim.bench_bridge",
+        "--steps",
+        "40",
+        "--warmup",
+        "5",
+    ])
+    .args(["--repeats", "2", "--spin-us", "100", "--detrive"])
+    .arg(&detrive)
+    .arg("--json")
+    .arg(&out)
+    .current_dir(detrive_tests::repo_root().join("sim_adapters"));
+    let printed = detrive_tests::completed(&mut cmd).map_err(|e| anyhow!(e))?;
+    let figures: Value = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
+    std::fs::remove_file(&out)?;
+    for suffix in ["", "_shm"] {
+        for name in ["raw", "bridge", "bridge_spin"] {
+            let p50 = figures[format!("{name}{suffix}_p50_ms")].as_f64();
+            ensure!(
+                p50.is_some_and(|ms| ms > 0.0),
+                "{name}{suffix}: p50 {p50:?}\n{printed}"
+            );
+        }
+        for prefix in ["", "spin_"] {
+            let each = &figures[format!("{prefix}paired_ratio{suffix}_p50_each")];
+            ensure!(
+                each.as_array().is_some_and(|r| r.len() == 2),
+                "{prefix}paired_ratio{suffix}: {each}"
+            );
+        }
+        for name in ["bridge", "bridge_spin"] {
+            let parts = &figures[format!("{name}{suffix}_parts_p50_ms")];
+            for key in [
+                "publish_ms",
+                "encode_ms",
+                "put_ms",
+                "agent_ms",
+                "assembly_ms",
+            ] {
+                ensure!(
+                    parts[key].as_f64().is_some(),
+                    "{name}{suffix}: no {key} in {parts}"
+                );
+            }
+        }
+    }
+    Ok(())
+}
