@@ -480,7 +480,7 @@ def imitation_loss(out: dict[str, Tensor], targets: dict[str, Tensor]) -> Tensor
 
 def bench_step(
     twin: Twin,
-    optimiser: torch.optim.Optimizer | None,
+    optimiser: torch.optim.Optimizer,
     inputs: dict[str, Tensor],
     targets: dict[str, Tensor],
     *,
@@ -490,8 +490,6 @@ def bench_step(
     if not train:
         run(twin, inputs)
         return
-    if optimiser is None:
-        raise ValueError("a training step needs an optimiser")
     out = twin(inputs["images"], inputs["speed_mps"], inputs["command"], inputs["target_point"])
     optimiser.zero_grad(set_to_none=True)
     imitation_loss(out, targets).backward()
@@ -502,8 +500,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     torch.set_num_threads(args.threads)
     twin = Twin(load_config(args.config))
     twin.train(args.train)
-    # Adam's constructor imports torch._dynamo (1.7 s here): only when training.
-    optimiser = torch.optim.Adam(twin.parameters(), lr=1e-4) if args.train else None
+    optimiser = torch.optim.Adam(twin.parameters(), lr=1e-4)
     rows = []
     for batch in args.batch:
         inputs = random_inputs(twin.config, batch, seed=0)
