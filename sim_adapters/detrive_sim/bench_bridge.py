@@ -87,13 +87,23 @@ def shm_config(directory: Path, enabled: bool) -> Path:
     """A Zenoh config file with shared memory on or off (and scouting off)."""
     path = directory / f"zenoh-shm-{'on' if enabled else 'off'}.json5"
     config = {
-        # No gossip either: the loops of one run are up at once, and each
-        # must keep its one link (peers would otherwise connect to each other).
+        # No gossip either, as a precaution: the loops of one run are up at
+        # once, each a session of this process with its one Rust peer, and
+        # none should learn of another's.
         "scouting": {"multicast": {"enabled": False}, "gossip": {"enabled": False}},
         "transport": {"shared_memory": {"enabled": enabled}},
     }
     path.write_text(json.dumps(config))
     return path
+
+
+def _stop(proc: subprocess.Popen, timeout_s: float) -> None:
+    """Waits for ``proc`` to exit, killing it after ``timeout_s``."""
+    try:
+        proc.wait(timeout_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 class RawLoop:
@@ -103,30 +113,40 @@ class RawLoop:
     def __init__(self, detrive: str, payload_bytes: int, config: Path) -> None:
         port = _free_port()
         self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
-        self._echo = subprocess.Popen(
-            [
-                detrive,
-                "raw-echo",
-                "--zenoh-config",
-                str(config),
-                "--connect",
-                f"tcp/127.0.0.1:{port}",
-                "--reply-bytes",
-                "96",
-            ],
-            stderr=subprocess.DEVNULL,
-        )
-        self._got = threading.Event()
-        ready = threading.Event()
-        self._sub = self._session.declare_subscriber(REPLY, lambda _s: self._got.set())
-        self._live = self._session.liveliness().declare_subscriber(
-            f"{REPLY}/ready", lambda _s: ready.set(), history=True
-        )
-        if not ready.wait(30):
+        try:
+            self._echo = subprocess.Popen(
+                [
+                    detrive,
+                    "raw-echo",
+                    "--zenoh-config",
+                    str(config),
+                    "--connect",
+                    f"tcp/127.0.0.1:{port}",
+                    "--reply-bytes",
+                    "96",
+                ],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+        except BaseException:
+            self._session.close()
+            raise
+        try:
+            self._got = threading.Event()
+            ready = threading.Event()
+            self._sub = self._session.declare_subscriber(REPLY, lambda _s: self._got.set())
+            self._live = self._session.liveliness().declare_subscriber(
+                f"{REPLY}/ready", lambda _s: ready.set(), history=True
+            )
+            if not ready.wait(30):
+                raise RuntimeError("detrive raw-echo did not come up")
+            self._pub = self._session.declare_publisher(
+                REQUEST, congestion_control=zenoh.CongestionControl.BLOCK
+            )
+            self._data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
+        except BaseException:
             self.close()
-            raise RuntimeError("detrive raw-echo did not come up")
-        self._pub = self._session.declare_publisher(REQUEST, congestion_control=zenoh.CongestionControl.BLOCK)
-        self._data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
+            raise
 
     def measure(self, steps: int, warmup: int) -> dict[str, float]:
         samples = []
@@ -141,9 +161,11 @@ class RawLoop:
         return percentiles(samples)
 
     def close(self) -> None:
-        self._echo.terminate()
-        self._echo.wait(10)
-        self._session.close()
+        try:
+            self._echo.terminate()
+            _stop(self._echo, 10)
+        finally:
+            self._session.close()
 
 
 class BridgeLoop:
@@ -155,13 +177,15 @@ class BridgeLoop:
     medians of ``publish_ms`` (this process: make the three messages, encode
     them and put them; of which ``encode_ms`` encoding and ``put_ms`` the
     puts, from the runtime's counters). :meth:`close` stops the agent and
-    gives the medians of the agent's part over its whole run: ``agent_ms``
-    (first part received to action put, its ``end_to_end``) and
-    ``assembly_ms`` (first part to last part, in there). The first parts
-    arrive while the frame is still being encoded, so only the agent's last
-    part to action put (``agent_ms - assembly_ms``) adds to the publishing;
-    the rest of the round trip is the frame's transport, the action's way
-    back and its delivery to the simulator."""
+    gives, from its final metrics, ``steps_served`` and the medians of its
+    part over its last 8,192 steps (every window's, warm-ups included, as
+    ``make bench`` runs it): ``agent_ms`` (first part received to action
+    put, its ``end_to_end``) and ``assembly_ms`` (first part to last part,
+    in there). The first parts arrive while the frame is still being
+    encoded, so only the agent's last part to action put (``agent_ms -
+    assembly_ms``) adds to the publishing; the rest of the round trip is the
+    frame's transport, the action's way back and its delivery to the
+    simulator."""
 
     def __init__(
         self,
@@ -173,8 +197,6 @@ class BridgeLoop:
         serve_args: tuple[str, ...] = (),
     ) -> None:
         self._width, self._height = width, height
-        port = _free_port()
-        self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
         self._world = p.WorldId(world)
         fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
         self._spec = p.VehicleSpec(
@@ -187,48 +209,51 @@ class BridgeLoop:
                 p.RouteSensor(),
             ],
         )
-        self._tmp = tempfile.TemporaryDirectory()
-        self._metrics = Path(self._tmp.name) / "agent.json"  # the agent's final metrics
-        self._agent = subprocess.Popen(
-            [
-                detrive,
-                "serve",
-                "--world",
-                world,
-                "--policy",
-                "echo-step",
-                "--exit-with-world",
-                "--report-every-s",
-                "0",
-                "--metrics-json",
-                str(self._metrics),
-                "--zenoh-config",
-                str(config),
-                "--connect",
-                f"tcp/127.0.0.1:{port}",
-                *serve_args,
-            ],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
         pixels = np.arange(width * height * 3, dtype=np.uint32) % 251
         self._pixels = pixels.astype(np.uint8).reshape(height, width, 3)
         self._step = 0
-        self._sim = Simulator(
-            self._session,
-            world=self._world,
-            vehicles=[self._spec],
-            mode=p.Lockstep(5000, p.Fallback.BRAKE),
-            control_rate_hz=20.0,
-            simulator="bench",
-        )
-        if not self._sim.wait_for_claims(30):
-            self._sim.close()
-            self._session.close()
-            self._agent.kill()
-            self._agent.wait()
-            self._tmp.cleanup()
-            raise RuntimeError("detrive serve did not claim the vehicle")
+        port = _free_port()
+        with contextlib.ExitStack() as undo:  # what is up so far, taken down if set-up fails
+            self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
+            undo.callback(self._session.close)
+            self._tmp = tempfile.TemporaryDirectory()
+            undo.callback(self._tmp.cleanup)
+            self._metrics = Path(self._tmp.name) / "agent.json"  # the agent's final metrics
+            self._agent = subprocess.Popen(
+                [
+                    detrive,
+                    "serve",
+                    "--world",
+                    world,
+                    "--policy",
+                    "echo-step",
+                    "--exit-with-world",
+                    "--report-every-s",
+                    "0",
+                    "--metrics-json",
+                    str(self._metrics),
+                    "--zenoh-config",
+                    str(config),
+                    "--connect",
+                    f"tcp/127.0.0.1:{port}",
+                    *serve_args,
+                ],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+            undo.callback(_stop, self._agent, 0)
+            self._sim = Simulator(
+                self._session,
+                world=self._world,
+                vehicles=[self._spec],
+                mode=p.Lockstep(5000, p.Fallback.BRAKE),
+                control_rate_hz=20.0,
+                simulator="bench",
+            )
+            undo.callback(self._sim.close)
+            if not self._sim.wait_for_claims(30):
+                raise RuntimeError("detrive serve did not claim the vehicle")
+            undo.pop_all()
 
     def measure(self, steps: int, warmup: int) -> tuple[dict[str, float], dict[str, float]]:
         sim, vehicle = self._sim, self._spec.vehicle
@@ -248,7 +273,8 @@ class BridgeLoop:
                 publish_ms.append((time.perf_counter() - t0) * 1e3)
             if sim.collect()[vehicle].action is None:
                 raise RuntimeError(f"step {step} got no action")
-        # The counters keep the last 8,192 steps: this window's are the last.
+        # The counters keep the last 8,192 steps (main refuses longer
+        # windows): this window's are the last.
         counters = sim.counters()[vehicle]
         parts = {
             "publish_ms": statistics.median(publish_ms),
@@ -259,15 +285,16 @@ class BridgeLoop:
 
     def close(self) -> dict[str, float]:
         try:
-            self._sim.close()
-        finally:
-            self._session.close()
-            self._agent.wait(30)
-        try:
+            try:
+                self._sim.close()  # the world's exit: the agent exits with it
+            finally:
+                self._session.close()
+                _stop(self._agent, 30)
             vehicle = json.loads(self._metrics.read_text())["vehicles"][self._spec.vehicle]
         finally:
             self._tmp.cleanup()
         return {
+            "steps_served": vehicle["steps_served"],
             "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
             "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
         }
@@ -417,6 +444,8 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.fleet:
         return fleet_main(args)
+    if not 1 <= args.steps <= 8192:
+        ap.error("--steps must be 1 to 8192 (the runtime keeps the last 8,192 round trips)")
 
     # The raw payload: the frame's pixels plus what the three protocol messages add.
     h = p.Header("bench", "ego0", 0, 0, 0.0, 0)
@@ -442,8 +471,9 @@ def main(argv: list[str] | None = None) -> int:
             config = shm_config(Path(tmp), shm)
             suffix = "_shm" if shm else ""
             # Each loop's processes start once per mode and serve every repeat
-            # (a start takes about a second, a window a third of one); each
-            # repeat times the raw loop and then each bridge, back to back.
+            # (a start takes about a second, a window of 1,100 steps about
+            # half of one); each repeat times the raw loop and then each
+            # bridge, back to back.
             with contextlib.ExitStack() as stack:
                 raw = RawLoop(args.detrive, protocol_bytes, config)
                 stack.callback(raw.close)
@@ -471,8 +501,10 @@ def main(argv: list[str] | None = None) -> int:
             summary[f"{name}_{q}"] = statistics.median(values)
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
     for name, ps in parts.items():
+        agent = dict(agent_parts[name])
+        summary[f"{name}_steps_served"] = agent.pop("steps_served")
         where = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
-        summary[f"{name}_parts_p50_ms"] = where | agent_parts[name]
+        summary[f"{name}_parts_p50_ms"] = where | agent
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
     # spin_ratio_p50 (bridge_spin / raw), ...; paired_* the same per repeat.
     for suffix, (variant, prefix) in itertools.product(("", "_shm"), VARIANTS):

@@ -167,21 +167,37 @@ def bare_step(net: network.Network) -> None:
 
 def test_a_world_closed_before_its_first_step_leaves_libsumo_clean(capfd) -> None:
     # libsumo keeps each vehicle moveToXY placed until the next step, across
-    # close(): the next simulation's first step then follows a pointer into the
-    # freed one (CI's segfault). SUMO warns when such a vehicle is gone.
+    # close(): a next simulation with a vehicle of the same name follows the
+    # stale pointer into the freed one (CI's segfault); with no such vehicle,
+    # SUMO only warns, which is what this checks.
     world = straight_through()
     world.close()
     bare_step(world.net)
     assert "controlled by TraCI" not in capfd.readouterr().err
 
 
-def test_a_world_that_fails_to_start_leaves_libsumo_closed() -> None:
+def test_a_bad_route_is_refused_before_sumo_starts() -> None:
     import libsumo
 
     sc = suites.Scenario("t-bad", "grid3", (("A0A1", "A1A2"), ("A0A1", "nope")), traffic_per_s=0.0)
     with pytest.raises(network.NetworkError, match="unknown edge 'nope' in grid3"):
-        SumoWorld(sc)  # fails after libsumo started and the first ego was added
+        SumoWorld(sc)
     assert not libsumo.isLoaded()
+
+
+def test_a_world_that_fails_after_placing_its_egos_closes_libsumo_clean(monkeypatch, capfd) -> None:
+    import libsumo
+
+    def fail(_world: SumoWorld) -> None:
+        raise RuntimeError("injected after moveToXY")
+
+    monkeypatch.setattr(SumoWorld, "_read_traffic", fail)
+    with pytest.raises(RuntimeError, match="injected"):
+        straight_through()
+    assert not libsumo.isLoaded()
+    monkeypatch.undo()
+    bare_step(network.load("grid3"))
+    assert "controlled by TraCI" not in capfd.readouterr().err
 
 
 # --- forced infractions ----------------------------------------------------------------

@@ -480,10 +480,10 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
     Ok(())
 }
 
-/// `make bench`'s bridge benchmark, cut to a few steps: its loops keep their
-/// processes across repeats (raw-echo, `detrive serve` and its spinning
-/// twin up at once, each on its own link), every step gets its action, and
-/// the figures the report judges are there for each repeat.
+/// `make bench`'s bridge benchmark, cut to a few steps: each bridge's agent
+/// serves every repeat (raw-echo, `detrive serve` and its spinning twin up
+/// at once), every step gets its action, and the figures the report judges
+/// are there for each repeat.
 #[test]
 fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
     let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
@@ -522,6 +522,9 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
             );
         }
         for name in ["bridge", "bridge_spin"] {
+            // One agent served both repeats' 2 x (5 + 40) steps.
+            let served = &figures[format!("{name}{suffix}_steps_served")];
+            ensure!(served == 90, "{name}{suffix}: steps served {served}");
             let parts = &figures[format!("{name}{suffix}_parts_p50_ms")];
             for key in [
                 "publish_ms",

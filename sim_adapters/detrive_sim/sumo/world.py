@@ -180,31 +180,35 @@ class SumoWorld:
         self.ground = ground or camera_mod.GroundMap(self.net)
         self.camera = camera_mod.Camera(self.ground, width, height, sc.palette)
         self.time_s = 0.0
-        self._tmp = tempfile.TemporaryDirectory(prefix="detrive-sumo-")
         routes = list(sc.routes)
         n = len(routes) if vehicles is None else vehicles
         if n > len(routes):
             from .suites import pick_routes
 
             routes += pick_routes(self.net, n - len(routes), seed=sc.seed + 1, avoid=[r[0] for r in routes])
-        routes = routes[:n]
-        self._backend = backend
-        self._placed_since_step = False
-        self.sumo = _start(backend, self._sumo_args(sc), label=f"detrive-{id(self)}")
+        limits = limits or Limits(outside_lane_m=3.2 / 2 + 0.15)
+        # Plans only read the network: a bad route is refused before SUMO starts.
+        self.egos: list[Ego] = []
+        for i, (start, end) in enumerate(routes[:n]):
+            plan = route_mod.plan(self.net, self.net.shortest_path(start, end))
+            xy, yaw = plan.route.points[0].copy(), plan.route.heading(0)
+            self.egos.append(Ego(f"ego{i}", plan, Monitor(plan.route, plan.stops, limits), xy, yaw))
         self._tls_state: dict[str, str] = {}
         self._ids: dict[str, int] = {}
         self._sizes: dict[str, tuple[float, float]] = {}
-        self.egos: list[Ego] = []
+        self._backend = backend
+        self._placed_since_step = False
+        self._closed = False
+        self._tmp = tempfile.TemporaryDirectory(prefix="detrive-sumo-")
+        try:
+            self.sumo = _start(backend, self._sumo_args(sc), label=f"detrive-{id(self)}")
+        except BaseException:
+            self._tmp.cleanup()
+            raise
         try:
             self._warm_up()
-            limits = limits or Limits(outside_lane_m=3.2 / 2 + 0.15)
-            for i, (start, end) in enumerate(routes):
-                plan = route_mod.plan(self.net, self.net.shortest_path(start, end))
-                name = f"ego{i}"
-                xy = plan.route.points[0].copy()
-                yaw = plan.route.heading(0)
-                self.egos.append(Ego(name, plan, Monitor(plan.route, plan.stops, limits), xy, yaw))
-                self._add_ego(name, plan, xy, yaw)
+            for ego in self.egos:
+                self._add_ego(ego.name, ego.plan, ego.xy, ego.yaw)
             self.sumo.simulationStep()
             for ego in self.egos:
                 self._place(ego)
@@ -484,12 +488,18 @@ class SumoWorld:
         )
 
     def close(self) -> None:
+        if self._closed:  # libsumo's simulation is the process's: never close another world's
+            return
+        self._closed = True
         if self._backend == "libsumo" and self._placed_since_step:
             # libsumo keeps each vehicle moveToXY placed in a process-wide map
-            # until the next step, and its close() leaves the map as it is: the
-            # next simulation's first step would follow those pointers into
-            # this freed one, a segfault once the heap is reused. A world
-            # closed before it ever stepped must step once.
+            # until the next step, and its close() leaves the map as it is.
+            # When the next simulation has a vehicle of the same name (ego0
+            # always), its first step follows the stale pointer into this
+            # freed one: a segfault once the heap is reused (otherwise SUMO
+            # only warns). A world that placed its egos and has not stepped
+            # since steps once.
+            self._placed_since_step = False
             try:
                 self.sumo.simulationStep()
             except Exception as e:
