@@ -112,8 +112,9 @@ class RawLoop:
 
     def __init__(self, detrive: str, payload_bytes: int, config: Path) -> None:
         port = _free_port()
-        self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
-        try:
+        with contextlib.ExitStack() as undo:  # what is up so far, taken down if set-up fails
+            self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
+            undo.callback(self._session.close)
             self._echo = subprocess.Popen(
                 [
                     detrive,
@@ -128,10 +129,7 @@ class RawLoop:
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
             )
-        except BaseException:
-            self._session.close()
-            raise
-        try:
+            undo.callback(_stop, self._echo, 0)
             self._got = threading.Event()
             ready = threading.Event()
             self._sub = self._session.declare_subscriber(REPLY, lambda _s: self._got.set())
@@ -144,9 +142,7 @@ class RawLoop:
                 REQUEST, congestion_control=zenoh.CongestionControl.BLOCK
             )
             self._data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
-        except BaseException:
-            self.close()
-            raise
+            undo.pop_all()
 
     def measure(self, steps: int, warmup: int) -> dict[str, float]:
         samples = []
@@ -442,6 +438,8 @@ def main(argv: list[str] | None = None) -> int:
         "--checkpoint", help="fleet runs: serve with this model instead of echo-step (whole-system figure)"
     )
     args = ap.parse_args(argv)
+    if not Path(args.detrive).is_file():
+        ap.error(f"{args.detrive}: no such binary (build it with `cargo build --release --workspace`)")
     if args.fleet:
         return fleet_main(args)
     if not 1 <= args.steps <= 8192:
