@@ -153,6 +153,11 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--traffic", type=float, default=0.5, help="with --net: background cars inserted per second"
     )
+    run.add_argument(
+        "--route-file",
+        metavar="ROU_XML",
+        help="with --net: background traffic from this route file, not --traffic",
+    )
     run.add_argument("--palette", choices=["noon", "overcast", "dusk"], default="noon", help="with --net")
     episodes.add_seed_args(run)
     run.add_argument("--limit", type=int, help="only the first N scenarios")
