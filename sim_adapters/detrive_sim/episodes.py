@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
+import zenoh
 
 from . import plots, scoring
 from . import protocol as p
@@ -449,36 +450,42 @@ def serve_scenarios(
         else p.RealTime()
     )
     results = []
-    session = ZenohArgs.from_namespace(args).open()
+    driving = False  # from then on the episode loop closes each world, the first too
     try:
-        with Simulator(
-            session,
-            world=args.world,
-            vehicles=vehicle_specs(first),
-            mode=mode,
-            control_rate_hz=1.0 / first.control_dt_s,
-            simulator=simulator,
-        ) as sim:
-            if args.driver == "agent" and not sim.wait_for_claims(args.wait_agents_s):
-                log.warning(
-                    "not every vehicle was claimed within %.0f s; unclaimed ones get the fallback",
-                    args.wait_agents_s,
-                )
-            world = first
-            for episode, sc in enumerate(scenarios):
-                if episode > 0:
-                    world = next(worlds)
-                log.info("episode %d of %d: %s", episode + 1, len(scenarios), describe(sc))
-                try:
-                    results.append(run_episode(sim, world, episode + args.first_episode, opts))
-                finally:
-                    world.close()
-        rejected = {
-            str(vid): c.stale + c.wrong_episode + c.not_claimed + c.decode_errors
-            for vid, c in sim.counters().items()
-        }
+        session = ZenohArgs.from_namespace(args).open()
+        try:
+            with Simulator(
+                session,
+                world=args.world,
+                vehicles=vehicle_specs(first),
+                mode=mode,
+                control_rate_hz=1.0 / first.control_dt_s,
+                simulator=simulator,
+            ) as sim:
+                if args.driver == "agent" and not sim.wait_for_claims(args.wait_agents_s):
+                    log.warning(
+                        "not every vehicle was claimed within %.0f s; unclaimed ones get the fallback",
+                        args.wait_agents_s,
+                    )
+                world = first
+                driving = True
+                for episode, sc in enumerate(scenarios):
+                    if episode > 0:
+                        world = next(worlds)
+                    log.info("episode %d of %d: %s", episode + 1, len(scenarios), describe(sc))
+                    try:
+                        results.append(run_episode(sim, world, episode + args.first_episode, opts))
+                    finally:
+                        world.close()
+            rejected = {
+                str(vid): c.stale + c.wrong_episode + c.not_claimed + c.decode_errors
+                for vid, c in sim.counters().items()
+            }
+        finally:
+            session.close()
     finally:
-        session.close()
+        if not driving:
+            first.close()  # the simulator never started
     print(scoring.table([s for r in results for s in r.scores]), file=sys.stderr)
     write_summary(
         args.summary_json,
@@ -648,10 +655,15 @@ def add_render_args(render: argparse.ArgumentParser, *, scenario: str, steps_hel
 
 
 def cli_main(parser: argparse.ArgumentParser, argv: list[str] | None = None) -> int:
-    """Runs an adapter's command line: logging set up, the chosen command's function called."""
+    """Runs an adapter's command line: logging set up, the chosen command's
+    function called; a Zenoh session that cannot open is an error (status 2)."""
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     args = parser.parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except zenoh.ZError as e:  # a malformed endpoint or configuration, no session
+        print(f"error: Zenoh: {e}", file=sys.stderr)
+        return 2
 
 
 def checked_controls(ego: Any, controls: p.Controls) -> p.Controls:

@@ -6,6 +6,7 @@ expert on the validation suite."""
 from __future__ import annotations
 
 import dataclasses
+import json
 import subprocess
 import sys
 
@@ -404,3 +405,38 @@ def test_background_traffic_from_a_route_file(tmp_path) -> None:
         assert all(o.id.startswith("f.") for o in world.others)
     finally:
         world.close()
+
+
+def test_the_cli_drives_your_own_network_with_a_route_file(tmp_path) -> None:
+    # README's `run --net ... --route ...`: the flags reach the scenario (this
+    # raised AttributeError on the missing --route-file until stop 37).
+    rou = tmp_path / "city.rou.xml"
+    rou.write_text(
+        '<routes><route id="r" edges="C2C1 C1C0"/>'
+        '<flow id="f" route="r" begin="0" end="600" period="4" departLane="best"/></routes>'
+    )
+    summary = tmp_path / "summary.json"
+    done = subprocess.run(
+        [
+            sys.executable, "-m", "detrive_sim.sumo", "run", "--net", "grid3", "--route", "A0A1,A1A2",
+            "--route-file", str(rou), "--driver", "expert", "--max-steps", "40",
+            "--summary-json", str(summary),
+        ],
+        capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    figures = json.loads(summary.read_text())
+    assert figures["steps"] == 40
+    assert [r["route"] for r in figures["routes"]] == ["custom-grid3"]
+
+
+def test_a_bad_zenoh_endpoint_is_an_error_and_leaves_libsumo_closed(capsys) -> None:
+    import libsumo
+
+    from detrive_sim.sumo.__main__ import main
+
+    # The world is built before the session opens: it must be closed when the session fails.
+    rc = main(["run", "--net", "grid3", "--route", "A0A1,A1A2", "--traffic", "0", "--connect", "nope"])
+    assert rc == 2
+    assert "Endpoints must be of the form" in capsys.readouterr().err
+    assert not libsumo.isLoaded()
