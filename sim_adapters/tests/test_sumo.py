@@ -177,13 +177,16 @@ def test_a_world_closed_before_its_first_step_leaves_libsumo_clean(capfd) -> Non
     assert "controlled by TraCI" not in capfd.readouterr().err
 
 
-def test_a_bad_route_is_refused_before_sumo_starts() -> None:
-    import libsumo
+def test_a_bad_route_is_refused_before_sumo_starts(monkeypatch) -> None:
+    from detrive_sim.sumo import world as world_mod
 
+    def no_start(*_args, **_kwargs):
+        raise AssertionError("SUMO started before the routes were planned")
+
+    monkeypatch.setattr(world_mod, "_start", no_start)
     sc = suites.Scenario("t-bad", "grid3", (("A0A1", "A1A2"), ("A0A1", "nope")), traffic_per_s=0.0)
     with pytest.raises(network.NetworkError, match="unknown edge 'nope' in grid3"):
         SumoWorld(sc)
-    assert not libsumo.isLoaded()
 
 
 def test_a_world_that_fails_after_placing_its_egos_closes_libsumo_clean(monkeypatch, capfd) -> None:
