@@ -106,6 +106,29 @@ def _stop(proc: subprocess.Popen, timeout_s: float) -> None:
         proc.wait()
 
 
+def _serve(detrive: str, world: str, port: int, metrics: Path, *extra: str) -> subprocess.Popen:
+    """``detrive serve`` for ``world``, connected to this process on ``port``,
+    leaving with the world and writing its final metrics to ``metrics``."""
+    return subprocess.Popen(
+        [
+            detrive,
+            "serve",
+            "--world",
+            world,
+            "--exit-with-world",
+            "--report-every-s",
+            "0",
+            "--metrics-json",
+            str(metrics),
+            "--connect",
+            f"tcp/127.0.0.1:{port}",
+            *extra,
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+
+
 class RawLoop:
     """``detrive raw-echo`` connected to a session of this process: each
     :meth:`measure` times a window of round trips on the same processes."""
@@ -215,27 +238,16 @@ class BridgeLoop:
             self._tmp = tempfile.TemporaryDirectory()
             undo.callback(self._tmp.cleanup)
             self._metrics = Path(self._tmp.name) / "agent.json"  # the agent's final metrics
-            self._agent = subprocess.Popen(
-                [
-                    detrive,
-                    "serve",
-                    "--world",
-                    world,
-                    "--policy",
-                    "echo-step",
-                    "--exit-with-world",
-                    "--report-every-s",
-                    "0",
-                    "--metrics-json",
-                    str(self._metrics),
-                    "--zenoh-config",
-                    str(config),
-                    "--connect",
-                    f"tcp/127.0.0.1:{port}",
-                    *serve_args,
-                ],
-                stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL,
+            self._agent = _serve(
+                detrive,
+                world,
+                port,
+                self._metrics,
+                "--policy",
+                "echo-step",
+                "--zenoh-config",
+                str(config),
+                *serve_args,
             )
             undo.callback(_stop, self._agent, 0)
             self._sim = Simulator(
@@ -313,23 +325,9 @@ def run_fleet(
     world = f"fleet{vehicles}"
     with tempfile.TemporaryDirectory() as tmp:
         metrics = Path(tmp) / "agent.json"
-        cmd = [
-            detrive,
-            "serve",
-            "--world",
-            world,
-            *(["--checkpoint", checkpoint] if checkpoint else ["--policy", "echo-step"]),
-            "--exit-with-world",
-            "--report-every-s",
-            "0",
-            "--connect",
-            f"tcp/127.0.0.1:{port}",
-            "--metrics-json",
-            str(metrics),
-        ]
-        if window_ms is not None:
-            cmd += ["--batch-window-ms", str(window_ms)]
-        agent = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        policy = ["--checkpoint", checkpoint] if checkpoint else ["--policy", "echo-step"]
+        window = [] if window_ms is None else ["--batch-window-ms", str(window_ms)]
+        agent = _serve(detrive, world, port, metrics, *policy, *window)
         try:
             sim = fake.run(
                 fake.parser().parse_args(
@@ -353,7 +351,7 @@ def run_fleet(
                 )
             )
         finally:
-            agent.wait(60)
+            _stop(agent, 60)
         report = json.loads(metrics.read_text())
     if sim["mismatches"] or sim["applied"] != vehicles * steps or sim["fallbacks"]:
         raise RuntimeError(
