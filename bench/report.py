@@ -129,6 +129,9 @@ def _paired(b: dict[str, Any], suffix: str, q: str = "p50") -> float:
 def _each(b: dict[str, Any], suffix: str) -> str:
     each = b.get(f"paired_ratio{suffix}_p50_each")
     text = f"[repeats {', '.join(f'{r:.2f}' for r in each)}] " if each else ""
+    thread = b.get(f"thread_paired_ratio{suffix}_p50")
+    if thread is not None:
+        text += f"[on the policy thread, as a network runs: {thread:.2f}x] "
     spin = b.get(f"spin_paired_ratio{suffix}_p50")
     if spin is not None:
         text += f"[policy thread spinning, --spin-us: {spin:.2f}x] "

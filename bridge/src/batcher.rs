@@ -3,6 +3,10 @@
 //! actions. Keeping the loop and the policy on one plain thread means one
 //! wake-up per step (the callback's) instead of a hop through the async
 //! runtime and a second thread, and inference can never stall the runtime.
+//!
+//! An instant policy ([`Policy::instant`]: scripted, no inference) needs no
+//! thread of its own: the callback whose sample completes the batch serves
+//! it, and the step's path has no wake-up at all.
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -105,6 +109,11 @@ impl Wake {
         self.ring.notify_one();
     }
 
+    /// Whether the loop was asked to finish.
+    fn is_stopped(&self) -> bool {
+        lock(&self.state).stop
+    }
+
     fn wait_until(&self, deadline: Instant) -> Woke {
         let mut state = lock(&self.state);
         loop {
@@ -148,95 +157,62 @@ impl Wake {
     }
 }
 
-/// The loop, its policy, its publishers and its own counters.
-pub(crate) struct Batcher<P> {
+/// What serves a batch: the policy, its publishers and its counters. The
+/// loop and, for an instant policy ([`Policy::instant`]), the callbacks
+/// share it behind one lock; whoever holds the lock takes the ready
+/// observations and serves them, so a batch is served once and at most one
+/// is in flight.
+pub(crate) struct Server<P> {
     config: ServeConfig,
     shared: Arc<Shared>,
-    wake: Arc<Wake>,
     publishers: BTreeMap<VehicleId, Publisher<'static>>,
     policy: P,
-    window: Duration,
     started: Instant,
     batches: u64,
+    batches_on_callbacks: u64,
     batch_sizes: BTreeMap<usize, u64>,
     policy_ms: LatencyWindow,
     policy_failures: u64,
+    /// An error met while a callback served (publishing failed): the loop
+    /// returns it and serving ends.
+    failure: Option<BridgeError>,
 }
 
-impl<P: Policy> Batcher<P> {
+impl<P: Policy> Server<P> {
     pub(crate) fn new(
         config: ServeConfig,
         shared: Arc<Shared>,
-        wake: Arc<Wake>,
         publishers: BTreeMap<VehicleId, Publisher<'static>>,
         policy: P,
-        window: Duration,
         started: Instant,
     ) -> Self {
         let policy_ms = LatencyWindow::new(config.metrics_window);
         Self {
             config,
             shared,
-            wake,
             publishers,
             policy,
-            window,
             started,
             batches: 0,
+            batches_on_callbacks: 0,
             batch_sizes: BTreeMap::new(),
             policy_ms,
             policy_failures: 0,
+            failure: None,
         }
     }
 
-    /// Serves until [`Wake::stop`]; returns the final report.
-    pub(crate) fn run(mut self) -> Result<Report, BridgeError> {
-        let far = Duration::from_secs(3600);
-        let mut next_report = Instant::now() + self.config.report_interval.unwrap_or(far);
-        loop {
-            match self.wake.wait_until(next_report) {
-                Woke::Stopped => break,
-                Woke::TimedOut => {
-                    tracing::info!("{}", self.report().line());
-                    next_report = Instant::now() + self.config.report_interval.unwrap_or(far);
-                    continue;
-                }
-                Woke::Early => {
-                    self.wake.spin(next_report);
-                    continue;
-                }
-                Woke::Rung => {}
-            }
-            let Some(batch) = self.gather() else { break };
-            if !batch.is_empty() {
-                self.serve_batch(batch)?;
-            }
+    /// Takes every ready observation and serves them as one batch (none
+    /// ready: nothing to do); `on_callback` counts where.
+    fn serve_ready(&mut self, on_callback: bool) -> Result<(), BridgeError> {
+        let batch = self.shared.take_ready();
+        if batch.is_empty() {
+            return Ok(());
         }
-        Ok(self.report())
-    }
-
-    /// Waits until every served vehicle has a ready observation or the
-    /// window has passed since the first one, then takes them all.
-    /// `None` when asked to stop.
-    fn gather(&self) -> Option<Vec<Ready>> {
-        let deadline = Instant::now() + self.window;
-        loop {
-            let all_ready = self
-                .shared
-                .vehicles
-                .values()
-                .all(|slot| lock(slot).assembler.has_ready());
-            if all_ready {
-                break;
-            }
-            match self.wake.wait_until(deadline) {
-                Woke::Stopped => return None,
-                Woke::TimedOut => break,
-                Woke::Early => self.wake.spin(deadline),
-                Woke::Rung => {}
-            }
-        }
-        Some(self.shared.take_ready())
+        self.batches_on_callbacks += u64::from(on_callback);
+        let served = self.serve_batch(batch);
+        self.shared.batches_served.fetch_add(1, Ordering::Release);
+        served
     }
 
     fn serve_batch(&mut self, batch: Vec<Ready>) -> Result<(), BridgeError> {
@@ -357,6 +333,7 @@ impl<P: Policy> Batcher<P> {
             uptime_s: self.started.elapsed().as_secs_f64(),
             steps_served: vehicles.values().map(|v| v.steps_served).sum(),
             batches: self.batches,
+            batches_on_callbacks: self.batches_on_callbacks,
             batch_sizes: self.batch_sizes.clone(),
             policy_ms: self.policy_ms.summary(),
             vehicles,
@@ -364,9 +341,297 @@ impl<P: Policy> Batcher<P> {
     }
 }
 
+/// A server a callback may serve on, whatever its policy's type.
+pub(crate) trait ServeNow: Send + Sync {
+    /// Serves the ready observations on the calling thread, unless the loop
+    /// is serving: `false` then, and the caller rings it instead. A failure
+    /// is kept for the loop, which is stopped.
+    fn serve_now(&self, wake: &Wake) -> bool;
+}
+
+impl<P: Policy> ServeNow for Mutex<Server<P>> {
+    fn serve_now(&self, wake: &Wake) -> bool {
+        let mut server = match self.try_lock() {
+            Ok(server) => server,
+            Err(std::sync::TryLockError::Poisoned(poisoned)) => poisoned.into_inner(),
+            Err(std::sync::TryLockError::WouldBlock) => return false,
+        };
+        // Checked under the server's lock: once the loop has stopped and
+        // taken its final report, nothing more is served.
+        if server.failure.is_none()
+            && !wake.is_stopped()
+            && let Err(e) = server.serve_ready(true)
+        {
+            server.failure = Some(e);
+            wake.stop();
+        }
+        true
+    }
+}
+
+/// The loop: it waits for rings, gathers a batch (the batch window) and
+/// serves it, and logs the metrics now and then.
+pub(crate) struct Batcher<P> {
+    config: ServeConfig,
+    shared: Arc<Shared>,
+    wake: Arc<Wake>,
+    server: Arc<Mutex<Server<P>>>,
+    window: Duration,
+}
+
+impl<P: Policy> Batcher<P> {
+    pub(crate) fn new(
+        config: ServeConfig,
+        shared: Arc<Shared>,
+        wake: Arc<Wake>,
+        server: Arc<Mutex<Server<P>>>,
+        window: Duration,
+    ) -> Self {
+        Self {
+            config,
+            shared,
+            wake,
+            server,
+            window,
+        }
+    }
+
+    /// Serves until [`Wake::stop`]; returns the final report, or the error
+    /// that ended serving.
+    pub(crate) fn run(self) -> Result<Report, BridgeError> {
+        let far = Duration::from_secs(3600);
+        let mut next_report = Instant::now() + self.config.report_interval.unwrap_or(far);
+        loop {
+            match self.wake.wait_until(next_report) {
+                Woke::Stopped => break,
+                Woke::TimedOut => {
+                    tracing::info!("{}", lock(&self.server).report().line());
+                    next_report = Instant::now() + self.config.report_interval.unwrap_or(far);
+                    continue;
+                }
+                Woke::Early => {
+                    self.wake.spin(next_report);
+                    continue;
+                }
+                Woke::Rung => {}
+            }
+            if !self.gather() {
+                break;
+            }
+            lock(&self.server).serve_ready(false)?;
+        }
+        let mut server = lock(&self.server);
+        match server.failure.take() {
+            Some(e) => Err(e),
+            None => Ok(server.report()),
+        }
+    }
+
+    /// Waits until every served vehicle has a ready observation or the
+    /// window has passed since the first one; `false` when asked to stop.
+    ///
+    /// A callback may serve the batch meanwhile (an instant policy): the
+    /// wait then ends, or starts over for the next step's first observation
+    /// with a window of its own, so that a stale deadline never cuts the
+    /// next batch short.
+    fn gather(&self) -> bool {
+        let served = || self.shared.batches_served.load(Ordering::Acquire);
+        let mut generation = served();
+        let mut deadline = Instant::now() + self.window;
+        loop {
+            let vehicles = &self.shared.vehicles;
+            let ready = vehicles
+                .values()
+                .filter(|slot| lock(slot).assembler.has_ready())
+                .count();
+            // None ready: a callback served what rang.
+            if ready == vehicles.len() || ready == 0 {
+                return true;
+            }
+            if served() != generation {
+                generation = served();
+                deadline = Instant::now() + self.window;
+            }
+            match self.wake.wait_until(deadline) {
+                Woke::Stopped => return false,
+                Woke::TimedOut if served() == generation => return true,
+                Woke::TimedOut | Woke::Rung => {}
+                Woke::Early => self.wake.spin(deadline),
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use std::thread::ThreadId;
+
+    use detrive_protocol::{AgentId, WorldId};
+
     use super::*;
+    use crate::assembly::Part;
+    use crate::assembly::tests::{camera, route, speed};
+    use crate::serve::{dispatch, tests::shared};
+
+    /// Where each batch was served and how big it was.
+    type Calls = Arc<Mutex<Vec<(ThreadId, usize)>>>;
+
+    /// An instant policy that records its calls.
+    struct Recording(Calls);
+
+    impl Policy for Recording {
+        fn name(&self) -> &str {
+            "recording"
+        }
+
+        fn instant(&self) -> bool {
+            true
+        }
+
+        fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
+            lock(&self.0).push((std::thread::current().id(), batch.len()));
+            Ok(batch.iter().map(|_| Controls::BRAKE.into()).collect())
+        }
+    }
+
+    /// A server of `vehicles` (no publishers: its actions go nowhere) and
+    /// the record of its policy's calls.
+    fn server(vehicles: &[&str]) -> (Arc<Shared>, Arc<Mutex<Server<Recording>>>, Calls) {
+        let shared = Arc::new(shared(vehicles));
+        let calls = Calls::default();
+        let config = ServeConfig::new(AgentId::new("a").unwrap(), WorldId::new("w").unwrap());
+        let server = Server::new(
+            config,
+            shared.clone(),
+            BTreeMap::new(),
+            Recording(calls.clone()),
+            Instant::now(),
+        );
+        (shared, Arc::new(Mutex::new(server)), calls)
+    }
+
+    /// Every part of `vehicle`'s observation of `step` arrives, as the
+    /// callbacks take them.
+    fn arrive(
+        shared: &Shared,
+        wake: &Wake,
+        inline: Option<&dyn ServeNow>,
+        vehicle: &str,
+        step: u64,
+    ) {
+        let id = VehicleId::new(vehicle).unwrap();
+        for mut part in [speed(0, step), route(0, step), camera(0, step, "front")] {
+            match &mut part {
+                Part::Speed(m) => m.header.vehicle = id.clone(),
+                Part::Route(m) => m.header.vehicle = id.clone(),
+                Part::Camera(m) => m.header.vehicle = id.clone(),
+                _ => unreachable!("arrive sends a speed, a route and a camera frame"),
+            }
+            let signal = shared.push(&mut shared.slot(&id).unwrap(), part, Instant::now());
+            dispatch(shared, wake, inline, signal);
+        }
+    }
+
+    #[test]
+    fn an_instant_policy_is_served_by_the_callback_that_completes_the_batch() {
+        let (shared, server, calls) = server(&["a", "b"]);
+        let wake = Wake::new(Duration::from_millis(1));
+        let inline: &dyn ServeNow = server.as_ref();
+        arrive(&shared, &wake, Some(inline), "a", 1);
+        assert!(lock(&calls).is_empty(), "b is not ready yet");
+        arrive(&shared, &wake, Some(inline), "b", 1);
+        let here = std::thread::current().id();
+        assert_eq!(*lock(&calls), [(here, 2)]);
+        // a's observation rang the loop (it starts the batch window); b's,
+        // which completed the batch, did not, and no heads-up was given.
+        assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
+        assert_eq!(wake.wait_until(Instant::now()), Woke::TimedOut);
+        let report = lock(&server).report();
+        assert_eq!((report.batches, report.batches_on_callbacks), (1, 1));
+        assert_eq!(report.steps_served, 2);
+        assert_eq!(shared.ready.load(Ordering::Relaxed), 0);
+    }
+
+    #[test]
+    fn a_callback_that_finds_the_loop_serving_rings_it_instead() {
+        let (shared, server, calls) = server(&["a"]);
+        let wake = Wake::default();
+        let serving = lock(&server);
+        arrive(&shared, &wake, Some(server.as_ref()), "a", 1);
+        assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
+        assert!(lock(&calls).is_empty());
+        assert_eq!(shared.ready.load(Ordering::Relaxed), 1, "left for the loop");
+        drop(serving);
+    }
+
+    #[test]
+    fn once_the_loop_is_stopped_a_callback_serves_nothing() {
+        let (shared, server, calls) = server(&["a"]);
+        let wake = Wake::default();
+        wake.stop();
+        arrive(&shared, &wake, Some(server.as_ref()), "a", 1);
+        assert!(lock(&calls).is_empty());
+        assert_eq!(lock(&server).report().steps_served, 0);
+    }
+
+    /// Runs the loop of `server` on a thread of its own.
+    fn run_loop(
+        shared: &Arc<Shared>,
+        wake: &Arc<Wake>,
+        server: &Arc<Mutex<Server<Recording>>>,
+        window: Duration,
+    ) -> std::thread::JoinHandle<Result<Report, BridgeError>> {
+        let mut config = ServeConfig::new(AgentId::new("a").unwrap(), WorldId::new("w").unwrap());
+        config.report_interval = None;
+        let batcher = Batcher::new(config, shared.clone(), wake.clone(), server.clone(), window);
+        std::thread::spawn(move || batcher.run())
+    }
+
+    #[test]
+    fn without_inline_serving_the_loop_serves_on_its_own_thread() {
+        let (shared, server, calls) = server(&["a"]);
+        let wake = Arc::new(Wake::default());
+        let running = run_loop(&shared, &wake, &server, Duration::from_secs(1));
+        arrive(&shared, &wake, None, "a", 1);
+        let waited = Instant::now();
+        while lock(&calls).is_empty() && waited.elapsed() < Duration::from_secs(60) {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        wake.stop();
+        let report = running.join().unwrap().unwrap();
+        let calls = lock(&calls);
+        assert_eq!(calls.len(), 1);
+        assert_ne!(calls[0].0, std::thread::current().id());
+        assert_eq!((report.batches, report.batches_on_callbacks), (1, 0));
+    }
+
+    /// A callback serves the batch while the loop waits out its window for
+    /// it; the loop's window must not run on into the next step and cut
+    /// that batch short when it ends.
+    #[test]
+    fn the_loop_gives_the_next_step_a_window_of_its_own_after_a_callback_served() {
+        let (shared, server, calls) = server(&["a", "b"]);
+        let wake = Arc::new(Wake::default());
+        let window = Duration::from_millis(1000);
+        let running = run_loop(&shared, &wake, &server, window);
+        let inline: &dyn ServeNow = server.as_ref();
+        // Step 1 starts the loop's window (given the time to wake and
+        // start it); b completes the batch on the callback.
+        arrive(&shared, &wake, Some(inline), "a", 1);
+        std::thread::sleep(window / 10);
+        arrive(&shared, &wake, Some(inline), "b", 1);
+        // Step 2's first vehicle comes within that window, its second
+        // after the window would have ended.
+        std::thread::sleep(window * 6 / 10);
+        arrive(&shared, &wake, Some(inline), "a", 2);
+        std::thread::sleep(window * 6 / 10);
+        arrive(&shared, &wake, Some(inline), "b", 2);
+        wake.stop();
+        let report = running.join().unwrap().unwrap();
+        let sizes: Vec<usize> = lock(&calls).iter().map(|(_, n)| *n).collect();
+        assert_eq!(sizes, [2, 2], "{report:?}");
+        assert_eq!(report.batches_on_callbacks, 2);
+    }
 
     #[test]
     fn a_ring_before_the_wait_is_not_lost() {

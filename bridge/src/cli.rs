@@ -38,8 +38,19 @@ pub struct ServeArgs {
     /// off each step, for at most this much CPU per step: worth it where
     /// the agent has cores to spare (250 is a fit for 256x256 frames), not
     /// where it shares two with a rendering simulator. 0: sleep at once.
+    /// An instant policy served on the callbacks (see --policy-thread)
+    /// needs no spin.
     #[arg(long, value_name = "US", default_value_t = crate::serve::DEFAULT_SPIN.as_micros() as u64)]
     pub spin_us: u64,
+
+    /// Run an instant policy (the scripted ones: constant, echo-step,
+    /// failing) on the policy thread, where a network runs. By default the
+    /// Zenoh callback that completes a batch serves it at once, which saves
+    /// the policy thread's wake-up (tens of microseconds) on every step; a
+    /// network always runs on the policy thread, so this flag shows the
+    /// bridge as a network sees it.
+    #[arg(long)]
+    pub policy_thread: bool,
 
     /// How long to wait for the simulator to appear.
     #[arg(long, default_value_t = 30.0, value_name = "SECONDS")]
@@ -83,6 +94,7 @@ impl ServeArgs {
         config.vehicles = self.vehicles.clone();
         config.batch_window = self.batch_window_ms.map(Duration::from_millis);
         config.spin = Duration::from_micros(self.spin_us);
+        config.inline_instant = !self.policy_thread;
         config.discovery_timeout = Duration::from_secs_f64(self.wait_s.max(0.0));
         config.exit_with_world = self.exit_with_world;
         config.exit_grace = Duration::from_secs_f64(self.exit_grace_s.max(0.0));

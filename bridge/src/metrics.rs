@@ -133,6 +133,10 @@ pub struct Report {
     pub steps_served: u64,
     /// Policy calls.
     pub batches: u64,
+    /// Of those, served on the Zenoh callback that completed them (an
+    /// instant policy, [`crate::Policy::instant`]); the rest ran on the
+    /// policy thread.
+    pub batches_on_callbacks: u64,
     /// How many batches had each size.
     pub batch_sizes: BTreeMap<usize, u64>,
     /// Policy call duration.

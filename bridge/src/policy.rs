@@ -82,6 +82,16 @@ pub trait Policy: Send + 'static {
 
     /// One decision per observation, in the same order.
     fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError>;
+
+    /// Whether [`Policy::act`] answers in microseconds and never blocks (no
+    /// inference, no I/O, no sleep). The bridge then serves the batch on the
+    /// Zenoh callback whose sample completes it, which takes the wake-up of
+    /// the policy thread off the step ([`crate::ServeConfig::inline_instant`]).
+    /// A policy that runs a network must say no: it would hold up the
+    /// callback's link for the length of a forward pass.
+    fn instant(&self) -> bool {
+        false
+    }
 }
 
 /// The scripted policies of the conformance kit, for testing an adapter
@@ -141,6 +151,10 @@ impl Policy for Scripted {
             ScriptedKind::Slow => "slow",
             ScriptedKind::Failing => "failing",
         }
+    }
+
+    fn instant(&self) -> bool {
+        self.kind != ScriptedKind::Slow
     }
 
     fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {

@@ -5,11 +5,12 @@
 //! per-vehicle [`Assembler`]s, each behind its own lock (no queue: latest
 //! wins), and ring the batching loop; the loop and the policy run on their
 //! own named thread (see [`crate::batcher`]), so inference never stalls the
-//! async runtime and at most one batch is in flight.
+//! async runtime and at most one batch is in flight. An instant policy
+//! ([`Policy::instant`]) is served by the callback that completes its batch.
 
 use std::collections::{BTreeMap, HashSet};
 use std::future::Future;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
@@ -24,7 +25,7 @@ use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
 
 use crate::assembly::{Assembler, Part, Ready};
-use crate::batcher::{Batcher, Wake};
+use crate::batcher::{Batcher, ServeNow, Server, Wake};
 use crate::discovery::{VehicleSelection, Withdrawal, claim, find_world, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
 use crate::metrics::{Report, VehicleMetrics};
@@ -61,6 +62,11 @@ pub struct ServeConfig {
     /// once). Spinning saves the wake-up of a parked thread on the step's
     /// path and costs at most this much of a core per batch.
     pub spin: Duration,
+    /// Serve an instant policy ([`Policy::instant`]) on the Zenoh callback
+    /// that completes its batch rather than on the policy thread: one
+    /// wake-up fewer per step (default: on). Off, every policy runs where a
+    /// network does, on the policy thread.
+    pub inline_instant: bool,
     /// How long to wait for the simulator to appear.
     pub discovery_timeout: Duration,
     /// Log a metrics line this often (`None`: only at the end).
@@ -91,6 +97,7 @@ impl ServeConfig {
             vehicles: VehicleSelection::All,
             batch_window: None,
             spin: DEFAULT_SPIN,
+            inline_instant: true,
             discovery_timeout: Duration::from_secs(30),
             report_interval: Some(Duration::from_secs(10)),
             metrics_window: 8192,
@@ -117,6 +124,9 @@ pub(crate) struct Shared {
     /// lock by the callbacks and the loop; a hint for the heads-up, never
     /// trusted for a batch).
     pub(crate) ready: AtomicUsize,
+    /// How many batches have been served, by the loop or a callback: the
+    /// loop's batch window starts over when a callback serves while it waits.
+    pub(crate) batches_served: AtomicU64,
     /// Keys whose bad payloads were already logged (logged once per source).
     logged_bad_sources: Mutex<HashSet<String>>,
 }
@@ -231,8 +241,9 @@ fn decode_incoming(key: &Key, payload: &[u8]) -> Option<Result<Incoming, codec::
     })
 }
 
-/// The sensor callback: decode, check, feed the vehicle's assembler.
-fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
+/// The sensor callback: decode, check, feed the vehicle's assembler; with
+/// `inline` (an instant policy), serve the batch this sample completes.
+fn on_sensor(shared: &Shared, wake: &Wake, inline: Option<&dyn ServeNow>, sample: &Sample) {
     let key_str = sample.key_expr().as_str();
     let Ok(key) = Key::parse(key_str) else { return };
     let Some(vehicle) = key.vehicle() else { return };
@@ -262,11 +273,11 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
         return;
     };
     match result {
-        Ok(Incoming::Part(part)) => match shared.push(&mut slot, part, now) {
-            Signal::Ring => wake.ring(),
-            Signal::HeadsUp => wake.heads_up(),
-            Signal::Nothing => {}
-        },
+        Ok(Incoming::Part(part)) => {
+            let signal = shared.push(&mut slot, part, now);
+            drop(slot);
+            dispatch(shared, wake, inline, signal);
+        }
         Ok(Incoming::Event(event)) => slot.assembler.push_event(event),
         Ok(Incoming::Episode(episode)) => slot.assembler.push_episode(episode),
         Err(reason) => {
@@ -280,6 +291,30 @@ fn on_sensor(shared: &Shared, wake: &Wake, sample: &Sample) {
                 );
             }
         }
+    }
+}
+
+/// Acts on what a part's arrival told ([`Shared::push`]), with the
+/// vehicle's lock released: with `inline`, a part that completes the batch
+/// (every vehicle ready) is served here and the loop is not woken; anything
+/// else rings the loop as without.
+pub(crate) fn dispatch(
+    shared: &Shared,
+    wake: &Wake,
+    inline: Option<&dyn ServeNow>,
+    signal: Signal,
+) {
+    match (signal, inline) {
+        (Signal::Ring, Some(server)) => {
+            let complete = shared.ready.load(Ordering::Relaxed) == shared.vehicles.len();
+            if !(complete && server.serve_now(wake)) {
+                wake.ring();
+            }
+        }
+        (Signal::Ring, None) => wake.ring(),
+        (Signal::HeadsUp, None) => wake.heads_up(),
+        // The callback serves: the loop need not be awake for it.
+        (Signal::HeadsUp, Some(_)) | (Signal::Nothing, _) => {}
     }
 }
 
@@ -323,15 +358,27 @@ pub async fn serve<P: Policy>(
         world: config.world.clone(),
         vehicles,
         ready: AtomicUsize::new(0),
+        batches_served: AtomicU64::new(0),
         logged_bad_sources: Mutex::new(HashSet::new()),
     });
     let wake = Arc::new(Wake::new(config.spin));
-    let (io, publishers) = Io::declare(session, &config, &chosen, &shared, &wake).await?;
+    let inline = config.inline_instant && policy.instant();
+    let publishers = declare_publishers(session, &config, &chosen).await?;
+    let server = Arc::new(Mutex::new(Server::new(
+        config.clone(),
+        shared.clone(),
+        publishers,
+        policy,
+        started,
+    )));
+    let on_callback = inline.then(|| server.clone() as Arc<dyn ServeNow>);
+    let io = Io::declare(session, &config, &chosen, &shared, &wake, on_callback).await?;
     tracing::info!(
         world = %config.world,
         agent = %config.agent,
         policy = %policy_name,
         vehicles = chosen.len(),
+        on = if inline { "the callbacks" } else { "the policy thread" },
         "serving"
     );
 
@@ -351,15 +398,7 @@ pub async fn serve<P: Policy>(
     let world_gone = simulator_gone(&presence, &config.world, exit);
 
     let (done_tx, mut done_rx) = tokio::sync::oneshot::channel();
-    let batcher = Batcher::new(
-        config.clone(),
-        shared.clone(),
-        wake.clone(),
-        publishers,
-        policy,
-        window,
-        started,
-    );
+    let batcher = Batcher::new(config.clone(), shared.clone(), wake.clone(), server, window);
     let thread = std::thread::Builder::new()
         .name("detrive-policy".into())
         .spawn(move || {
@@ -399,15 +438,17 @@ struct Io {
 }
 
 impl Io {
-    /// Subscribers and publishers first, claims last: a simulator that sees
-    /// a claim token can rely on the routes to this agent being in place.
+    /// Subscribers first, claims last: a simulator that sees a claim token
+    /// can rely on the routes to this agent being in place (the action
+    /// publishers, [`declare_publishers`], come before both).
     async fn declare(
         session: &Session,
         config: &ServeConfig,
         vehicles: &[VehicleId],
         shared: &Arc<Shared>,
         wake: &Arc<Wake>,
-    ) -> Result<(Self, BTreeMap<VehicleId, Publisher<'static>>), BridgeError> {
+        inline: Option<Arc<dyn ServeNow>>,
+    ) -> Result<Self, BridgeError> {
         let pattern = Pattern::world(&config.world);
         let mut subscribers = Vec::new();
         let mut exprs = vec![pattern.cameras(), pattern.speed(), pattern.route()];
@@ -419,48 +460,58 @@ impl Io {
             exprs.push(pattern.episodes());
         }
         for expr in exprs {
-            let (shared, wake) = (shared.clone(), wake.clone());
+            let (shared, wake, inline) = (shared.clone(), wake.clone(), inline.clone());
             let subscriber = session
                 .declare_subscriber(expr)
-                .callback(move |sample| on_sensor(&shared, &wake, &sample))
+                .callback(move |sample| on_sensor(&shared, &wake, inline.as_deref(), &sample))
                 .await
                 .map_err(zenoh_err("subscribing to sensors"))?;
             subscribers.push(subscriber);
-        }
-        let mut publishers = BTreeMap::new();
-        for vehicle in vehicles {
-            let key = Key::Action {
-                world: config.world.clone(),
-                vehicle: vehicle.clone(),
-            };
-            let publisher = session
-                .declare_publisher(key.expr())
-                .encoding(zenoh::bytes::Encoding::from(ENCODING))
-                .congestion_control(CongestionControl::Block)
-                .priority(Priority::RealTime)
-                .express(true)
-                .await
-                .map_err(zenoh_err("declaring an action publisher"))?;
-            publishers.insert(vehicle.clone(), publisher);
         }
         let mut claims = Vec::new();
         for vehicle in vehicles {
             claims.push(claim(session, &config.world, vehicle, &config.agent).await?);
         }
-        let io = Self {
+        Ok(Self {
             _subscribers: subscribers,
             _claims: claims,
-        };
-        Ok((io, publishers))
+        })
     }
 }
 
+/// One action publisher per served vehicle.
+async fn declare_publishers(
+    session: &Session,
+    config: &ServeConfig,
+    vehicles: &[VehicleId],
+) -> Result<BTreeMap<VehicleId, Publisher<'static>>, BridgeError> {
+    let mut publishers = BTreeMap::new();
+    for vehicle in vehicles {
+        let key = Key::Action {
+            world: config.world.clone(),
+            vehicle: vehicle.clone(),
+        };
+        let publisher = session
+            .declare_publisher(key.expr())
+            .encoding(zenoh::bytes::Encoding::from(ENCODING))
+            .congestion_control(CongestionControl::Block)
+            .priority(Priority::RealTime)
+            .express(true)
+            .await
+            .map_err(zenoh_err("declaring an action publisher"))?;
+        publishers.insert(vehicle.clone(), publisher);
+    }
+    Ok(publishers)
+}
+
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::assembly::tests::{camera, route, sensors, speed};
 
-    fn shared(vehicles: &[&str]) -> Shared {
+    /// The state of an agent serving `vehicles` of world `w`, each with one
+    /// front camera.
+    pub(crate) fn shared(vehicles: &[&str]) -> Shared {
         let vehicles = vehicles
             .iter()
             .map(|v| {
@@ -475,6 +526,7 @@ mod tests {
             world: WorldId::new("w").unwrap(),
             vehicles,
             ready: AtomicUsize::new(0),
+            batches_served: AtomicU64::new(0),
             logged_bad_sources: Mutex::new(HashSet::new()),
         }
     }

@@ -8,9 +8,14 @@ Both runs: this Python process listens on loopback, a Rust process connects.
 * **bridge**: the simulator runtime publishes a real camera frame, speed and
   route for one vehicle in lockstep and waits for the action of
   ``detrive serve --policy echo-step``.
-* **bridge_spin** (with ``--spin-us US``): the same with ``detrive serve
-  --spin-us US``, its policy thread spinning for the step's last part
-  instead of sleeping.
+  The echo policy is instant, so the Zenoh callback that completes the
+  step answers it, as ``raw-echo`` does (``detrive serve``'s default).
+* **bridge_thread**: the same with ``detrive serve --policy-thread``: the
+  policy runs on the policy thread, where a network runs, and each step
+  pays that thread's wake-up.
+* **bridge_spin** (with ``--spin-us US``): bridge_thread with ``--spin-us
+  US``, the policy thread spinning for the step's last part instead of
+  sleeping.
 
 Each figure is the median (and p99) of the per-step round trip over
 ``--steps`` steps after ``--warmup``, repeated ``--repeats`` times on the
@@ -78,9 +83,10 @@ def _camera(width: int, height: int) -> tuple[p.ImageFormat, p.Intrinsics, p.Pos
     )
 
 
-# The bridge's runs: the agent as it serves by default, and (--spin-us) with
-# its policy thread spinning; the prefix of their ratios' keys.
-VARIANTS = (("bridge", ""), ("bridge_spin", "spin_"))
+# The bridge's runs: the agent as it serves by default, on its policy thread,
+# and (--spin-us) on its policy thread spinning; the prefix of their ratios'
+# keys.
+VARIANTS = (("bridge", ""), ("bridge_thread", "thread_"), ("bridge_spin", "spin_"))
 
 
 def shm_config(directory: Path, enabled: bool) -> Path:
@@ -298,11 +304,13 @@ class BridgeLoop:
             finally:
                 self._session.close()
                 _stop(self._agent, 30)
-            vehicle = json.loads(self._metrics.read_text())["vehicles"][self._spec.vehicle]
+            report = json.loads(self._metrics.read_text())
+            vehicle = report["vehicles"][self._spec.vehicle]
         finally:
             self._tmp.cleanup()
         return {
             "steps_served": vehicle["steps_served"],
+            "batches_on_callbacks": report["batches_on_callbacks"],
             "agent_ms": vehicle["end_to_end_ms"]["p50_ms"],
             "assembly_ms": vehicle["assembly_wait_ms"]["p50_ms"],
         }
@@ -413,7 +421,7 @@ def main(argv: list[str] | None = None) -> int:
         "--spin-us",
         type=int,
         metavar="US",
-        help="also run the bridge with detrive serve --spin-us US (row bridge_spin)",
+        help="also run the bridge with detrive serve --policy-thread --spin-us US (row bridge_spin)",
     )
     ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
     ap.add_argument(
@@ -452,9 +460,9 @@ def main(argv: list[str] | None = None) -> int:
         + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
     )
     modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
-    variants = [("bridge", ())]
+    variants = [("bridge", ()), ("bridge_thread", ("--policy-thread",))]
     if args.spin_us is not None:
-        variants.append(("bridge_spin", ("--spin-us", str(args.spin_us))))
+        variants.append(("bridge_spin", ("--policy-thread", "--spin-us", str(args.spin_us))))
     runs: dict[str, list[dict[str, float]]] = {}
     parts: dict[str, list[dict[str, float]]] = {}
     agent_parts: dict[str, dict[str, float]] = {}  # from each agent's metrics, at its exit
@@ -499,10 +507,12 @@ def main(argv: list[str] | None = None) -> int:
     for name, ps in parts.items():
         agent = dict(agent_parts[name])
         summary[f"{name}_steps_served"] = agent.pop("steps_served")
+        summary[f"{name}_batches_on_callbacks"] = agent.pop("batches_on_callbacks")
         where = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
         summary[f"{name}_parts_p50_ms"] = where | agent
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
-    # spin_ratio_p50 (bridge_spin / raw), ...; paired_* the same per repeat.
+    # thread_ratio_p50 (bridge_thread / raw), spin_ratio_p50 (bridge_spin /
+    # raw), ...; paired_* the same per repeat.
     for suffix, (variant, prefix) in itertools.product(("", "_shm"), VARIANTS):
         if f"raw{suffix}" not in runs or f"{variant}{suffix}" not in runs:
             continue

@@ -41,6 +41,7 @@ def test_the_bridge_goal_is_judged_on_each_repeats_own_ratio(tmp_path: Path) -> 
         paired_ratio_shm_p50_each=[1.0, 1.05, 1.1],
         paired_ratio_shm_p99=1.3,
         spin_paired_ratio_p50=0.98,
+        thread_paired_ratio_shm_p50=1.15,
     )
     (tmp_path / "bridge.json").write_text(json.dumps(bridge))
     off, on = report.bridge_goals(tmp_path)
@@ -51,6 +52,8 @@ def test_the_bridge_goal_is_judged_on_each_repeats_own_ratio(tmp_path: Path) -> 
     assert on["met"] is True
     assert "1.05x [repeats 1.00, 1.05, 1.10]" in on["figure"]
     assert "spin" not in on["figure"]
+    assert "as a network runs: 1.15x" in on["figure"]
+    assert "network" not in off["figure"]
 
 
 def test_a_bridge_run_without_pairs_is_judged_on_the_medians(tmp_path: Path) -> None:

@@ -49,26 +49,41 @@ fn drive(world: &str, sim_args: &[&str], agent_args: &[&str]) -> Result<(Value, 
 
 /// Lockstep with 1, 8 and 32 vehicles: every applied action answers the step
 /// it was applied to, with the controls computed for that step's observation.
+/// The echo policy is instant: the callbacks that complete the batches serve
+/// them.
 #[test]
 fn lockstep_every_action_carries_its_step() -> Result<()> {
     for vehicles in [1u64, 8, 32] {
-        lockstep_checked("lockstep", vehicles, &[])?;
+        let agent = lockstep_checked("lockstep", vehicles, &[])?;
+        let (batches, on_callbacks) = (num(&agent, "batches"), num(&agent, "batches_on_callbacks"));
+        if vehicles == 1 {
+            // Nothing else could serve a lone vehicle's batch.
+            assert_eq!(on_callbacks, batches, "{agent:#}");
+        } else {
+            assert!((1..=batches).contains(&on_callbacks), "{agent:#}");
+        }
     }
     Ok(())
 }
 
-/// The same with the policy thread spinning for each batch's last part
-/// (`--spin-us`): the heads-up and the ring that finds the loop awake lose
-/// no step and answer none twice.
+/// The same with the policy on the policy thread, where a network runs
+/// (`--policy-thread`), and with that thread spinning for each batch's last
+/// part (`--spin-us`): the heads-up and the ring that finds the loop awake
+/// lose no step and answer none twice.
 #[test]
-fn lockstep_with_the_policy_thread_spinning_every_action_carries_its_step() -> Result<()> {
-    for vehicles in [1u64, 8] {
-        lockstep_checked("lockstep-spin", vehicles, &["--spin-us", "250"])?;
+fn lockstep_on_the_policy_thread_every_action_carries_its_step() -> Result<()> {
+    for (name, spin) in [("lockstep-thread", "0"), ("lockstep-spin", "250")] {
+        for vehicles in [1u64, 8] {
+            let args = ["--policy-thread", "--spin-us", spin];
+            let agent = lockstep_checked(name, vehicles, &args)?;
+            assert_eq!(num(&agent, "batches_on_callbacks"), 0, "{agent:#}");
+        }
     }
     Ok(())
 }
 
-fn lockstep_checked(name: &str, vehicles: u64, agent_args: &[&str]) -> Result<()> {
+/// Drives `vehicles` in lockstep against echo-step; returns the agent's report.
+fn lockstep_checked(name: &str, vehicles: u64, agent_args: &[&str]) -> Result<Value> {
     let n = vehicles.to_string();
     let world = format!("{name}-{vehicles}");
     let (sim, agent) = drive(
@@ -96,7 +111,7 @@ fn lockstep_checked(name: &str, vehicles: u64, agent_args: &[&str]) -> Result<()
     if vehicles > 1 {
         assert!(batches < expected, "no batching happened: {agent:#}");
     }
-    Ok(())
+    Ok(agent)
 }
 
 /// Real time: the simulator never waits; it applies the newest action.
@@ -481,8 +496,8 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
 }
 
 /// `make bench`'s bridge benchmark, cut to a few steps: each bridge's agent
-/// serves every repeat (raw-echo, `detrive serve` and its spinning twin up
-/// at once), every step gets its action, and the figures the report judges
+/// serves every repeat (raw-echo, `detrive serve`, its twins on the policy
+/// thread, sleeping and spinning, up at once), every step gets its action, and the figures the report judges
 /// are there for each repeat.
 #[test]
 fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
@@ -507,24 +522,32 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
     let figures: Value = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
     std::fs::remove_file(&out)?;
     for suffix in ["", "_shm"] {
-        for name in ["raw", "bridge", "bridge_spin"] {
+        for name in ["raw", "bridge", "bridge_thread", "bridge_spin"] {
             let p50 = figures[format!("{name}{suffix}_p50_ms")].as_f64();
             ensure!(
                 p50.is_some_and(|ms| ms > 0.0),
                 "{name}{suffix}: p50 {p50:?}\n{printed}"
             );
         }
-        for prefix in ["", "spin_"] {
+        for prefix in ["", "thread_", "spin_"] {
             let each = &figures[format!("{prefix}paired_ratio{suffix}_p50_each")];
             ensure!(
                 each.as_array().is_some_and(|r| r.len() == 2),
                 "{prefix}paired_ratio{suffix}: {each}"
             );
         }
-        for name in ["bridge", "bridge_spin"] {
+        for name in ["bridge", "bridge_thread", "bridge_spin"] {
             // One agent served both repeats' 2 x (5 + 40) steps.
             let served = &figures[format!("{name}{suffix}_steps_served")];
             ensure!(served == 90, "{name}{suffix}: steps served {served}");
+            // The default bridge answers the instant echo policy on the
+            // callbacks; the others on the policy thread.
+            let on_callbacks = &figures[format!("{name}{suffix}_batches_on_callbacks")];
+            let expected = if name == "bridge" { 90 } else { 0 };
+            ensure!(
+                on_callbacks == expected,
+                "{name}{suffix}: {on_callbacks} batches on the callbacks"
+            );
             let parts = &figures[format!("{name}{suffix}_parts_p50_ms")];
             for key in [
                 "publish_ms",
