@@ -20,7 +20,7 @@ APT_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0 libosmesa6 \
 
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: help setup build demo test test-rust test-python test-fuzz lint bench fuzz clean
+.PHONY: help setup build demo test test-rust test-python test-fuzz lint bench bench-all fuzz clean
 
 help: ## List the targets.
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | column -t -s $$'\t'
@@ -87,9 +87,15 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 
 # Each step goes through bench/timed, which adds its wall time to
 # bench/out/wall.tsv; bench/report.py prints them with the figures.
+# `make bench` runs the comparisons issue 9 names (codec, bridge vs raw
+# Zenoh, fleets, models and training vs PyTorch); `make bench-all` adds the
+# deployments, the released Detrive-II, the simulators and collection
+# (about 120 s more), which the 15 minutes from a fresh clone left no room
+# for on a slow hour. Each starts from an empty bench/out/, so the report
+# never shows a figure of an earlier run.
 T := bench/timed
-bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoCo, SUMO (figures, not gates).
-	@mkdir -p bench/out && rm -f bench/out/wall.tsv
+define bench-core
+	@rm -rf bench/out && mkdir -p bench/out
 	@# Criterion's medians settle in 2 s, and 10,000 bootstrap resamples
 	@# (its default: 100,000) serve the intervals: bench/out/wall.tsv's codec
 	@# step, build done, 30 s with 3 s and the default, 20 s so. --workspace
@@ -98,26 +104,33 @@ bench: setup ## Benchmarks: codec, bridge vs raw Zenoh, models vs PyTorch, MuJoC
 	@# were compiled again: 50 s of a fresh clone's bench).
 	$(T) codec cargo bench --workspace --bench codec -- --warm-up-time 1 --measurement-time 2 --nresamples 10000
 	$(T) codec-python -C sim_adapters ../$(PY) -m detrive_sim.bench_codec --json ../bench/out/codec-python.json
-	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --repeats 5 --spin-us 250 \
 	    --json ../bench/out/bridge.json
 	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
 	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
 	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json
-	@# The compact model is timed in the sweep below. Released-II takes 0.1 s a
-	@# frame: one warm-up iteration and 5 timed ones a point, each side.
+	@# The compact model is timed in the sweep below.
 	$(T) models $(PY) agent/tools/bench_models.py --configs cilrs --batch 1,8 --iters 10 \
 	    --json bench/out/models.json
-	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
-	    --json bench/out/models-released.json
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --matmul \
 	    --json bench/out/models-sweep.json
-	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
-	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --steps 100 --summary-json ../bench/out/sumo.json
 	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
 	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --warmup 1 \
 	    --json bench/out/train-paper.json
-	rm -rf bench/out/collect
+endef
+
+bench: setup ## Benchmarks (figures, not gates): codec, bridge vs raw Zenoh, fleets, models and training vs PyTorch.
+	$(bench-core)
+	$(PY) bench/report.py
+
+bench-all: setup ## `make bench` plus the deployments, Released-II, MuJoCo, SUMO and expert collection.
+	$(bench-core)
+	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
+	@# Released-II takes 0.1 s a frame: one warm-up iteration and 5 timed ones a point, each side.
+	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
+	    --json bench/out/models-released.json
+	$(T) mujoco -C sim_adapters ../$(PY) -m detrive_sim.mujoco bench --vehicles 1,4 --summary-json ../bench/out/mujoco.json
+	$(T) sumo -C sim_adapters ../$(PY) -m detrive_sim.sumo bench --vehicles 1,8 --steps 100 --summary-json ../bench/out/sumo.json
 	$(T) collect -C sim_adapters ../$(PY) -m detrive_sim.mujoco.collect --scenario town-loop-0 --out ../bench/out/collect
 	$(PY) bench/report.py
 

@@ -9,13 +9,14 @@ of ``bench/out/``: ``codec-python.json`` (the Python codec per message,
 against a copy of the pixels), ``bridge.json`` (bridge step vs raw Zenoh),
 ``fleet.json`` and ``fleet-model.json`` (vehicles in lockstep),
 ``models-sweep.json`` (inference per batch size, tch vs PyTorch),
-``train*.json`` (training steps, tch vs PyTorch), ``mujoco.json`` and
-``sumo.json`` (simulator steps per second), ``collect/`` (expert data
-collection steps per second), ``topologies.json`` (step latency per
-deployment: peer to peer, router, three hosts, TCP and TLS), ``wall.tsv``
-(each step's wall time, written by ``bench/timed``).
+``train*.json`` (training steps, tch vs PyTorch), ``wall.tsv`` (each
+step's wall time, written by ``bench/timed``); and from ``make bench-all``
+only: ``mujoco.json`` and ``sumo.json`` (simulator steps per second),
+``collect/`` (expert data collection steps per second), ``topologies.json``
+(step latency per deployment: peer to peer, router, three hosts, TCP and
+TLS).
 
-    python bench/report.py            # after make bench
+    python bench/report.py            # after make bench or make bench-all
 """
 
 from __future__ import annotations
@@ -282,6 +283,15 @@ def main(argv: list[str] | None = None) -> int:
     for row in (results["topologies"] or {}).get("rows", []):
         p50, p99 = row["p50_ms"], row["p99_ms"]
         print(f"{row['layout']}: step p50 {p50['median']:.2f} ms, p99 {p99['median']:.2f} ms")
+    extras = {
+        "deployments": results["topologies"],
+        "MuJoCo": results["simulators"]["mujoco"],
+        "SUMO": results["simulators"]["sumo"],
+        "collection": collection,
+    }
+    skipped = [name for name, found in extras.items() if not found]
+    if skipped:
+        print(f"not run: {', '.join(skipped)} (`make bench-all` adds them)")
     width = max(len(g["goal"]) for g in goals)
     print(f"{'goal':<{width}}  {'met':<5} figure")
     for g in goals:

@@ -7,6 +7,8 @@ import importlib.util
 import json
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 _spec = importlib.util.spec_from_file_location("bench_report", ROOT / "bench/report.py")
 assert _spec is not None
@@ -77,3 +79,19 @@ def test_the_per_vehicle_goal_reports_the_share_of_the_matmul(tmp_path: Path) ->
     (tmp_path / "models-sweep.json").write_text(json.dumps({"results": rows, "matmul_peak_gflops": 150.0}))
     _, falling = report.policy_goals(tmp_path)
     assert falling["figure"] == "6.0 -> 3.0 -> 3.0 ms per vehicle"
+
+
+def test_the_report_names_the_figures_only_bench_all_makes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "bridge.json").write_text(json.dumps(_bridge()))
+    results = tmp_path / "results.json"
+    assert report.main(["--out", str(tmp_path), "--json", str(results)]) == 0
+    printed = capsys.readouterr().out
+    assert "not run: deployments, MuJoCo, SUMO, collection (`make bench-all` adds them)" in printed
+    written = json.loads(results.read_text())
+    assert written["topologies"] is None
+    (tmp_path / "topologies.json").write_text(json.dumps({"rows": []}))
+    (tmp_path / "sumo.json").write_text(json.dumps({"rows": []}))
+    report.main(["--out", str(tmp_path), "--json", str(results)])
+    assert "not run: MuJoCo, collection (" in capsys.readouterr().out
