@@ -324,6 +324,7 @@ def run_fleet(
     steps: int,
     window_ms: int | None,
     checkpoint: str | None = None,
+    policy_thread: bool = False,
 ) -> dict:
     """Unpaced lockstep with `vehicles` vehicles: the fake simulator in this
     process against `detrive serve --policy echo-step` (every action checked
@@ -335,7 +336,8 @@ def run_fleet(
         metrics = Path(tmp) / "agent.json"
         policy = ["--checkpoint", checkpoint] if checkpoint else ["--policy", "echo-step"]
         window = [] if window_ms is None else ["--batch-window-ms", str(window_ms)]
-        agent = _serve(detrive, world, port, metrics, *policy, *window)
+        thread = ["--policy-thread"] if policy_thread else []
+        agent = _serve(detrive, world, port, metrics, *policy, *window, *thread)
         try:
             sim = fake.run(
                 fake.parser().parse_args(
@@ -375,13 +377,21 @@ def run_fleet(
         "batch_sizes": report["batch_sizes"],
         "policy": "checkpoint" if checkpoint else "echo-step",
         "policy_ms": report.get("policy_ms"),
+        "batches_on_callbacks": report["batches_on_callbacks"],
     }
 
 
 def fleet_main(args: argparse.Namespace) -> int:
     rows = [
         run_fleet(
-            args.detrive, n, args.width, args.height, args.fleet_steps, args.batch_window_ms, args.checkpoint
+            args.detrive,
+            n,
+            args.width,
+            args.height,
+            args.fleet_steps,
+            args.batch_window_ms,
+            args.checkpoint,
+            args.policy_thread,
         )
         for n in args.fleet
     ]
@@ -442,6 +452,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument(
         "--checkpoint", help="fleet runs: serve with this model instead of echo-step (whole-system figure)"
+    )
+    ap.add_argument(
+        "--policy-thread",
+        action="store_true",
+        help="fleet runs: detrive serve --policy-thread (echo-step on the policy thread, as a network runs)",
     )
     args = ap.parse_args(argv)
     if not Path(args.detrive).is_file():
