@@ -285,11 +285,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{row['layout']}: step p50 {p50['median']:.2f} ms, p99 {p99['median']:.2f} ms")
     extras = {
         "deployments": results["topologies"],
+        "Released-II": _load(args.out / "models-released.json"),
         "MuJoCo": results["simulators"]["mujoco"],
         "SUMO": results["simulators"]["sumo"],
         "collection": collection,
     }
-    skipped = [name for name, found in extras.items() if not found]
+    skipped = [name for name, found in extras.items() if found is None]
     if skipped:
         print(f"not run: {', '.join(skipped)} (`make bench-all` adds them)")
     width = max(len(g["goal"]) for g in goals)

@@ -110,7 +110,7 @@ impl Wake {
     }
 
     /// Whether the loop was asked to finish.
-    fn is_stopped(&self) -> bool {
+    pub(crate) fn is_stopped(&self) -> bool {
         lock(&self.state).stop
     }
 
@@ -344,8 +344,8 @@ impl<P: Policy> Server<P> {
 /// A server a callback may serve on, whatever its policy's type.
 pub(crate) trait ServeNow: Send + Sync {
     /// Serves the ready observations on the calling thread, unless the loop
-    /// is serving: `false` then, and the caller rings it instead. A failure
-    /// is kept for the loop, which is stopped.
+    /// or another callback is serving: `false` then, and the caller rings
+    /// the loop instead. A failure is kept for the loop, which is stopped.
     fn serve_now(&self, wake: &Wake) -> bool;
 }
 
@@ -397,11 +397,11 @@ impl<P: Policy> Batcher<P> {
     }
 
     /// Serves until [`Wake::stop`]; returns the final report, or the error
-    /// that ended serving.
+    /// that ended serving (a callback's or its own).
     pub(crate) fn run(self) -> Result<Report, BridgeError> {
         let far = Duration::from_secs(3600);
         let mut next_report = Instant::now() + self.config.report_interval.unwrap_or(far);
-        loop {
+        'serving: loop {
             match self.wake.wait_until(next_report) {
                 Woke::Stopped => break,
                 Woke::TimedOut => {
@@ -415,10 +415,29 @@ impl<P: Policy> Batcher<P> {
                 }
                 Woke::Rung => {}
             }
-            if !self.gather() {
+            loop {
+                let generation = match self.gather() {
+                    Gathered::Stopped => break 'serving,
+                    Gathered::Nothing => break,
+                    Gathered::Batch { generation } => generation,
+                };
+                let mut server = lock(&self.server);
+                if server.failure.is_some() {
+                    break 'serving;
+                }
+                if self.shared.batches_served.load(Ordering::Acquire) != generation {
+                    // A callback served between the decision and the lock:
+                    // what is ready now belongs to the next batch, which
+                    // gets a window of its own.
+                    continue;
+                }
+                if let Err(e) = server.serve_ready(false) {
+                    server.failure.get_or_insert(e);
+                    self.wake.stop();
+                    break 'serving;
+                }
                 break;
             }
-            lock(&self.server).serve_ready(false)?;
         }
         let mut server = lock(&self.server);
         match server.failure.take() {
@@ -428,38 +447,52 @@ impl<P: Policy> Batcher<P> {
     }
 
     /// Waits until every served vehicle has a ready observation or the
-    /// window has passed since the first one; `false` when asked to stop.
+    /// window has passed since the first one.
     ///
     /// A callback may serve the batch meanwhile (an instant policy): the
-    /// wait then ends, or starts over for the next step's first observation
+    /// wait then ends, or starts over for the next batch's first observation
     /// with a window of its own, so that a stale deadline never cuts the
     /// next batch short.
-    fn gather(&self) -> bool {
+    fn gather(&self) -> Gathered {
         let served = || self.shared.batches_served.load(Ordering::Acquire);
         let mut generation = served();
         let mut deadline = Instant::now() + self.window;
         loop {
+            let now_served = served();
+            if now_served != generation {
+                generation = now_served;
+                deadline = Instant::now() + self.window;
+            }
             let vehicles = &self.shared.vehicles;
             let ready = vehicles
                 .values()
                 .filter(|slot| lock(slot).assembler.has_ready())
                 .count();
-            // None ready: a callback served what rang.
-            if ready == vehicles.len() || ready == 0 {
-                return true;
+            if ready == 0 {
+                return Gathered::Nothing;
             }
-            if served() != generation {
-                generation = served();
-                deadline = Instant::now() + self.window;
+            if ready == vehicles.len() {
+                return Gathered::Batch { generation };
             }
             match self.wake.wait_until(deadline) {
-                Woke::Stopped => return false,
-                Woke::TimedOut if served() == generation => return true,
+                Woke::Stopped => return Gathered::Stopped,
+                Woke::TimedOut if served() == generation => return Gathered::Batch { generation },
                 Woke::TimedOut | Woke::Rung => {}
                 Woke::Early => self.wake.spin(deadline),
             }
         }
     }
+}
+
+/// What [`Batcher::gather`] found.
+enum Gathered {
+    /// A batch to serve, decided while `Shared::batches_served` read
+    /// `generation`: a callback that served since took it.
+    Batch { generation: u64 },
+    /// Nothing ready: a callback served what rang.
+    Nothing,
+    /// Asked to stop.
+    Stopped,
 }
 
 #[cfg(test)]
@@ -534,34 +567,50 @@ mod tests {
 
     #[test]
     fn an_instant_policy_is_served_by_the_callback_that_completes_the_batch() {
-        let (shared, server, calls) = server(&["a", "b"]);
+        let (shared, server, calls) = server(&["a", "b", "c"]);
         let wake = Wake::new(Duration::from_millis(1));
         let inline: &dyn ServeNow = server.as_ref();
+        // The batch's first observation rings the loop (it starts the batch
+        // window); no heads-up is given.
         arrive(&shared, &wake, Some(inline), "a", 1);
-        assert!(lock(&calls).is_empty(), "b is not ready yet");
-        arrive(&shared, &wake, Some(inline), "b", 1);
-        let here = std::thread::current().id();
-        assert_eq!(*lock(&calls), [(here, 2)]);
-        // a's observation rang the loop (it starts the batch window); b's,
-        // which completed the batch, did not, and no heads-up was given.
         assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
+        // The next one neither rings nor serves.
+        arrive(&shared, &wake, Some(inline), "b", 1);
+        assert_eq!(wake.wait_until(Instant::now()), Woke::TimedOut);
+        assert!(lock(&calls).is_empty(), "c is not ready yet");
+        // The last one serves the batch here, and rings nothing.
+        arrive(&shared, &wake, Some(inline), "c", 1);
+        let here = std::thread::current().id();
+        assert_eq!(*lock(&calls), [(here, 3)]);
         assert_eq!(wake.wait_until(Instant::now()), Woke::TimedOut);
         let report = lock(&server).report();
         assert_eq!((report.batches, report.batches_on_callbacks), (1, 1));
-        assert_eq!(report.steps_served, 2);
+        assert_eq!(report.steps_served, 3);
         assert_eq!(shared.ready.load(Ordering::Relaxed), 0);
     }
 
     #[test]
-    fn a_callback_that_finds_the_loop_serving_rings_it_instead() {
+    fn a_callback_that_finds_the_server_busy_rings_the_loop_instead() {
         let (shared, server, calls) = server(&["a"]);
         let wake = Wake::default();
-        let serving = lock(&server);
+        // Another thread holds the server, as the loop does while it serves.
+        let (held_tx, held_rx) = std::sync::mpsc::channel();
+        let (release_tx, release_rx) = std::sync::mpsc::channel::<()>();
+        let holder = {
+            let server = server.clone();
+            std::thread::spawn(move || {
+                let _serving = lock(&server);
+                held_tx.send(()).unwrap();
+                release_rx.recv().unwrap();
+            })
+        };
+        held_rx.recv().unwrap();
         arrive(&shared, &wake, Some(server.as_ref()), "a", 1);
         assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
         assert!(lock(&calls).is_empty());
         assert_eq!(shared.ready.load(Ordering::Relaxed), 1, "left for the loop");
-        drop(serving);
+        release_tx.send(()).unwrap();
+        holder.join().unwrap();
     }
 
     #[test]

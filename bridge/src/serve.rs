@@ -121,8 +121,9 @@ pub(crate) struct Shared {
     world: WorldId,
     pub(crate) vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
     /// How many vehicles have a ready observation (kept under each slot's
-    /// lock by the callbacks and the loop; a hint for the heads-up, never
-    /// trusted for a batch).
+    /// lock by the callbacks and the loop): a hint, for the heads-up and for
+    /// whether a callback tries to serve; a batch itself is always taken
+    /// under the slots' locks.
     pub(crate) ready: AtomicUsize,
     /// How many batches have been served, by the loop or a callback: the
     /// loop's batch window starts over when a callback serves while it waits.
@@ -134,8 +135,11 @@ pub(crate) struct Shared {
 /// What the arrival of a part tells the batching loop.
 #[derive(Debug, PartialEq, Eq)]
 pub(crate) enum Signal {
-    /// It completed an observation: ring.
-    Ring,
+    /// It completed an observation: ring. `first`: the first of the batch
+    /// (no other vehicle was ready), which starts the batch window.
+    Ring {
+        first: bool,
+    },
     /// It started (or added to) the one observation the batch still waits
     /// for: a heads-up, so that the loop is awake when the rest arrives.
     HeadsUp,
@@ -153,10 +157,8 @@ impl Shared {
     pub(crate) fn push(&self, slot: &mut VehicleSlot, part: Part, now: Instant) -> Signal {
         let had_ready = slot.assembler.has_ready();
         if slot.assembler.push(part, now) {
-            if !had_ready {
-                self.ready.fetch_add(1, Ordering::Relaxed);
-            }
-            Signal::Ring
+            let first = !had_ready && self.ready.fetch_add(1, Ordering::Relaxed) == 0;
+            Signal::Ring { first }
         } else if !had_ready
             && slot.assembler.is_assembling()
             && self.ready.load(Ordering::Relaxed) + 1 == self.vehicles.len()
@@ -295,9 +297,14 @@ fn on_sensor(shared: &Shared, wake: &Wake, inline: Option<&dyn ServeNow>, sample
 }
 
 /// Acts on what a part's arrival told ([`Shared::push`]), with the
-/// vehicle's lock released: with `inline`, a part that completes the batch
-/// (every vehicle ready) is served here and the loop is not woken; anything
-/// else rings the loop as without.
+/// vehicle's lock released.
+///
+/// Without `inline`, every completed observation rings the loop. With it, a
+/// part that completes the batch (every vehicle ready) is served here and
+/// the loop is not woken; of the others, only the first of a batch rings,
+/// to start the loop's batch window (the loop serves the batch if the
+/// window ends first); and a callback that finds the server busy rings, so
+/// that the loop serves what it left.
 pub(crate) fn dispatch(
     shared: &Shared,
     wake: &Wake,
@@ -305,13 +312,17 @@ pub(crate) fn dispatch(
     signal: Signal,
 ) {
     match (signal, inline) {
-        (Signal::Ring, Some(server)) => {
+        (Signal::Ring { first }, Some(server)) => {
             let complete = shared.ready.load(Ordering::Relaxed) == shared.vehicles.len();
-            if !(complete && server.serve_now(wake)) {
+            if complete {
+                if !server.serve_now(wake) {
+                    wake.ring();
+                }
+            } else if first {
                 wake.ring();
             }
         }
-        (Signal::Ring, None) => wake.ring(),
+        (Signal::Ring { .. }, None) => wake.ring(),
         (Signal::HeadsUp, None) => wake.heads_up(),
         // The callback serves: the loop need not be awake for it.
         (Signal::HeadsUp, Some(_)) | (Signal::Nothing, _) => {}
@@ -397,7 +408,7 @@ pub async fn serve<P: Policy>(
     };
     let world_gone = simulator_gone(&presence, &config.world, exit);
 
-    let (done_tx, mut done_rx) = tokio::sync::oneshot::channel();
+    let (done_tx, done_rx) = tokio::sync::oneshot::channel();
     let batcher = Batcher::new(config.clone(), shared.clone(), wake.clone(), server, window);
     let thread = std::thread::Builder::new()
         .name("detrive-policy".into())
@@ -407,19 +418,7 @@ pub async fn serve<P: Policy>(
         .map_err(|e| BridgeError::PolicyThread {
             reason: format!("could not start it: {e}"),
         })?;
-    tokio::select! {
-        () = shutdown => {}
-        () = world_gone => {}
-        // The loop ended by itself: an error (reported below).
-        _ = &mut done_rx => {}
-    }
-    wake.stop();
-    let outcome = match done_rx.await {
-        Ok(result) => result,
-        Err(_) => Err(BridgeError::PolicyThread {
-            reason: "it panicked".into(),
-        }),
-    };
+    let outcome = until_done(shutdown, world_gone, done_rx, &wake).await;
     if thread.join().is_err() {
         tracing::error!("the policy thread panicked");
     }
@@ -428,6 +427,32 @@ pub async fn serve<P: Policy>(
         tracing::info!("final: {}", report.line());
     }
     outcome
+}
+
+/// Waits for `shutdown`, the world's departure or the loop's own end
+/// (an error), whichever comes first; stops the loop and returns its result.
+async fn until_done(
+    shutdown: impl Future<Output = ()>,
+    world_gone: impl Future<Output = ()>,
+    mut done: tokio::sync::oneshot::Receiver<Result<Report, BridgeError>>,
+    wake: &Wake,
+) -> Result<Report, BridgeError> {
+    // A oneshot receiver must not be polled again once it has answered.
+    let ended = tokio::select! {
+        () = shutdown => None,
+        () = world_gone => None,
+        result = &mut done => Some(result),
+    };
+    wake.stop();
+    let result = match ended {
+        Some(result) => result,
+        None => done.await,
+    };
+    result.unwrap_or_else(|_| {
+        Err(BridgeError::PolicyThread {
+            reason: "it panicked".into(),
+        })
+    })
 }
 
 /// What an agent declares on the session while it serves; dropping it
@@ -531,6 +556,38 @@ pub(crate) mod tests {
         }
     }
 
+    #[test]
+    fn a_loop_that_ends_by_itself_hands_back_its_error() {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .build()
+            .unwrap();
+        let until = |done| {
+            let wake = Wake::default();
+            let pending = std::future::pending::<()>;
+            let result = runtime.block_on(until_done(pending(), pending(), done, &wake));
+            assert!(wake.is_stopped());
+            result
+        };
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        tx.send(Err(BridgeError::PolicyThread {
+            reason: "publishing failed".into(),
+        }))
+        .unwrap();
+        let result = until(rx);
+        assert!(
+            matches!(&result, Err(BridgeError::PolicyThread { reason }) if reason == "publishing failed"),
+            "{result:?}"
+        );
+        // The loop's thread died: its sender went with it.
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        drop(tx);
+        let result = until(rx);
+        assert!(
+            matches!(&result, Err(BridgeError::PolicyThread { reason }) if reason == "it panicked"),
+            "{result:?}"
+        );
+    }
+
     fn push(shared: &Shared, vehicle: &str, part: Part) -> Signal {
         let mut slot = shared.slot(&VehicleId::new(vehicle).unwrap()).unwrap();
         shared.push(&mut slot, part, Instant::now())
@@ -541,7 +598,10 @@ pub(crate) mod tests {
         let s = shared(&["a"]);
         assert_eq!(push(&s, "a", speed(0, 1)), Signal::HeadsUp);
         assert_eq!(push(&s, "a", route(0, 1)), Signal::HeadsUp);
-        assert_eq!(push(&s, "a", camera(0, 1, "front")), Signal::Ring);
+        assert_eq!(
+            push(&s, "a", camera(0, 1, "front")),
+            Signal::Ring { first: true }
+        );
         // The next step starts while this one is ready: nothing to say.
         assert_eq!(push(&s, "a", speed(0, 2)), Signal::Nothing);
         assert_eq!(s.take_ready().len(), 1);
@@ -555,22 +615,42 @@ pub(crate) mod tests {
         assert_eq!(push(&s, "a", speed(0, 1)), Signal::Nothing);
         assert_eq!(push(&s, "b", speed(0, 1)), Signal::Nothing);
         assert_eq!(push(&s, "a", route(0, 1)), Signal::Nothing);
-        assert_eq!(push(&s, "a", camera(0, 1, "front")), Signal::Ring);
+        assert_eq!(
+            push(&s, "a", camera(0, 1, "front")),
+            Signal::Ring { first: true }
+        );
         assert_eq!(push(&s, "c", speed(0, 1)), Signal::Nothing);
         assert_eq!(push(&s, "c", route(0, 1)), Signal::Nothing);
-        assert_eq!(push(&s, "c", camera(0, 1, "front")), Signal::Ring);
+        assert_eq!(
+            push(&s, "c", camera(0, 1, "front")),
+            Signal::Ring { first: false }
+        );
         assert_eq!(s.ready.load(Ordering::Relaxed), 2);
         // b is the one left.
         assert_eq!(push(&s, "b", route(0, 1)), Signal::HeadsUp);
-        assert_eq!(push(&s, "b", camera(0, 1, "front")), Signal::Ring);
-        // A newer step replacing a ready one counts once.
-        for part in [speed(0, 2), route(0, 2), camera(0, 2, "front")] {
-            push(&s, "a", part);
-        }
+        assert_eq!(
+            push(&s, "b", camera(0, 1, "front")),
+            Signal::Ring { first: false }
+        );
+        // A newer step replacing a ready one counts once, and is not the
+        // batch's first.
+        push(&s, "a", speed(0, 2));
+        push(&s, "a", route(0, 2));
+        assert_eq!(
+            push(&s, "a", camera(0, 2, "front")),
+            Signal::Ring { first: false }
+        );
         assert_eq!(s.ready.load(Ordering::Relaxed), 3);
         assert_eq!(s.take_ready().len(), 3);
         assert_eq!(s.ready.load(Ordering::Relaxed), 0);
         assert!(s.take_ready().is_empty());
         assert_eq!(s.ready.load(Ordering::Relaxed), 0);
+        // Taken: the next observation is the next batch's first.
+        push(&s, "c", speed(0, 2));
+        push(&s, "c", route(0, 2));
+        assert_eq!(
+            push(&s, "c", camera(0, 2, "front")),
+            Signal::Ring { first: true }
+        );
     }
 }

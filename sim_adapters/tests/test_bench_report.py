@@ -88,10 +88,11 @@ def test_the_report_names_the_figures_only_bench_all_makes(
     results = tmp_path / "results.json"
     assert report.main(["--out", str(tmp_path), "--json", str(results)]) == 0
     printed = capsys.readouterr().out
-    assert "not run: deployments, MuJoCo, SUMO, collection (`make bench-all` adds them)" in printed
+    skipped = "deployments, Released-II, MuJoCo, SUMO, collection"
+    assert f"not run: {skipped} (`make bench-all` adds them)" in printed
     written = json.loads(results.read_text())
     assert written["topologies"] is None
     (tmp_path / "topologies.json").write_text(json.dumps({"rows": []}))
-    (tmp_path / "sumo.json").write_text(json.dumps({"rows": []}))
+    (tmp_path / "sumo.json").write_text(json.dumps({}))  # ran, with nothing to show: not "not run"
     report.main(["--out", str(tmp_path), "--json", str(results)])
-    assert "not run: MuJoCo, collection (" in capsys.readouterr().out
+    assert "not run: Released-II, MuJoCo, collection (" in capsys.readouterr().out
