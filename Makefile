@@ -88,10 +88,10 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
 # Each step goes through bench/timed, which adds its wall time to
 # bench/out/wall.tsv; bench/report.py prints them with the figures.
 # `make bench` runs the comparisons issue 9 names (codec, bridge vs raw
-# Zenoh, fleets, models and training vs PyTorch); `make bench-all` adds the
-# deployments, the released Detrive-II, the simulators and collection
-# (about 120 s more), which the 15 minutes from a fresh clone left no room
-# for on a slow hour. Each starts from an empty bench/out/, so the report
+# Zenoh, fleets with `detrive bench`, models and training vs PyTorch);
+# `make bench-all` adds the deployments, the released Detrive-II, the
+# simulators and collection (about 120 s more), which the 15 minutes from
+# a fresh clone left no room for on a slow hour. Each starts from an empty bench/out/, so the report
 # never shows a figure of an earlier run.
 T := bench/timed
 define bench-core
@@ -106,9 +106,9 @@ define bench-core
 	$(T) codec-python -C sim_adapters ../$(PY) -m detrive_sim.bench_codec --json ../bench/out/codec-python.json
 	$(T) bridge -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --repeats 5 --spin-us 250 \
 	    --json ../bench/out/bridge.json
-	$(T) fleet -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,8,32 --json ../bench/out/fleet.json
-	$(T) fleet-model -C sim_adapters ../$(PY) -m detrive_sim.bench_bridge --fleet 1,4,8,12 --fleet-steps 100 \
-	    --checkpoint ../$(SHIPPED_MODEL) --json ../bench/out/fleet-model.json
+	$(T) fleet ./target/release/detrive bench --vehicles 1,8,32 --json bench/out/fleet.json
+	$(T) fleet-model ./target/release/detrive bench --vehicles 1,4,8,12 --steps 100 \
+	    --checkpoint $(SHIPPED_MODEL) --json bench/out/fleet-model.json
 	@# The compact model is timed in the sweep below.
 	$(T) models $(PY) agent/tools/bench_models.py --configs cilrs --batch 1,8 --iters 10 \
 	    --json bench/out/models.json

@@ -199,7 +199,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
                 student_policy,
                 &student_report,
                 false,
-                detrive_bridge::serve::DEFAULT_SPIN,
+                &[],
             )
         };
         match &rl_teacher {
@@ -215,7 +215,7 @@ pub fn run(args: DaggerArgs) -> anyhow::Result<()> {
                             teacher,
                             &teacher_report,
                             true,
-                            detrive_bridge::serve::DEFAULT_SPIN,
+                            &[],
                         )
                     });
                     let student = serve_student();

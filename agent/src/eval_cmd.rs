@@ -225,6 +225,12 @@ impl ChildEndpoint {
         true
     }
 
+    /// A path for `name` in the endpoint's private directory, which goes
+    /// when the endpoint does (a child's logs and summaries).
+    pub fn file(&self, name: &str) -> PathBuf {
+        self.dir.join(name)
+    }
+
     /// The Zenoh endpoint (`unixsock-stream/<path>`).
     pub fn locator(&self) -> &str {
         &self.locator
@@ -254,15 +260,16 @@ impl Drop for ChildEndpoint {
 pub const CHILD_START: Duration = Duration::from_secs(120);
 
 /// Serves `world` at `endpoint` with `model` until the simulator leaves;
-/// writes the agent's final metrics to `report`. `spin`: the policy
-/// thread's spin for a last part ([`detrive_bridge::ServeConfig::spin`]).
+/// writes the agent's final metrics to `report`. `flags`: further `detrive
+/// serve` flags (`--spin-us 250`, `--policy-thread`), parsed as its command
+/// line is.
 pub fn serve_child_world(
     endpoint: &ChildEndpoint,
     world: &str,
     policy: impl Policy,
     report: &Path,
     ground_truth: bool,
-    spin: Duration,
+    flags: &[String],
 ) -> anyhow::Result<()> {
     let zenoh = endpoint.server_session();
     // The serving flags' own defaults, with these set: parsed like the command line.
@@ -271,18 +278,20 @@ pub fn serve_child_world(
         #[command(flatten)]
         serve: ServeArgs,
     }
-    let serve = <Flags as clap::Parser>::try_parse_from([
+    let wait = CHILD_START.as_secs().to_string();
+    let fixed = [
         "serve",
         "--world",
         world,
         "--exit-with-world",
         "--wait-s",
-        &CHILD_START.as_secs().to_string(),
+        &wait,
         "--report-every-s",
         "60",
-        "--spin-us",
-        &spin.as_micros().to_string(),
-    ])?
+    ];
+    let serve = <Flags as clap::Parser>::try_parse_from(
+        fixed.into_iter().chain(flags.iter().map(String::as_str)),
+    )?
     .serve;
     let json = crate::serve_report(zenoh, &serve, policy, None, ground_truth)?;
     if crate::interrupted() {
@@ -424,6 +433,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             .clone()
             .unwrap_or_else(|| args.out.join("video"))
     });
+    let spin = ["--spin-us".to_owned(), args.spin_us.to_string()];
     if let Some(model) = model {
         let policy = args
             .video
@@ -434,7 +444,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             policy,
             &args.out.join("agent.json"),
             false,
-            Duration::from_micros(args.spin_us),
+            &spin,
         )?;
     } else if let Some(policy) = rl_policy {
         serve_child_world(
@@ -443,7 +453,7 @@ pub fn run(args: EvalArgs) -> anyhow::Result<Value> {
             policy,
             &args.out.join("agent.json"),
             true,
-            Duration::from_micros(args.spin_us),
+            &spin,
         )?;
     }
     wait_child(&mut child, "the simulator", &args.out.join("simulator.log"))?;

@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod bench_cmd;
 mod dagger_cmd;
 mod eval_cmd;
 mod expert_cmd;
@@ -339,6 +340,19 @@ enum Command {
     ///
     /// Example: `detrive eval --suite test --policy models/compact.safetensors --out runs/eval`
     Eval(eval_cmd::EvalArgs),
+    /// Time the whole system: the fake simulator against this agent, per fleet size.
+    ///
+    /// For each --vehicles count, starts the conformance kit's fake
+    /// simulator (`python -m detrive_sim.fake`, 256x256 RGB frames, speed
+    /// and route, unpaced lockstep) as its own process and serves every
+    /// vehicle from this one over Zenoh, as `detrive eval` does. Prints
+    /// steps per second, the simulator's round trip and the batch sizes;
+    /// with --checkpoint also the largest fleet served at 20 Hz. A run in
+    /// which any step lost its action, fell back or (echo-step) answered
+    /// the wrong step is an error, not a figure. `make bench` runs it.
+    ///
+    /// Example: `detrive bench --vehicles 1,4,8,12 --steps 100 --checkpoint models/compact-mujoco.safetensors`
+    Bench(bench_cmd::BenchArgs),
     /// DAgger: the student drives, the expert labels, mix half and half, retrain.
     ///
     /// Example: `detrive dagger --init runs/compact/best.safetensors --data data/mujoco-train --out runs/dagger`
@@ -595,6 +609,10 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
         }
         Command::Eval(args) => {
             eval_cmd::run(args)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Bench(args) => {
+            bench_cmd::run(args)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Dagger(args) => {

@@ -345,7 +345,8 @@ impl<P: Policy> Server<P> {
 pub(crate) trait ServeNow: Send + Sync {
     /// Serves the ready observations on the calling thread, unless the loop
     /// or another callback is serving: `false` then, and the caller rings
-    /// the loop instead. A failure is kept for the loop, which is stopped.
+    /// the loop instead; `false` too when an observation is ready after the
+    /// batch was served. A failure is kept for the loop, which is stopped.
     fn serve_now(&self, wake: &Wake) -> bool;
 }
 
@@ -358,14 +359,18 @@ impl<P: Policy> ServeNow for Mutex<Server<P>> {
         };
         // Checked under the server's lock: once the loop has stopped and
         // taken its final report, nothing more is served.
-        if server.failure.is_none()
-            && !wake.is_stopped()
-            && let Err(e) = server.serve_ready(true)
-        {
+        if server.failure.is_some() || wake.is_stopped() {
+            return true;
+        }
+        if let Err(e) = server.serve_ready(true) {
             server.failure = Some(e);
             wake.stop();
+            return true;
         }
-        true
+        // An observation that completed while the batch was taken, behind
+        // the take, with others still ready, did not ring (it was not its
+        // batch's first): the loop must see it.
+        server.shared.ready.load(Ordering::Relaxed) == 0
     }
 }
 
@@ -436,7 +441,15 @@ impl<P: Policy> Batcher<P> {
                     self.wake.stop();
                     break 'serving;
                 }
-                break;
+                // One that completed behind the take, while others were
+                // still ready, did not ring (with inline serving only a
+                // batch's first does): gather again for it. Whichever of
+                // the two comes later in the counter's order sees the
+                // other: this load a later increment, or the increment a
+                // count this take brought to zero (and it rings).
+                if self.shared.ready.load(Ordering::Relaxed) == 0 {
+                    break;
+                }
             }
         }
         let mut server = lock(&self.server);
@@ -509,8 +522,11 @@ mod tests {
     /// Where each batch was served and how big it was.
     type Calls = Arc<Mutex<Vec<(ThreadId, usize)>>>;
 
+    /// Something a policy does inside its first call.
+    type Hook = Box<dyn FnOnce() + Send>;
+
     /// An instant policy that records its calls.
-    struct Recording(Calls);
+    struct Recording(Calls, Option<Hook>);
 
     impl Policy for Recording {
         fn name(&self) -> &str {
@@ -523,6 +539,9 @@ mod tests {
 
         fn act(&mut self, batch: &[Observation]) -> Result<Vec<Decision>, PolicyError> {
             lock(&self.0).push((std::thread::current().id(), batch.len()));
+            if let Some(hook) = self.1.take() {
+                hook();
+            }
             Ok(batch.iter().map(|_| Controls::BRAKE.into()).collect())
         }
     }
@@ -530,17 +549,96 @@ mod tests {
     /// A server of `vehicles` (no publishers: its actions go nowhere) and
     /// the record of its policy's calls.
     fn server(vehicles: &[&str]) -> (Arc<Shared>, Arc<Mutex<Server<Recording>>>, Calls) {
-        let shared = Arc::new(shared(vehicles));
+        server_with(Arc::new(shared(vehicles)), None)
+    }
+
+    /// The same for `shared`, its policy running `hook` in its first call.
+    fn server_with(
+        shared: Arc<Shared>,
+        hook: Option<Hook>,
+    ) -> (Arc<Shared>, Arc<Mutex<Server<Recording>>>, Calls) {
         let calls = Calls::default();
         let config = ServeConfig::new(AgentId::new("a").unwrap(), WorldId::new("w").unwrap());
         let server = Server::new(
             config,
             shared.clone(),
             BTreeMap::new(),
-            Recording(calls.clone()),
+            Recording(calls.clone(), hook),
             Instant::now(),
         );
         (shared, Arc::new(Mutex::new(server)), calls)
+    }
+
+    /// Every part of `vehicle`'s observation of `step` arrives, and nothing
+    /// rings: as for one that completes while the batch before it is taken,
+    /// behind the take, with another vehicle still counted ready (not its
+    /// batch's first, and not the batch's last).
+    fn arrive_silently(shared: &Shared, vehicle: &str, step: u64) {
+        struct Deaf;
+        impl ServeNow for Deaf {
+            fn serve_now(&self, _: &Wake) -> bool {
+                true
+            }
+        }
+        let deaf = Wake::default();
+        let id = VehicleId::new(vehicle).unwrap();
+        for mut part in [speed(0, step), route(0, step), camera(0, step, "front")] {
+            set_vehicle(&mut part, &id);
+            let signal = shared.push(&mut shared.slot(&id).unwrap(), part, Instant::now());
+            dispatch(shared, &deaf, Some(&Deaf), signal);
+        }
+    }
+
+    #[test]
+    fn one_that_completes_unrung_while_a_callback_serves_is_left_to_the_loop() {
+        let shared = Arc::new(shared(&["a", "b"]));
+        let hook: Hook = {
+            let shared = shared.clone();
+            Box::new(move || arrive_silently(&shared, "a", 2))
+        };
+        let (shared, server, calls) = server_with(shared, Some(hook));
+        let wake = Wake::default();
+        arrive(&shared, &wake, Some(server.as_ref()), "a", 1);
+        assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
+        arrive(&shared, &wake, Some(server.as_ref()), "b", 1);
+        assert_eq!(lock(&calls).len(), 1, "b completed the batch and served it");
+        // a's next observation came in while the batch was served and rang
+        // nobody: the serving callback rings for it.
+        assert_eq!(shared.ready.load(Ordering::Relaxed), 1);
+        assert_eq!(wake.wait_until(Instant::now()), Woke::Rung);
+    }
+
+    #[test]
+    fn one_that_completes_unrung_while_the_loop_serves_is_served_next() {
+        let shared = Arc::new(shared(&["a", "b", "c"]));
+        let hook: Hook = {
+            let shared = shared.clone();
+            Box::new(move || arrive_silently(&shared, "b", 1))
+        };
+        let (shared, server, calls) = server_with(shared, Some(hook));
+        let wake = Arc::new(Wake::default());
+        let running = run_loop(&shared, &wake, &server, Duration::from_millis(20));
+        // a alone: its window ends and the loop serves it, during which b
+        // completes without a ring.
+        arrive(&shared, &wake, Some(server.as_ref()), "a", 1);
+        let waited = Instant::now();
+        while lock(&calls).len() < 2 && waited.elapsed() < Duration::from_secs(30) {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        wake.stop();
+        running.join().unwrap().unwrap();
+        let sizes: Vec<usize> = lock(&calls).iter().map(|(_, n)| *n).collect();
+        assert_eq!(sizes, [1, 1], "b was served after a");
+    }
+
+    /// Names `vehicle` in the header of `part` (a speed, route or camera).
+    fn set_vehicle(part: &mut Part, vehicle: &VehicleId) {
+        match part {
+            Part::Speed(m) => m.header.vehicle = vehicle.clone(),
+            Part::Route(m) => m.header.vehicle = vehicle.clone(),
+            Part::Camera(m) => m.header.vehicle = vehicle.clone(),
+            _ => unreachable!("the tests send speeds, routes and camera frames"),
+        }
     }
 
     /// Every part of `vehicle`'s observation of `step` arrives, as the
@@ -554,12 +652,7 @@ mod tests {
     ) {
         let id = VehicleId::new(vehicle).unwrap();
         for mut part in [speed(0, step), route(0, step), camera(0, step, "front")] {
-            match &mut part {
-                Part::Speed(m) => m.header.vehicle = id.clone(),
-                Part::Route(m) => m.header.vehicle = id.clone(),
-                Part::Camera(m) => m.header.vehicle = id.clone(),
-                _ => unreachable!("arrive sends a speed, a route and a camera frame"),
-            }
+            set_vehicle(&mut part, &id);
             let signal = shared.push(&mut shared.slot(&id).unwrap(), part, Instant::now());
             dispatch(shared, wake, inline, signal);
         }

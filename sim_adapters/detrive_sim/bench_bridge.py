@@ -30,6 +30,9 @@ with zenoh's ``shared-memory`` feature; a build without it falls back to the
 socket, and ``--shm on`` then measures the socket again).
 
     python -m detrive_sim.bench_bridge --detrive ../target/release/detrive
+
+Fleets (many vehicles in lockstep, echo-step or a model) are timed by
+``detrive bench``.
 """
 
 from __future__ import annotations
@@ -52,7 +55,6 @@ from pathlib import Path
 import numpy as np
 import zenoh
 
-from . import fake
 from . import protocol as p
 from .fake import percentiles
 from .net import ZenohArgs
@@ -316,105 +318,6 @@ class BridgeLoop:
         }
 
 
-def run_fleet(
-    detrive: str,
-    vehicles: int,
-    width: int,
-    height: int,
-    steps: int,
-    window_ms: int | None,
-    checkpoint: str | None = None,
-    policy_thread: bool = False,
-) -> dict:
-    """Unpaced lockstep with `vehicles` vehicles: the fake simulator in this
-    process against `detrive serve --policy echo-step` (every action checked
-    against its step), or against `detrive serve --checkpoint` (every step
-    of every vehicle answered in time, none falling back)."""
-    port = _free_port()
-    world = f"fleet{vehicles}"
-    with tempfile.TemporaryDirectory() as tmp:
-        metrics = Path(tmp) / "agent.json"
-        policy = ["--checkpoint", checkpoint] if checkpoint else ["--policy", "echo-step"]
-        window = [] if window_ms is None else ["--batch-window-ms", str(window_ms)]
-        thread = ["--policy-thread"] if policy_thread else []
-        agent = _serve(detrive, world, port, metrics, *policy, *window, *thread)
-        try:
-            sim = fake.run(
-                fake.parser().parse_args(
-                    [
-                        "--world",
-                        world,
-                        "--vehicles",
-                        str(vehicles),
-                        "--steps",
-                        str(steps),
-                        "--width",
-                        str(width),
-                        "--height",
-                        str(height),
-                        *([] if checkpoint else ["--expect", "echo-step"]),
-                        "--deadline-ms",
-                        "10000",
-                        "--listen",
-                        f"tcp/127.0.0.1:{port}",
-                    ]
-                )
-            )
-        finally:
-            _stop(agent, 60)
-        report = json.loads(metrics.read_text())
-    if sim["mismatches"] or sim["applied"] != vehicles * steps or sim["fallbacks"]:
-        raise RuntimeError(
-            f"fleet of {vehicles}: {sim['applied']} of {vehicles * steps} actions, "
-            f"{sim['mismatches']} mismatches"
-        )
-    return {
-        "vehicles": vehicles,
-        "batch_window_ms": window_ms,
-        "steps_per_s": sim["steps_per_s"],
-        "vehicle_steps_per_s": sim["steps_per_s"] * vehicles,
-        "round_trip_ms": sim["round_trip_ms"],
-        "batch_sizes": report["batch_sizes"],
-        "policy": "checkpoint" if checkpoint else "echo-step",
-        "policy_ms": report.get("policy_ms"),
-        "batches_on_callbacks": report["batches_on_callbacks"],
-    }
-
-
-def fleet_main(args: argparse.Namespace) -> int:
-    rows = [
-        run_fleet(
-            args.detrive,
-            n,
-            args.width,
-            args.height,
-            args.fleet_steps,
-            args.batch_window_ms,
-            args.checkpoint,
-            args.policy_thread,
-        )
-        for n in args.fleet
-    ]
-    policy = f"model {args.checkpoint}" if args.checkpoint else "echo-step"
-    print(f"lockstep, unpaced, {args.width}x{args.height} RGB8, {policy}, {args.fleet_steps} steps")
-    print(
-        f"{'vehicles':>8} {'steps/s':>8} {'veh-steps/s':>12} {'rt p50 ms':>10} {'rt p99 ms':>10}  batch sizes"
-    )
-    for r in rows:
-        rt = r["round_trip_ms"]
-        print(
-            f"{r['vehicles']:>8} {r['steps_per_s']:>8.0f} {r['vehicle_steps_per_s']:>12.0f} "
-            f"{rt['p50_ms']:>10.2f} {rt['p99_ms']:>10.2f}  {r['batch_sizes']}"
-        )
-    if args.checkpoint:
-        at_20 = [r["vehicles"] for r in rows if r["steps_per_s"] >= 20.0]
-        print(f"vehicles served at 20 Hz or faster: {max(at_20) if at_20 else 'none of those tried'}")
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(rows, indent=2) + "\n")
-    return 0
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         prog="python -m detrive_sim.bench_bridge",
@@ -440,29 +343,9 @@ def main(argv: list[str] | None = None) -> int:
         default="both",
         help="Zenoh shared memory for the raw and bridge runs (default: %(default)s; see above)",
     )
-    ap.add_argument(
-        "--fleet",
-        type=lambda v: [int(n) for n in v.split(",")],
-        metavar="N,N,...",
-        help="instead: steps/s and batch sizes for these vehicle counts (e.g. 1,8,32)",
-    )
-    ap.add_argument("--fleet-steps", type=int, default=200, help="steps per fleet run (default: %(default)s)")
-    ap.add_argument(
-        "--batch-window-ms", type=int, help="pass --batch-window-ms to detrive serve (fleet runs)"
-    )
-    ap.add_argument(
-        "--checkpoint", help="fleet runs: serve with this model instead of echo-step (whole-system figure)"
-    )
-    ap.add_argument(
-        "--policy-thread",
-        action="store_true",
-        help="fleet runs: detrive serve --policy-thread (echo-step on the policy thread, as a network runs)",
-    )
     args = ap.parse_args(argv)
     if not Path(args.detrive).is_file():
         ap.error(f"{args.detrive}: no such binary (build it with `cargo build --release --workspace`)")
-    if args.fleet:
-        return fleet_main(args)
     if not 1 <= args.steps <= 8192:
         ap.error("--steps must be 1 to 8192 (the runtime keeps the last 8,192 round trips)")
 

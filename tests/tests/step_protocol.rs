@@ -82,6 +82,39 @@ fn lockstep_on_the_policy_thread_every_action_carries_its_step() -> Result<()> {
     Ok(())
 }
 
+/// Batches cut short (a batch window of 0 ms: the loop serves whatever is
+/// ready when it wakes) for a fleet of 32, on the callbacks and on the
+/// policy thread: every step of every vehicle is answered. A lost
+/// observation costs its vehicle the step (the simulator falls back at its
+/// deadline). The race that lost them once, an observation completing
+/// unrung while a batch is taken, is pinned by `batcher`'s unit tests; here
+/// it is only given many chances.
+#[test]
+fn lockstep_with_batches_cut_short_loses_no_step() -> Result<()> {
+    for args in [&[][..], &["--policy-thread"][..]] {
+        let (sim, agent) = drive(
+            "lockstep-cut",
+            &[
+                "--vehicles",
+                "32",
+                "--steps",
+                "100",
+                "--expect",
+                "echo-step",
+                "--require-all",
+                "--deadline-ms",
+                "5000",
+            ],
+            &[&["--policy", "echo-step", "--batch-window-ms", "0"], args].concat(),
+        )?;
+        assert_eq!(num(&sim, "applied"), 3200, "{args:?}: {sim:#}");
+        assert_eq!(num(&sim, "missed_deadlines"), 0, "{args:?}: {sim:#}");
+        assert_eq!(num(&sim, "mismatches"), 0, "{args:?}: {sim:#}");
+        assert_eq!(num(&agent, "steps_served"), 3200, "{args:?}: {agent:#}");
+    }
+    Ok(())
+}
+
 /// Drives `vehicles` in lockstep against echo-step; returns the agent's report.
 fn lockstep_checked(name: &str, vehicles: u64, agent_args: &[&str]) -> Result<Value> {
     let n = vehicles.to_string();
@@ -563,5 +596,83 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
             }
         }
     }
+    Ok(())
+}
+
+/// `detrive bench`, the whole-system run of `make bench`: the fake
+/// simulator as a child process, every vehicle served from the command's
+/// own process; a row per fleet size with every step of every vehicle
+/// answered (a lost one is an error), echo-step on the callbacks by
+/// default and on the policy thread with `--policy-thread`.
+#[test]
+fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
+    let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
+    for (thread, on_callbacks) in [(false, true), (true, false)] {
+        let out = std::env::temp_dir().join(format!(
+            "detrive-bench-{}-{thread}.json",
+            std::process::id()
+        ));
+        let mut cmd = std::process::Command::new(&detrive);
+        cmd.args([
+            "bench",
+            "--vehicles",
+            "1,4",
+            "--steps",
+            "30",
+            "--width",
+            "64",
+        ])
+        .args(["--height", "64", "--json"])
+        .arg(&out);
+        if thread {
+            cmd.arg("--policy-thread");
+        }
+        let printed = detrive_tests::completed(&mut cmd).map_err(|e| anyhow!(e))?;
+        ensure!(printed.contains("veh-steps/s"), "no table:\n{printed}");
+        let rows: Value = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
+        std::fs::remove_file(&out)?;
+        let rows = rows
+            .as_array()
+            .ok_or_else(|| anyhow!("not a list: {rows}"))?;
+        ensure!(rows.len() == 2, "{rows:?}");
+        for (row, vehicles) in rows.iter().zip([1u64, 4]) {
+            assert_eq!(num(row, "vehicles"), vehicles, "{row:#}");
+            ensure!(
+                row["steps_per_s"].as_f64().is_some_and(|s| s > 0.0),
+                "{row:#}"
+            );
+            // Every step's observations went through one batch or more.
+            let sizes = row["batch_sizes"]
+                .as_object()
+                .ok_or_else(|| anyhow!("{row:#}"))?;
+            let observations: u64 = sizes
+                .iter()
+                .map(|(size, n)| size.parse::<u64>().unwrap_or(0) * n.as_u64().unwrap_or(0))
+                .sum();
+            assert_eq!(observations, vehicles * 30, "{row:#}");
+            assert_eq!(
+                num(row, "batches_on_callbacks") > 0,
+                on_callbacks,
+                "{row:#}"
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A checkpoint that does not load is refused before any simulator starts.
+#[test]
+fn detrive_bench_refuses_a_missing_checkpoint() -> Result<()> {
+    let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
+    let out = std::process::Command::new(detrive)
+        .args(["bench", "--checkpoint", "/nonexistent/model.safetensors"])
+        .output()?;
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    ensure!(!out.status.success(), "it ran:\n{stderr}");
+    ensure!(
+        stderr.contains("--checkpoint /nonexistent/model.safetensors"),
+        "{stderr}"
+    );
+    ensure!(!stderr.contains("vehicles, "), "a run started:\n{stderr}");
     Ok(())
 }

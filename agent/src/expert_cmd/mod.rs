@@ -204,7 +204,7 @@ fn collect(args: CollectArgs) -> anyhow::Result<()> {
                         policy,
                         &report,
                         true,
-                        detrive_bridge::serve::DEFAULT_SPIN,
+                        &[],
                     );
                     if let Err(e) = &served {
                         eprintln!(

@@ -1,0 +1,235 @@
+//! `detrive bench`: the whole system timed. For each fleet size, the fake
+//! simulator of the conformance kit (`python -m detrive_sim.fake`, its own
+//! process) runs unpaced lockstep steps of 256x256 camera frames, speed and
+//! route, and this process serves every vehicle over Zenoh, as `detrive
+//! eval` serves its simulator. The simulator times each step's round trip;
+//! the agent's metrics give the batch sizes and the policy's time.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use anyhow::{Context, bail};
+use detrive_agent::model::checkpoint;
+use detrive_agent::policy::ModelPolicy;
+use detrive_bridge::policy::{Scripted, ScriptedKind};
+use serde_json::{Value, json};
+
+use crate::eval_cmd::{ChildEndpoint, Reaped, project_python, serve_child_world, wait_child};
+use crate::model_cmd::DeviceArg;
+
+/// `detrive bench` flags.
+#[derive(clap::Args, Debug)]
+pub struct BenchArgs {
+    /// Fleet sizes, one run each, in this order.
+    #[arg(long, value_delimiter = ',', default_value = "1,8", value_parser = clap::value_parser!(u32).range(1..=256))]
+    vehicles: Vec<u32>,
+    /// Lockstep steps per run.
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..))]
+    steps: u32,
+    /// Camera width in pixels.
+    #[arg(long, default_value_t = 256)]
+    width: u32,
+    /// Camera height in pixels.
+    #[arg(long, default_value_t = 256)]
+    height: u32,
+    /// Serve with this model (a Detrive or CILRS checkpoint): the
+    /// whole-system figure, vehicles served at 20 Hz. Without it, the
+    /// echo-step policy, whose every applied action the simulator checks
+    /// against the step it answers: the bridge's own figure.
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+    /// Where the model runs.
+    #[arg(long, value_enum, default_value = "cpu")]
+    device: DeviceArg,
+    /// libtorch intra-op threads for the model.
+    #[arg(long, default_value_t = 2)]
+    threads: i32,
+    /// How long the first ready observation waits for the other vehicles'
+    /// (`detrive serve --batch-window-ms`; default: 5 ms in lockstep).
+    #[arg(long, value_name = "MS")]
+    batch_window_ms: Option<u64>,
+    /// Serve echo-step on the policy thread, where a network runs
+    /// (`detrive serve --policy-thread`), not on the callbacks.
+    #[arg(long)]
+    policy_thread: bool,
+    /// Write the rows as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// The project's Python (default: .venv/bin/python beside the repository of this binary).
+    #[arg(long)]
+    python: Option<PathBuf>,
+}
+
+/// Runs every fleet size, prints the table, writes the rows.
+pub fn run(args: BenchArgs) -> anyhow::Result<()> {
+    let (root, python) = project_python(args.python.clone())?;
+    tch::set_num_threads(args.threads);
+    if let Some(path) = &args.checkpoint {
+        // Loaded once before any simulator starts: a bad checkpoint leaves nothing running.
+        checkpoint::load(path, args.device.device()?, None)
+            .with_context(|| format!("--checkpoint {}", path.display()))?;
+    }
+    let policy = match &args.checkpoint {
+        Some(path) => format!("model {}", path.display()),
+        None => "echo-step".to_owned(),
+    };
+    let mut rows = Vec::new();
+    for (i, &vehicles) in args.vehicles.iter().enumerate() {
+        eprintln!(
+            "[{}/{}] {vehicles} vehicles, {} steps, {policy}",
+            i + 1,
+            args.vehicles.len(),
+            args.steps
+        );
+        let row = fleet(&args, &root, &python, vehicles)?;
+        eprintln!(
+            "        {:.0} steps/s, round trip p50 {:.2} ms",
+            row["steps_per_s"].as_f64().unwrap_or(0.0),
+            row["round_trip_ms"]["p50_ms"].as_f64().unwrap_or(0.0)
+        );
+        rows.push(row);
+        if crate::interrupted() {
+            bail!("interrupted (Ctrl-C or SIGTERM)");
+        }
+    }
+    println!("{}", table(&rows, &args, &policy));
+    if let Some(path) = &args.json {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        std::fs::write(path, serde_json::to_string_pretty(&rows)? + "\n")
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// One run: the fake simulator with `vehicles` vehicles, served from here.
+fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow::Result<Value> {
+    let endpoint = ChildEndpoint::new()?;
+    let world = format!("bench-{vehicles}");
+    let summary = endpoint.file("simulator.json");
+    let log = endpoint.file("simulator.log");
+    let report = endpoint.file("agent.json");
+    let mut sim = Command::new(python);
+    sim.current_dir(root.join("sim_adapters"))
+        .args(["-m", "detrive_sim.fake", "--world", &world])
+        .args(["--vehicles", &vehicles.to_string()])
+        .args(["--steps", &args.steps.to_string()])
+        .args(["--width", &args.width.to_string()])
+        .args(["--height", &args.height.to_string()])
+        // Lockstep without pacing; a step of the model may take long.
+        .args(["--deadline-ms", "10000", "--listen", endpoint.locator()])
+        .arg("--summary-json")
+        .arg(&summary);
+    if args.checkpoint.is_none() {
+        sim.args(["--expect", "echo-step"]);
+    }
+    sim.stdout(Stdio::null())
+        .stderr(std::fs::File::create(&log)?);
+    let mut child = Reaped(
+        sim.spawn()
+            .with_context(|| format!("starting {}", python.display()))?,
+    );
+    let mut flags = Vec::new();
+    if let Some(ms) = args.batch_window_ms {
+        flags.extend(["--batch-window-ms".to_owned(), ms.to_string()]);
+    }
+    if args.policy_thread {
+        flags.push("--policy-thread".to_owned());
+    }
+    let served = match &args.checkpoint {
+        Some(path) => {
+            let model = checkpoint::load(path, args.device.device()?, None)?;
+            let policy = ModelPolicy::new(model);
+            serve_child_world(&endpoint, &world, policy, &report, false, &flags)
+        }
+        None => {
+            let policy = Scripted::new(ScriptedKind::EchoStep, std::time::Duration::ZERO);
+            serve_child_world(&endpoint, &world, policy, &report, false, &flags)
+        }
+    };
+    let waited = served.and_then(|()| wait_child(&mut child, "the fake simulator", &log));
+    if let Err(e) = waited {
+        // The log goes with the endpoint's directory: show its end here.
+        let text = std::fs::read_to_string(&log).unwrap_or_default();
+        let tail: Vec<&str> = text.lines().rev().take(20).collect();
+        let tail: Vec<&str> = tail.into_iter().rev().collect();
+        return Err(e.context(format!(
+            "the fake simulator's log ends:\n{}",
+            tail.join("\n")
+        )));
+    }
+    let sim: Value = read_json(&summary)?;
+    let agent: Value = read_json(&report)?;
+    let expected = u64::from(vehicles) * u64::from(args.steps);
+    let count = |key: &str| sim[key].as_u64().unwrap_or(u64::MAX);
+    if count("applied") != expected || count("mismatches") != 0 || count("fallbacks") != 0 {
+        bail!(
+            "{vehicles} vehicles: {} of {expected} actions applied, {} mismatches, {} fallbacks: \
+             a figure over lost steps would mislead",
+            sim["applied"],
+            sim["mismatches"],
+            sim["fallbacks"]
+        );
+    }
+    let steps_per_s = sim["steps_per_s"].as_f64().unwrap_or(0.0);
+    Ok(json!({
+        "vehicles": vehicles,
+        "batch_window_ms": args.batch_window_ms,
+        "steps_per_s": steps_per_s,
+        "vehicle_steps_per_s": steps_per_s * f64::from(vehicles),
+        "round_trip_ms": sim["round_trip_ms"],
+        "batch_sizes": agent["batch_sizes"],
+        "batches_on_callbacks": agent["batches_on_callbacks"],
+        "policy": if args.checkpoint.is_some() { "checkpoint" } else { "echo-step" },
+        "policy_ms": agent["policy_ms"],
+    }))
+}
+
+fn read_json(path: &Path) -> anyhow::Result<Value> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))
+}
+
+/// The rows as a table for people, and the 20 Hz line with a model.
+fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
+    let mut out = format!(
+        "lockstep, unpaced, {}x{} RGB8, {policy}, {} steps\n\
+         {:>8} {:>8} {:>12} {:>10} {:>10} {:>12}  batch sizes\n",
+        args.width,
+        args.height,
+        args.steps,
+        "vehicles",
+        "steps/s",
+        "veh-steps/s",
+        "rt p50 ms",
+        "rt p99 ms",
+        "policy p50"
+    );
+    for r in rows {
+        let f = |v: &Value| v.as_f64().unwrap_or(f64::NAN);
+        out += &format!(
+            "{:>8} {:>8.0} {:>12.0} {:>10.2} {:>10.2} {:>9.2} ms  {}\n",
+            r["vehicles"].as_u64().unwrap_or(0),
+            f(&r["steps_per_s"]),
+            f(&r["vehicle_steps_per_s"]),
+            f(&r["round_trip_ms"]["p50_ms"]),
+            f(&r["round_trip_ms"]["p99_ms"]),
+            f(&r["policy_ms"]["p50_ms"]),
+            r["batch_sizes"]
+        );
+    }
+    if args.checkpoint.is_some() {
+        let at_20 = rows
+            .iter()
+            .filter(|r| r["steps_per_s"].as_f64().is_some_and(|s| s >= 20.0))
+            .filter_map(|r| r["vehicles"].as_u64())
+            .max();
+        out += &match at_20 {
+            Some(n) => format!("vehicles served at 20 Hz or faster: {n}"),
+            None => "vehicles served at 20 Hz or faster: none of those tried".to_owned(),
+        };
+    }
+    out.trim_end().to_owned()
+}
