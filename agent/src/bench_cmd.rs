@@ -9,13 +9,12 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use anyhow::{Context, bail};
-use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
 use detrive_bridge::policy::{Scripted, ScriptedKind};
 use serde_json::{Value, json};
 
 use crate::eval_cmd::{ChildEndpoint, Reaped, project_python, serve_child_world, wait_child};
-use crate::model_cmd::DeviceArg;
+use crate::model_cmd::ServedModelArgs;
 
 /// `detrive bench` flags.
 #[derive(clap::Args, Debug)]
@@ -32,18 +31,12 @@ pub struct BenchArgs {
     /// Camera height in pixels.
     #[arg(long, default_value_t = 256)]
     height: u32,
-    /// Serve with this model (a Detrive or CILRS checkpoint): the
-    /// whole-system figure, vehicles served at 20 Hz. Without it, the
-    /// echo-step policy, whose every applied action the simulator checks
-    /// against the step it answers: the bridge's own figure.
-    #[arg(long)]
-    checkpoint: Option<PathBuf>,
-    /// Where the model runs.
-    #[arg(long, value_enum, default_value = "cpu")]
-    device: DeviceArg,
-    /// libtorch intra-op threads for the model.
-    #[arg(long, default_value_t = 2)]
-    threads: i32,
+    // The model to serve (--checkpoint): the whole-system figure, vehicles
+    // served at 20 Hz. Without one, the echo-step policy, whose every
+    // applied action the simulator checks against the step it answers: the
+    // bridge's own figure.
+    #[command(flatten)]
+    model: ServedModelArgs,
     /// How long the first ready observation waits for the other vehicles'
     /// (`detrive serve --batch-window-ms`; default: 5 ms in lockstep).
     #[arg(long, value_name = "MS")]
@@ -63,13 +56,9 @@ pub struct BenchArgs {
 /// Runs every fleet size, prints the table, writes the rows.
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let (root, python) = project_python(args.python.clone())?;
-    tch::set_num_threads(args.threads);
-    if let Some(path) = &args.checkpoint {
-        // Loaded once before any simulator starts: a bad checkpoint leaves nothing running.
-        checkpoint::load(path, args.device.device()?, None)
-            .with_context(|| format!("--checkpoint {}", path.display()))?;
-    }
-    let policy = match &args.checkpoint {
+    // Loaded before any simulator starts: a bad checkpoint leaves nothing running.
+    args.model.load()?;
+    let policy = match &args.model.checkpoint {
         Some(path) => format!("model {}", path.display()),
         None => "echo-step".to_owned(),
     };
@@ -121,7 +110,7 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
         .args(["--deadline-ms", "10000", "--listen", endpoint.locator()])
         .arg("--summary-json")
         .arg(&summary);
-    if args.checkpoint.is_none() {
+    if args.model.checkpoint.is_none() {
         sim.args(["--expect", "echo-step"]);
     }
     sim.stdout(Stdio::null())
@@ -137,9 +126,9 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
     if args.policy_thread {
         flags.push("--policy-thread".to_owned());
     }
-    let served = match &args.checkpoint {
-        Some(path) => {
-            let model = checkpoint::load(path, args.device.device()?, None)?;
+    // A policy serves one run; each run loads the checkpoint again.
+    let served = match args.model.load()? {
+        Some(model) => {
             let policy = ModelPolicy::new(model);
             serve_child_world(&endpoint, &world, policy, &report, false, &flags)
         }
@@ -181,7 +170,7 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
         "round_trip_ms": sim["round_trip_ms"],
         "batch_sizes": agent["batch_sizes"],
         "batches_on_callbacks": agent["batches_on_callbacks"],
-        "policy": if args.checkpoint.is_some() { "checkpoint" } else { "echo-step" },
+        "policy": if args.model.checkpoint.is_some() { "checkpoint" } else { "echo-step" },
         "policy_ms": agent["policy_ms"],
     }))
 }
@@ -220,7 +209,7 @@ fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
             r["batch_sizes"]
         );
     }
-    if args.checkpoint.is_some() {
+    if args.model.checkpoint.is_some() {
         let at_20 = rows
             .iter()
             .filter(|r| r["steps_per_s"].as_f64().is_some_and(|s| s >= 20.0))

@@ -11,13 +11,12 @@ mod model_cmd;
 mod train_cmd;
 
 use clap::{Parser, Subcommand};
-use detrive_agent::model::checkpoint;
 use detrive_agent::policy::ModelPolicy;
 use detrive_agent::{doctor, inspect};
 use detrive_bridge::ZenohArgs;
 use detrive_bridge::cli::ServeArgs;
 use detrive_bridge::policy::{Policy, Scripted, ScriptedKind};
-use model_cmd::{DeviceArg, ModelCommand};
+use model_cmd::{ModelCommand, ServedModelArgs};
 
 /// Detrive: a Zenoh sim-to-agent bridge with the Detrive driving agent.
 ///
@@ -82,15 +81,8 @@ enum Command {
             conflicts_with = "checkpoint"
         )]
         policy: ScriptedKind,
-        /// Drive with this model checkpoint (.safetensors, config embedded).
-        #[arg(long)]
-        checkpoint: Option<PathBuf>,
-        /// Where the model runs.
-        #[arg(long, value_enum, default_value = "cpu")]
-        device: DeviceArg,
-        /// libtorch intra-op threads for the model.
-        #[arg(long, default_value_t = 2)]
-        threads: i32,
+        #[command(flatten)]
+        model: ServedModelArgs,
         /// Delay per batch of the `slow` policy, milliseconds.
         #[arg(long, default_value_t = 100)]
         slow_ms: u64,
@@ -521,30 +513,26 @@ fn run(command: Command) -> anyhow::Result<ExitCode> {
             zenoh,
             serve,
             policy,
-            checkpoint: model,
-            device,
-            threads,
+            model,
             slow_ms,
             duration_s,
             video,
         } => {
-            if video.video.is_some() && model.is_none() {
+            if video.video.is_some() && model.checkpoint.is_none() {
                 anyhow::bail!("--video draws a model's predictions: it needs --checkpoint");
             }
-            match model {
-                Some(path) => {
-                    tch::set_num_threads(threads);
-                    let model = checkpoint::load(&path, device.device()?, None)?;
+            match (model.load()?, &model.checkpoint) {
+                (Some(loaded), Some(path)) => {
                     tracing::info!(
                         "model {} from {} ({} parameters)",
-                        model.config().name,
+                        loaded.config().name,
                         path.display(),
-                        model.parameter_count()
+                        loaded.parameter_count()
                     );
-                    let policy = video.attach(ModelPolicy::new(model), None)?;
+                    let policy = video.attach(ModelPolicy::new(loaded), None)?;
                     serve_with(zenoh, serve, policy, duration_s)?;
                 }
-                None => {
+                _ => {
                     let policy = Scripted::new(policy, std::time::Duration::from_millis(slow_ms));
                     serve_with(zenoh, serve, policy, duration_s)?;
                 }

@@ -34,6 +34,35 @@ impl DeviceArg {
     }
 }
 
+/// The flags of a served model (`serve`, `bench`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct ServedModelArgs {
+    /// Drive with this model checkpoint (.safetensors, config embedded:
+    /// Detrive or CILRS).
+    #[arg(long)]
+    pub checkpoint: Option<PathBuf>,
+    /// Where the model runs.
+    #[arg(long, value_enum, default_value = "cpu")]
+    pub device: DeviceArg,
+    /// libtorch intra-op threads for the model.
+    #[arg(long, default_value_t = 2)]
+    pub threads: i32,
+}
+
+impl ServedModelArgs {
+    /// The checkpoint's model on its device, libtorch's threads set; `None`
+    /// without --checkpoint.
+    pub fn load(&self) -> anyhow::Result<Option<Model>> {
+        let Some(path) = &self.checkpoint else {
+            return Ok(None);
+        };
+        tch::set_num_threads(self.threads);
+        let model = checkpoint::load(path, self.device.device()?, None)
+            .with_context(|| format!("--checkpoint {}", path.display()))?;
+        Ok(Some(model))
+    }
+}
+
 /// A preset name (see `detrive model config --list`) or a JSON file.
 pub fn parse_config(arg: &str) -> anyhow::Result<ModelConfig> {
     let path = Path::new(arg);
