@@ -7,13 +7,16 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
 use detrive_agent::policy::ModelPolicy;
 use detrive_bridge::policy::{Scripted, ScriptedKind};
 use serde_json::{Value, json};
 
-use crate::eval_cmd::{ChildEndpoint, Reaped, project_python, serve_child_world, wait_child};
+use crate::eval_cmd::{
+    CHILD_START, ChildEndpoint, Reaped, project_python, serve_child_world, wait_child,
+};
 use crate::model_cmd::ServedModelArgs;
 
 /// `detrive bench` flags.
@@ -26,10 +29,10 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..))]
     steps: u32,
     /// Camera width in pixels.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..=4096))]
     width: u32,
     /// Camera height in pixels.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..=4096))]
     height: u32,
     // The model to serve (--checkpoint): the whole-system figure, vehicles
     // served at 20 Hz. Without one, the echo-step policy, whose every
@@ -42,8 +45,9 @@ pub struct BenchArgs {
     #[arg(long, value_name = "MS")]
     batch_window_ms: Option<u64>,
     /// Serve echo-step on the policy thread, where a network runs
-    /// (`detrive serve --policy-thread`), not on the callbacks.
-    #[arg(long)]
+    /// (`detrive serve --policy-thread`), not on the callbacks. A model
+    /// always runs there.
+    #[arg(long, conflicts_with = "checkpoint")]
     policy_thread: bool,
     /// Write the rows as JSON to this file.
     #[arg(long, value_name = "FILE")]
@@ -53,7 +57,8 @@ pub struct BenchArgs {
     python: Option<PathBuf>,
 }
 
-/// Runs every fleet size, prints the table, writes the rows.
+/// Runs every fleet size, prints the table, writes the rows (after each
+/// run, so that a failure keeps the rows before it).
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let (root, python) = project_python(args.python.clone())?;
     // Loaded before any simulator starts: a bad checkpoint leaves nothing running.
@@ -77,23 +82,27 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             row["round_trip_ms"]["p50_ms"].as_f64().unwrap_or(0.0)
         );
         rows.push(row);
-        if crate::interrupted() {
-            bail!("interrupted (Ctrl-C or SIGTERM)");
+        if let Some(path) = &args.json {
+            write_rows(path, &rows)?;
         }
     }
     println!("{}", table(&rows, &args, &policy));
-    if let Some(path) = &args.json {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        }
-        std::fs::write(path, serde_json::to_string_pretty(&rows)? + "\n")
-            .with_context(|| format!("writing {}", path.display()))?;
-    }
     Ok(())
+}
+
+fn write_rows(path: &Path, rows: &[Value]) -> anyhow::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    std::fs::write(path, serde_json::to_string_pretty(rows)? + "\n")
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 /// One run: the fake simulator with `vehicles` vehicles, served from here.
 fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow::Result<Value> {
+    // A policy serves one run: each run loads the checkpoint again, before
+    // its simulator starts (which waits 30 s for its claims).
+    let model = args.model.load()?;
     let endpoint = ChildEndpoint::new()?;
     let world = format!("bench-{vehicles}");
     let summary = endpoint.file("simulator.json");
@@ -110,7 +119,7 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
         .args(["--deadline-ms", "10000", "--listen", endpoint.locator()])
         .arg("--summary-json")
         .arg(&summary);
-    if args.model.checkpoint.is_none() {
+    if model.is_none() {
         sim.args(["--expect", "echo-step"]);
     }
     sim.stdout(Stdio::null())
@@ -126,8 +135,7 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
     if args.policy_thread {
         flags.push("--policy-thread".to_owned());
     }
-    // A policy serves one run; each run loads the checkpoint again.
-    let served = match args.model.load()? {
+    let served = listening(&endpoint, &mut child).and_then(|()| match model {
         Some(model) => {
             let policy = ModelPolicy::new(model);
             serve_child_world(&endpoint, &world, policy, &report, false, &flags)
@@ -136,29 +144,53 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
             let policy = Scripted::new(ScriptedKind::EchoStep, std::time::Duration::ZERO);
             serve_child_world(&endpoint, &world, policy, &report, false, &flags)
         }
-    };
+    });
     let waited = served.and_then(|()| wait_child(&mut child, "the fake simulator", &log));
     if let Err(e) = waited {
-        // The log goes with the endpoint's directory: show its end here.
+        // The endpoint's directory goes with it: keep the log, and show its end.
+        let kept = std::env::temp_dir().join(format!(
+            "detrive-bench-{}-{vehicles}.log",
+            std::process::id()
+        ));
         let text = std::fs::read_to_string(&log).unwrap_or_default();
+        let _ = std::fs::write(&kept, &text);
         let tail: Vec<&str> = text.lines().rev().take(20).collect();
         let tail: Vec<&str> = tail.into_iter().rev().collect();
-        return Err(e.context(format!(
-            "the fake simulator's log ends:\n{}",
-            tail.join("\n")
-        )));
+        let log = if tail.is_empty() {
+            format!("its log ({}) is empty", kept.display())
+        } else {
+            format!(
+                "its log (kept in {}) ends:\n{}",
+                kept.display(),
+                tail.join("\n")
+            )
+        };
+        bail!("{e:#}\n{log}");
     }
     let sim: Value = read_json(&summary)?;
     let agent: Value = read_json(&report)?;
     let expected = u64::from(vehicles) * u64::from(args.steps);
-    let count = |key: &str| sim[key].as_u64().unwrap_or(u64::MAX);
-    if count("applied") != expected || count("mismatches") != 0 || count("fallbacks") != 0 {
+    let count = |v: &Value| v.as_u64().unwrap_or(u64::MAX);
+    // The simulator counts a braking fallback of the agent's as applied:
+    // the agent's own count says whether the policy answered every step.
+    let agent_fallbacks: u64 = agent["vehicles"]
+        .as_object()
+        .map(|v| v.values().map(|v| count(&v["policy_fallbacks"])).sum())
+        .unwrap_or(u64::MAX);
+    if count(&sim["applied"]) != expected
+        || count(&sim["mismatches"]) != 0
+        || count(&sim["fallbacks"]) != 0
+        || count(&agent["steps_served"]) != expected
+        || agent_fallbacks != 0
+    {
         bail!(
-            "{vehicles} vehicles: {} of {expected} actions applied, {} mismatches, {} fallbacks: \
-             a figure over lost steps would mislead",
+            "{vehicles} vehicles: {} of {expected} actions applied, {} mismatches, {} simulator \
+             fallbacks, {} served, {agent_fallbacks} policy fallbacks: a figure over lost or \
+             failed steps would mislead",
             sim["applied"],
             sim["mismatches"],
-            sim["fallbacks"]
+            sim["fallbacks"],
+            agent["steps_served"]
         );
     }
     let steps_per_s = sim["steps_per_s"].as_f64().unwrap_or(0.0);
@@ -175,11 +207,33 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
     }))
 }
 
+/// Waits until the child simulator listens; an error if it exits first, is
+/// interrupted, or takes longer than [`CHILD_START`].
+fn listening(endpoint: &ChildEndpoint, child: &mut Reaped) -> anyhow::Result<()> {
+    let started = Instant::now();
+    while !endpoint.wait_listening(Duration::from_millis(200)) {
+        if let Some(status) = child.try_wait()? {
+            bail!("the fake simulator exited before it listened ({status})");
+        }
+        if crate::interrupted() {
+            bail!("interrupted (Ctrl-C or SIGTERM)");
+        }
+        if started.elapsed() > CHILD_START {
+            bail!("the fake simulator did not listen within {CHILD_START:?}");
+        }
+    }
+    Ok(())
+}
+
 fn read_json(path: &Path) -> anyhow::Result<Value> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))
 }
+
+/// Steps per second that count as 20 Hz: a quarter step of slack, as
+/// `bench/report.py` judges the whole-system goal.
+const AT_20_HZ: f64 = 20.0 - 0.25;
 
 /// The rows as a table for people, and the 20 Hz line with a model.
 fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
@@ -212,7 +266,7 @@ fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
     if args.model.checkpoint.is_some() {
         let at_20 = rows
             .iter()
-            .filter(|r| r["steps_per_s"].as_f64().is_some_and(|s| s >= 20.0))
+            .filter(|r| r["steps_per_s"].as_f64().is_some_and(|s| s >= AT_20_HZ))
             .filter_map(|r| r["vehicles"].as_u64())
             .max();
         out += &match at_20 {

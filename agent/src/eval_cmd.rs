@@ -143,7 +143,13 @@ fn repo_root() -> Option<PathBuf> {
 pub fn project_python(python: Option<PathBuf>) -> anyhow::Result<(PathBuf, PathBuf)> {
     let root =
         repo_root().context("cannot find the repository (sim_adapters/) beside this binary")?;
-    let python = python.unwrap_or_else(|| root.join(".venv/bin/python"));
+    // Absolute: the children run in sim_adapters/.
+    let python = match python {
+        Some(path) => {
+            std::path::absolute(&path).with_context(|| format!("--python {}", path.display()))?
+        }
+        None => root.join(".venv/bin/python"),
+    };
     if !python.is_file() {
         bail!(
             "{} is missing: run `make setup`, or pass --python",

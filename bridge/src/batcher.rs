@@ -442,11 +442,13 @@ impl<P: Policy> Batcher<P> {
                     break 'serving;
                 }
                 // One that completed behind the take, while others were
-                // still ready, did not ring (with inline serving only a
-                // batch's first does): gather again for it. Whichever of
-                // the two comes later in the counter's order sees the
-                // other: this load a later increment, or the increment a
-                // count this take brought to zero (and it rings).
+                // still ready, did not ring (with inline serving only the
+                // completion that finds the count at zero does): gather
+                // again for it. This load is made under the server's lock,
+                // so no other take comes between it and this take's
+                // decrements: if it reads zero, the next change of the
+                // count is an increment from zero, which rings (or serves,
+                // and a serving callback rings for what it leaves).
                 if self.shared.ready.load(Ordering::Relaxed) == 0 {
                     break;
                 }
@@ -570,9 +572,11 @@ mod tests {
     }
 
     /// Every part of `vehicle`'s observation of `step` arrives, and nothing
-    /// rings: as for one that completes while the batch before it is taken,
-    /// behind the take, with another vehicle still counted ready (not its
-    /// batch's first, and not the batch's last).
+    /// rings: as for one that completes behind a take, with another vehicle
+    /// still counted ready (not the one that finds the count at zero, and
+    /// not the batch's last). The tests below call it from inside a batch,
+    /// where the real race has it land mid-take: they pin the mechanism
+    /// that recovers it, not the interleaving.
     fn arrive_silently(shared: &Shared, vehicle: &str, step: u64) {
         struct Deaf;
         impl ServeNow for Deaf {

@@ -120,10 +120,11 @@ pub(crate) struct VehicleSlot {
 pub(crate) struct Shared {
     world: WorldId,
     pub(crate) vehicles: BTreeMap<VehicleId, Mutex<VehicleSlot>>,
-    /// How many vehicles have a ready observation (kept under each slot's
-    /// lock by the callbacks and the loop): a hint, for the heads-up and for
-    /// whether a callback tries to serve; a batch itself is always taken
-    /// under the slots' locks.
+    /// How many vehicles have a ready observation, changed under each
+    /// slot's lock by the callbacks and the loop. It decides the heads-up,
+    /// whether a callback tries to serve, which completion rings the loop
+    /// (the one that finds it at zero) and whether a server gathers again
+    /// after serving; a batch itself is always taken under the slots' locks.
     pub(crate) ready: AtomicUsize,
     /// How many batches have been served, by the loop or a callback: the
     /// loop's batch window starts over when a callback serves while it waits.
@@ -301,10 +302,11 @@ fn on_sensor(shared: &Shared, wake: &Wake, inline: Option<&dyn ServeNow>, sample
 ///
 /// Without `inline`, every completed observation rings the loop. With it, a
 /// part that completes the batch (every vehicle ready) is served here and
-/// the loop is not woken; of the others, only the first of a batch rings,
-/// to start the loop's batch window (the loop serves the batch if the
-/// window ends first); and a callback that finds the server busy rings, so
-/// that the loop serves what it left.
+/// the loop is not woken; of the others, only the one that finds no other
+/// vehicle ready rings, to start the loop's batch window (the loop serves
+/// the batch if the window ends first); a callback that finds the server
+/// busy rings, and so does one that leaves an observation ready after
+/// serving ([`ServeNow::serve_now`]), so that the loop serves what is left.
 pub(crate) fn dispatch(
     shared: &Shared,
     wake: &Wake,
