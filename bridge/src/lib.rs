@@ -33,6 +33,7 @@ pub mod raw_echo;
 pub mod record;
 pub mod serve;
 pub mod session;
+mod wake;
 
 pub use error::BridgeError;
 pub use policy::{Decision, Observation, Policy, PolicyError};

@@ -25,11 +25,12 @@ use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
 
 use crate::assembly::{Assembler, Part, Ready};
-use crate::batcher::{Batcher, ServeNow, Server, Wake};
+use crate::batcher::{Batcher, ServeNow, Server};
 use crate::discovery::{VehicleSelection, Withdrawal, claim, find_world, simulator_gone};
 use crate::error::{BridgeError, zenoh_err};
 use crate::metrics::{Report, VehicleMetrics};
 use crate::policy::Policy;
+use crate::wake::Wake;
 
 /// The Zenoh encoding Detrive's publishers set, for tools that display it.
 pub const ENCODING: &str = "application/x-detrive";
