@@ -10,6 +10,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
+use detrive_agent::model::Model;
 use detrive_agent::policy::ModelPolicy;
 use detrive_bridge::policy::{Scripted, ScriptedKind};
 use serde_json::{Value, json};
@@ -61,8 +62,10 @@ pub struct BenchArgs {
 /// run, so that a failure keeps the rows before it).
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let (root, python) = project_python(args.python.clone())?;
-    // Loaded before any simulator starts: a bad checkpoint leaves nothing running.
-    args.model.load()?;
+    // Loaded before any simulator starts: a bad checkpoint leaves nothing
+    // running. A policy serves one run: the runs after the first load the
+    // checkpoint again, each before its simulator starts.
+    let mut loaded = args.model.load()?;
     let policy = match &args.model.checkpoint {
         Some(path) => format!("model {}", path.display()),
         None => "echo-step".to_owned(),
@@ -75,7 +78,11 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             args.vehicles.len(),
             args.steps
         );
-        let row = fleet(&args, &root, &python, vehicles)?;
+        let model = match loaded.take() {
+            Some(model) => Some(model),
+            None => args.model.load()?,
+        };
+        let row = fleet(&args, &root, &python, vehicles, model)?;
         eprintln!(
             "        {:.0} steps/s, round trip p50 {:.2} ms",
             row["steps_per_s"].as_f64().unwrap_or(0.0),
@@ -98,11 +105,15 @@ fn write_rows(path: &Path, rows: &[Value]) -> anyhow::Result<()> {
         .with_context(|| format!("writing {}", path.display()))
 }
 
-/// One run: the fake simulator with `vehicles` vehicles, served from here.
-fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow::Result<Value> {
-    // A policy serves one run: each run loads the checkpoint again, before
-    // its simulator starts (which waits 30 s for its claims).
-    let model = args.model.load()?;
+/// One run: the fake simulator with `vehicles` vehicles, served from here
+/// with `model` (echo-step without one).
+fn fleet(
+    args: &BenchArgs,
+    root: &Path,
+    python: &Path,
+    vehicles: u32,
+    model: Option<Model>,
+) -> anyhow::Result<Value> {
     let endpoint = ChildEndpoint::new()?;
     let world = format!("bench-{vehicles}");
     let summary = endpoint.file("simulator.json");
@@ -154,8 +165,8 @@ fn fleet(args: &BenchArgs, root: &Path, python: &Path, vehicles: u32) -> anyhow:
         ));
         let text = std::fs::read_to_string(&log).unwrap_or_default();
         let _ = std::fs::write(&kept, &text);
-        let tail: Vec<&str> = text.lines().rev().take(20).collect();
-        let tail: Vec<&str> = tail.into_iter().rev().collect();
+        let lines: Vec<&str> = text.lines().collect();
+        let tail = &lines[lines.len().saturating_sub(20)..];
         let log = if tail.is_empty() {
             format!("its log ({}) is empty", kept.display())
         } else {

@@ -445,19 +445,15 @@ mod tests {
     /// where the real race has it land mid-take: they pin the mechanism
     /// that recovers it, not the interleaving.
     fn arrive_silently(shared: &Shared, vehicle: &str, step: u64) {
+        /// Serves nothing and asks for no ring.
         struct Deaf;
         impl ServeNow for Deaf {
             fn serve_now(&self, _: &Wake) -> bool {
                 true
             }
         }
-        let deaf = Wake::default();
-        let id = VehicleId::new(vehicle).unwrap();
-        for mut part in [speed(0, step), route(0, step), camera(0, step, "front")] {
-            set_vehicle(&mut part, &id);
-            let signal = shared.push(&mut shared.slot(&id).unwrap(), part, Instant::now());
-            dispatch(shared, &deaf, Some(&Deaf), signal);
-        }
+        // Its rings go to a wake nobody waits on.
+        arrive(shared, &Wake::default(), Some(&Deaf), vehicle, step);
     }
 
     #[test]

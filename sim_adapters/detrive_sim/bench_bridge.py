@@ -176,16 +176,20 @@ class RawLoop:
             undo.pop_all()
 
     def measure(self, steps: int, warmup: int) -> dict[str, float]:
-        samples = []
+        """The round trip's percentiles and ``put_ms``, the put's median
+        (to set against the bridge's puts)."""
+        samples, puts = [], []
         for i in range(warmup + steps):
             self._got.clear()
             t0 = time.perf_counter()
             self._pub.put(self._data)
+            t1 = time.perf_counter()
             if not self._got.wait(5):
                 raise RuntimeError("raw echo reply lost")
             if i >= warmup:
                 samples.append((time.perf_counter() - t0) * 1e3)
-        return percentiles(samples)
+                puts.append((t1 - t0) * 1e3)
+        return percentiles(samples) | {"put_ms": statistics.median(puts)}
 
     def close(self) -> None:
         try:
@@ -402,6 +406,8 @@ def main(argv: list[str] | None = None) -> int:
             values = [r[q] for r in rs]
             summary[f"{name}_{q}"] = statistics.median(values)
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
+        if "put_ms" in rs[0]:  # the raw loops
+            summary[f"{name}_put_ms"] = statistics.median(r["put_ms"] for r in rs)
     for name, ps in parts.items():
         agent = dict(agent_parts[name])
         summary[f"{name}_steps_served"] = agent.pop("steps_served")
@@ -435,6 +441,12 @@ def main(argv: list[str] | None = None) -> int:
             lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
             cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
         print(f"{name:15} {cells[0]:>22} {cells[1]:>22}")
+    for name in runs:
+        if f"{name}_put_ms" in summary:
+            put, trip = summary[f"{name}_put_ms"], summary[f"{name}_p50_ms"]
+            print(
+                f"{name}, median: the put {put:.3f} ms; the rest (transport, the reply) {trip - put:.3f} ms"  # type: ignore[operator]
+            )
     for name in parts:
         where = summary[f"{name}_parts_p50_ms"]
         after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]

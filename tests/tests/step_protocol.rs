@@ -562,6 +562,12 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
                 "{name}{suffix}: p50 {p50:?}\n{printed}"
             );
         }
+        // The raw loop's put, to set against the bridge's puts.
+        let put = figures[format!("raw{suffix}_put_ms")].as_f64();
+        ensure!(
+            put.is_some_and(|ms| ms > 0.0) && put < figures[format!("raw{suffix}_p50_ms")].as_f64(),
+            "raw{suffix}: put {put:?}"
+        );
         for prefix in ["", "thread_", "spin_"] {
             let each = &figures[format!("{prefix}paired_ratio{suffix}_p50_each")];
             ensure!(
