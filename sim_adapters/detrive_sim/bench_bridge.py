@@ -18,7 +18,10 @@ Both runs: this Python process listens on loopback, a Rust process connects.
   sleeping.
 
 Each figure is the median (and p99) of the per-step round trip over
-``--steps`` steps after ``--warmup``, repeated ``--repeats`` times on the
+``--steps`` steps after ``--warmup``, timed in this process's main thread
+from the start of the step's puts until it holds the answer (raw: the
+reply's callback has woken it; bridge: ``collect`` has returned the
+action, decoded and checked), repeated ``--repeats`` times on the
 same processes (each repeat times the raw loop, then each bridge); the table
 gives the median of the repeats and their spread. Figures, not gates.
 
@@ -207,7 +210,8 @@ class BridgeLoop:
     :meth:`measure` gives the round trip's percentiles and the window's
     medians of ``publish_ms`` (this process: make the three messages, encode
     them and put them; of which ``encode_ms`` encoding and ``put_ms`` the
-    puts, from the runtime's counters). :meth:`close` stops the agent and
+    puts, from the runtime's counters) and ``delivery_ms`` (the action's
+    callback to ``collect``'s return). :meth:`close` stops the agent and
     gives, from its final metrics, ``steps_served`` and the medians of its
     part over its last 8,192 steps (every window's, warm-ups included, as
     ``make bench`` runs it): ``agent_ms`` (first part received to action
@@ -215,8 +219,7 @@ class BridgeLoop:
     in there). The first parts arrive while the frame is still being
     encoded, so only the agent's last part to action put (``agent_ms -
     assembly_ms``) adds to the publishing; the rest of the round trip is the
-    frame's transport, the action's way back and its delivery to the
-    simulator."""
+    frame's transport, the action's way back and its delivery."""
 
     def __init__(
         self,
@@ -276,8 +279,12 @@ class BridgeLoop:
             undo.pop_all()
 
     def measure(self, steps: int, warmup: int) -> tuple[dict[str, float], dict[str, float]]:
+        """The round trip's percentiles, from the start of ``publish_step``
+        to the return of ``collect`` with the step's action (the raw loop's
+        equivalent: from its put to its main thread holding the reply), and
+        the window's medians of its parts."""
         sim, vehicle = self._sim, self._spec.vehicle
-        publish_ms = []
+        publish_ms, trips = [], []
         for i in range(warmup + steps):
             step = self._step
             self._step += 1
@@ -289,19 +296,28 @@ class BridgeLoop:
                 speed=p.Speed(h, 3.0),
                 route=p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0)),
             )
-            if i >= warmup:
-                publish_ms.append((time.perf_counter() - t0) * 1e3)
-            if sim.collect()[vehicle].action is None:
+            t1 = time.perf_counter()
+            applied = sim.collect()[vehicle]
+            t2 = time.perf_counter()
+            if applied.action is None:
                 raise RuntimeError(f"step {step} got no action")
+            if i >= warmup:
+                publish_ms.append((t1 - t0) * 1e3)
+                trips.append((t2 - t0) * 1e3)
         # The counters keep the last 8,192 steps (main refuses longer
-        # windows): this window's are the last.
+        # windows): this window's are the last. The runtime's round trip
+        # ends where the action's callback starts: what comes after (the
+        # action's decoding, the wake-up of this thread, collect's
+        # bookkeeping) is the delivery.
         counters = sim.counters()[vehicle]
+        to_callback = list(counters.round_trip_ms)[-steps:]
         parts = {
             "publish_ms": statistics.median(publish_ms),
             "encode_ms": statistics.median(list(counters.encode_ms)[-steps:]),
             "put_ms": statistics.median(list(counters.put_ms)[-steps:]),
+            "delivery_ms": statistics.median(t - c for t, c in zip(trips, to_callback, strict=True)),
         }
-        return percentiles(list(counters.round_trip_ms)[-steps:]), parts
+        return percentiles(trips), parts
 
     def close(self) -> dict[str, float]:
         try:
@@ -450,13 +466,14 @@ def main(argv: list[str] | None = None) -> int:
     for name in parts:
         where = summary[f"{name}_parts_p50_ms"]
         after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]
-        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - after_last  # type: ignore[operator]
+        delivery = where["delivery_ms"]  # type: ignore[index]
+        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - after_last - delivery  # type: ignore[operator]
         print(
             f"{name}, median: simulator makes, encodes and puts {where['publish_ms']:.3f} ms "  # type: ignore[index]
             f"(encoding {where['encode_ms']:.3f}, the puts {where['put_ms']:.3f}); "  # type: ignore[index]
             f"agent, last part to action put {after_last:.3f} ms "
             f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
-            f"the rest (transport, delivery) {rest:.3f} ms"
+            f"transport {rest:.3f} ms; the action's callback to collect's return {delivery:.3f} ms"
         )
     for (suffix, label), (variant, prefix) in itertools.product(
         (("", "shared memory off"), ("_shm", "shared memory on")), VARIANTS

@@ -594,6 +594,7 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
                 "put_ms",
                 "agent_ms",
                 "assembly_ms",
+                "delivery_ms",
             ] {
                 ensure!(
                     parts[key].as_f64().is_some(),
