@@ -368,8 +368,8 @@ fn encode(dir: &Path, delay: u16, jobs: Receiver<Job>) -> VideoReport {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use detrive_protocol::Pixels;
     use detrive_protocol::{Header, ImageFormat, Intrinsics, Pose3};
-    use std::borrow::Cow;
 
     fn grey_frame(vehicle: &str, episode: u64, step: u64) -> CameraFrame<'static> {
         let (w, h) = (64u32, 48u32);
@@ -395,7 +395,7 @@ mod tests {
             format: ImageFormat::packed(w, h, Encoding::Rgb8),
             intrinsics: Intrinsics::from_hfov(w, h, 1.2),
             ego_from_camera: Pose3::from_isometry(&iso),
-            data: Cow::Owned(vec![100; (w * h * 3) as usize]),
+            data: Pixels::from(vec![100; (w * h * 3) as usize]),
         }
     }
 

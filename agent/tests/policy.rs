@@ -4,7 +4,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::borrow::Cow;
+use detrive_protocol::Pixels;
 
 use detrive_agent::model::{Model, ModelConfig};
 use detrive_agent::policy::{ModelPolicy, PolicyCounts};
@@ -75,7 +75,7 @@ fn observation(
             },
             intrinsics: Intrinsics::from_hfov(width, height, 1.57),
             ego_from_camera: Pose3::IDENTITY,
-            data: Cow::Owned(data),
+            data: Pixels::from(data),
         }],
         speed: Speed {
             header: header.clone(),

@@ -60,7 +60,7 @@ mod learner {
     //! The shared learner fed synthetic observations (a straight route band
     //! in a 48 x 48 view, the ego driving along it).
 
-    use std::borrow::Cow;
+    use detrive_protocol::Pixels;
     use std::path::PathBuf;
     use std::sync::{Arc, Mutex as StdMutex};
     use std::time::Duration;
@@ -131,7 +131,7 @@ mod learner {
             pixels_per_m: ppm,
             ego_px,
             channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
-            data: Cow::Owned(data),
+            data: Pixels::from(data),
         };
         let ego = EgoState {
             header: header.clone(),

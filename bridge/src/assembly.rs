@@ -311,7 +311,7 @@ impl Assembler {
 
 #[cfg(test)]
 pub(crate) mod tests {
-    use std::borrow::Cow;
+    use detrive_protocol::Pixels;
 
     use detrive_protocol::{
         Encoding, ImageFormat, Intrinsics, NavCommand, Pose3, VehicleId, WorldId,
@@ -350,7 +350,7 @@ pub(crate) mod tests {
             format: ImageFormat::packed(2, 1, Encoding::Mono8),
             intrinsics: Intrinsics::from_hfov(2, 1, 1.0),
             ego_from_camera: Pose3::IDENTITY,
-            data: Cow::Owned(vec![step as u8, 0]),
+            data: Pixels::from(vec![step as u8, 0]),
         })
     }
 

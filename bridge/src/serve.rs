@@ -8,6 +8,7 @@
 //! async runtime and at most one batch is in flight. An instant policy
 //! ([`Policy::instant`]) is served by the callback that completes its batch.
 
+use std::borrow::Cow;
 use std::collections::{BTreeMap, HashSet};
 use std::future::Future;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
@@ -17,9 +18,10 @@ use std::time::{Duration, Instant};
 use detrive_protocol::keys::{Key, Pattern};
 use detrive_protocol::{
     AgentId, BirdsEyeView, CameraFrame, EgoState, Episode, Event, ExpertLabel, Privileged, Route,
-    Speed, StepMode, VehicleId, WorldId, codec,
+    SharedBuffer, Speed, StepMode, VehicleId, WorldId, codec,
 };
 use zenoh::Session;
+use zenoh::bytes::ZBytes;
 use zenoh::pubsub::Publisher;
 use zenoh::qos::{CongestionControl, Priority};
 use zenoh::sample::Sample;
@@ -194,27 +196,62 @@ pub(crate) fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
         .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
-fn decode_part(key: &Key, payload: &[u8]) -> Option<Result<Part, codec::CodecError>> {
+/// The part a payload of `key` holds, if `key` is a part's. A camera frame
+/// or a bird's-eye view keeps its pixels in the payload's buffer
+/// ([`shared_payload`]): they are not copied out.
+fn decode_part(key: &Key, payload: &ZBytes) -> Option<Result<Part, codec::CodecError>> {
+    if let Key::Camera { .. }
+    | Key::Privileged {
+        kind: Privileged::Bev,
+        ..
+    } = key
+    {
+        let buffer = shared_payload(payload);
+        let bytes = (*buffer).as_ref();
+        return Some(match key {
+            Key::Camera { .. } => codec::decode::<CameraFrame<'_>>(bytes)
+                .map(|frame| Part::Camera(frame.into_shared(&buffer))),
+            _ => codec::decode::<BirdsEyeView<'_>>(bytes)
+                .map(|bev| Part::Bev(bev.into_shared(&buffer))),
+        });
+    }
+    let payload = payload.to_bytes();
     Some(match key {
-        Key::Camera { .. } => {
-            codec::decode::<CameraFrame<'_>>(payload).map(|f| Part::Camera(f.into_owned()))
-        }
-        Key::Speed { .. } => codec::decode::<Speed>(payload).map(Part::Speed),
-        Key::Route { .. } => codec::decode::<Route>(payload).map(Part::Route),
-        Key::Privileged {
-            kind: Privileged::Bev,
-            ..
-        } => codec::decode::<BirdsEyeView<'_>>(payload).map(|b| Part::Bev(b.into_owned())),
+        Key::Speed { .. } => codec::decode::<Speed>(&payload).map(Part::Speed),
+        Key::Route { .. } => codec::decode::<Route>(&payload).map(Part::Route),
         Key::Privileged {
             kind: Privileged::Ego,
             ..
-        } => codec::decode::<EgoState>(payload).map(Part::Ego),
+        } => codec::decode::<EgoState>(&payload).map(Part::Ego),
         Key::Privileged {
             kind: Privileged::Expert,
             ..
-        } => codec::decode::<ExpertLabel>(payload).map(Part::Expert),
+        } => codec::decode::<ExpertLabel>(&payload).map(Part::Expert),
         _ => return None,
     })
+}
+
+/// A payload as one buffer that decoded pixels can share: the bytes Zenoh
+/// delivered in one piece (a shared-memory buffer, a frame that fitted one
+/// batch), held by a handle to them, or the copy that joined a fragmented
+/// one's pieces. Either way the pixels are copied at most once on their
+/// way to the policy (bench_bridge with shared memory: the agent's last
+/// part to action put 34 -> 21 us without the second copy).
+fn shared_payload(payload: &ZBytes) -> SharedBuffer {
+    match payload.to_bytes() {
+        Cow::Borrowed(_) => Arc::new(OnePiece(payload.clone())),
+        Cow::Owned(joined) => Arc::new(joined),
+    }
+}
+
+/// A payload of at most one slice ([`shared_payload`] checks it): its bytes
+/// are its first slice, or none.
+struct OnePiece(ZBytes);
+
+impl AsRef<[u8]> for OnePiece {
+    fn as_ref(&self) -> &[u8] {
+        self.0.slices().next().unwrap_or_default()
+    }
 }
 
 /// A decoded sample of one of the vehicle's keys.
@@ -237,10 +274,10 @@ impl Incoming {
     }
 }
 
-fn decode_incoming(key: &Key, payload: &[u8]) -> Option<Result<Incoming, codec::CodecError>> {
+fn decode_incoming(key: &Key, payload: &ZBytes) -> Option<Result<Incoming, codec::CodecError>> {
     Some(match key {
-        Key::Events { .. } => codec::decode::<Event>(payload).map(Incoming::Event),
-        Key::Episode { .. } => codec::decode::<Episode>(payload).map(Incoming::Episode),
+        Key::Events { .. } => codec::decode::<Event>(&payload.to_bytes()).map(Incoming::Event),
+        Key::Episode { .. } => codec::decode::<Episode>(&payload.to_bytes()).map(Incoming::Episode),
         _ => return decode_part(key, payload).map(|part| part.map(Incoming::Part)),
     })
 }
@@ -255,8 +292,7 @@ fn on_sensor(shared: &Shared, wake: &Wake, inline: Option<&dyn ServeNow>, sample
         return; // not one of ours
     }
     let now = Instant::now();
-    let payload = sample.payload().to_bytes();
-    let Some(decoded) = decode_incoming(&key, &payload) else {
+    let Some(decoded) = decode_incoming(&key, sample.payload()) else {
         return;
     };
     let result = decoded.map_err(|e| e.to_string()).and_then(|item| {
@@ -535,6 +571,8 @@ async fn declare_publishers(
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use detrive_protocol::SensorId;
+
     use crate::assembly::tests::{camera, route, sensors, speed};
 
     /// The state of an agent serving `vehicles` of world `w`, each with one
@@ -557,6 +595,47 @@ pub(crate) mod tests {
             batches_served: AtomicU64::new(0),
             logged_bad_sources: Mutex::new(HashSet::new()),
         }
+    }
+
+    /// A camera frame's payload, whole and in two pieces (as Zenoh hands
+    /// over a fragmented one).
+    fn camera_payloads() -> (CameraFrame<'static>, [ZBytes; 2]) {
+        let Part::Camera(frame) = camera(0, 7, "front") else {
+            unreachable!("camera() makes a camera part")
+        };
+        let bytes = codec::encode(&frame).unwrap();
+        let (head, tail) = bytes.split_at(bytes.len() / 2);
+        let mut writer = ZBytes::writer();
+        writer.append(ZBytes::from(head.to_vec()));
+        writer.append(ZBytes::from(tail.to_vec()));
+        let pieces = writer.finish();
+        assert_eq!(pieces.slices().count(), 2);
+        (frame, [ZBytes::from(bytes), pieces])
+    }
+
+    #[test]
+    fn a_decoded_frame_shares_its_payload_instead_of_copying_the_pixels() {
+        let key = Key::Camera {
+            world: WorldId::new("w").unwrap(),
+            vehicle: VehicleId::new("a").unwrap(),
+            sensor: SensorId::new("front").unwrap(),
+        };
+        let (sent, payloads) = camera_payloads();
+        for payload in payloads {
+            let Some(Ok(Part::Camera(got))) = decode_part(&key, &payload) else {
+                panic!("the payload decodes to a camera part")
+            };
+            assert!(got.data.is_shared(), "{:?}", got.data);
+            assert_eq!(got, sent);
+        }
+        // The payload in one piece is kept, not joined: the pixels point into it.
+        let (_, [whole, _]) = camera_payloads();
+        let Some(Ok(Part::Camera(got))) = decode_part(&key, &whole) else {
+            panic!("the payload decodes to a camera part")
+        };
+        let slice = whole.slices().next().unwrap();
+        let inside = slice.as_ptr_range();
+        assert!(inside.contains(&got.data.as_ptr()));
     }
 
     #[test]

@@ -6,13 +6,13 @@
 
 #![allow(clippy::expect_used, missing_docs)]
 
-use std::borrow::Cow;
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use detrive_protocol::codec;
 use detrive_protocol::{
-    CameraFrame, Encoding, Header, ImageFormat, Intrinsics, Pose3, SensorId, VehicleId, WorldId,
+    CameraFrame, Encoding, Header, ImageFormat, Intrinsics, Pixels, Pose3, SensorId, VehicleId,
+    WorldId,
 };
 
 fn frame(pixels: &[u8]) -> CameraFrame<'_> {
@@ -29,7 +29,7 @@ fn frame(pixels: &[u8]) -> CameraFrame<'_> {
         format: ImageFormat::packed(256, 256, Encoding::Rgb8),
         intrinsics: Intrinsics::from_hfov(256, 256, 100f32.to_radians()),
         ego_from_camera: Pose3::IDENTITY,
-        data: Cow::Borrowed(pixels),
+        data: Pixels::borrowed(pixels),
     }
 }
 

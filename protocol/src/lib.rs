@@ -11,6 +11,8 @@
 //! * [`messages`]: the message types, one per key family, each with a
 //!   [`Header`] (world, vehicle, episode, step, times);
 //! * [`geometry`]: poses and boxes, with frames in their names;
+//! * [`pixels`]: image bytes, borrowed from a payload, owned, or sharing
+//!   the buffer they arrived in;
 //! * [`validate`]: the rules a value must keep (ranges, image sizes);
 //! * [`codec`]: preamble (magic, version, kind) + bincode 1.3 body; decoding
 //!   borrows image bytes and rejects truncation, trailing bytes, oversize
@@ -44,6 +46,7 @@ pub mod geometry;
 pub mod ids;
 pub mod keys;
 pub mod messages;
+pub mod pixels;
 pub mod validate;
 
 pub use codec::{CodecError, PROTOCOL_VERSION};
@@ -51,4 +54,5 @@ pub use geometry::{Box2, Box3, Pose3};
 pub use ids::{AgentId, IdError, SensorId, VehicleId, WorldId};
 pub use keys::{Key, KeyError, Pattern, Privileged};
 pub use messages::*;
+pub use pixels::{Pixels, SharedBuffer};
 pub use validate::{Validate, Violation};

@@ -4,8 +4,6 @@
 
 mod support;
 
-use std::borrow::Cow;
-
 use detrive_protocol::codec::{self, CodecError, MAX_MESSAGE_BYTES, PREAMBLE_LEN};
 use detrive_protocol::*;
 
@@ -125,7 +123,7 @@ fn oversized_payloads_are_refused_before_decoding() {
     // Encoding refuses to produce one.
     let big = CameraFrame {
         format: ImageFormat::packed(4096, 4096, Encoding::Rgba8),
-        data: Cow::Owned(vec![0; 4096 * 4096 * 4]),
+        data: Pixels::from(vec![0; 4096 * 4096 * 4]),
         ..support::camera_frame()
     };
     assert!(matches!(
@@ -171,7 +169,7 @@ fn an_invalid_id_on_the_wire_is_malformed() {
 #[test]
 fn an_image_of_the_wrong_size_is_invalid_on_both_ends() {
     let frame = CameraFrame {
-        data: Cow::Owned(vec![0; 21]),
+        data: Pixels::from(vec![0; 21]),
         ..support::camera_frame()
     };
     let err = codec::encode(&frame).unwrap_err();
@@ -205,7 +203,7 @@ fn an_image_of_the_wrong_size_is_invalid_on_both_ends() {
             stride_bytes: 8,
             ..support::camera_format()
         },
-        data: Cow::Owned(vec![0; 16]),
+        data: Pixels::from(vec![0; 16]),
         ..support::camera_frame()
     };
     assert!(matches!(
@@ -251,9 +249,8 @@ fn out_of_range_controls_are_never_sent() {
 fn camera_pixels_are_borrowed_from_the_payload() {
     let bytes = codec::encode(&support::camera_frame()).unwrap();
     let frame: CameraFrame<'_> = codec::decode(&bytes).unwrap();
-    let Cow::Borrowed(data) = frame.data else {
-        panic!("decoding copied the pixels")
-    };
+    assert!(frame.data.is_borrowed(), "decoding copied the pixels");
+    let data = &frame.data[..];
     let start = data.as_ptr() as usize - bytes.as_ptr() as usize;
     assert_eq!(
         start + data.len(),
@@ -261,12 +258,12 @@ fn camera_pixels_are_borrowed_from_the_payload() {
         "pixels are the payload's tail"
     );
     let owned = frame_with(data).into_owned();
-    assert!(matches!(owned.data, Cow::Owned(_)));
+    assert!(!owned.data.is_borrowed() && !owned.data.is_shared());
 }
 
 fn frame_with(data: &[u8]) -> CameraFrame<'_> {
     CameraFrame {
-        data: Cow::Borrowed(data),
+        data: Pixels::borrowed(data),
         ..support::camera_frame()
     }
 }

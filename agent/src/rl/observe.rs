@@ -359,7 +359,7 @@ pub fn inputs(prepared: &[Prepared], bev_size: u32) -> (Tensor, Tensor) {
 
 #[cfg(test)]
 mod tests {
-    use std::borrow::Cow;
+    use detrive_protocol::Pixels;
 
     use detrive_protocol::{CollisionTarget, Header, VehicleId, WorldId};
 
@@ -399,7 +399,7 @@ mod tests {
             pixels_per_m: PPM,
             ego_px,
             channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
-            data: Cow::Owned(data),
+            data: Pixels::from(data),
         }
     }
 
@@ -535,7 +535,9 @@ mod tests {
             Err(ObserveError::MissingChannel("route", _))
         ));
         let mut v = view(|_, _, _| 0);
-        v.data.to_mut().pop();
+        let mut planes = v.data.into_vec();
+        planes.pop();
+        v.data = planes.into();
         assert!(matches!(Bev::new(&v), Err(ObserveError::Shape { .. })));
     }
 

@@ -2,14 +2,13 @@
 //! on `privileged/*` keys so that access control can deny them to an agent
 //! under evaluation.
 
-use std::borrow::Cow;
-
 use serde::{Deserialize, Serialize};
 
 use super::Header;
 use super::control::Controls;
 use crate::geometry::{Box2, Box3, Pose3};
 use crate::ids::SensorId;
+use crate::pixels::{Pixels, SharedBuffer};
 use crate::validate::{Validate, Violation, all_finite, finite};
 
 /// The ego vehicle's true state.
@@ -132,16 +131,40 @@ pub struct BirdsEyeView<'a> {
     /// One name per plane, for example `road`, `route`, `vehicles`.
     pub channels: Vec<String>,
     /// The planes, as one byte string.
-    #[serde(borrow, with = "serde_bytes")]
-    pub data: Cow<'a, [u8]>,
+    #[serde(borrow)]
+    pub data: Pixels<'a>,
 }
 
-impl BirdsEyeView<'_> {
-    /// A copy that owns its pixels.
+impl<'a> BirdsEyeView<'a> {
+    /// A raster that owns its planes (a copy, if they were borrowed).
     pub fn into_owned(self) -> BirdsEyeView<'static> {
+        self.map_data(Pixels::into_owned)
+    }
+
+    /// A raster that holds its planes without copying them, when they were
+    /// decoded from `buffer` ([`Pixels::into_shared`]).
+    pub fn into_shared(self, buffer: &SharedBuffer) -> BirdsEyeView<'static> {
+        self.map_data(|data| data.into_shared(buffer))
+    }
+
+    fn map_data<'b>(self, f: impl FnOnce(Pixels<'a>) -> Pixels<'b>) -> BirdsEyeView<'b> {
+        let BirdsEyeView {
+            header,
+            width,
+            height,
+            pixels_per_m,
+            ego_px,
+            channels,
+            data,
+        } = self;
         BirdsEyeView {
-            data: Cow::Owned(self.data.into_owned()),
-            ..self
+            header,
+            width,
+            height,
+            pixels_per_m,
+            ego_px,
+            channels,
+            data: f(data),
         }
     }
 }

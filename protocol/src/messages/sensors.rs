@@ -1,12 +1,11 @@
 //! What an agent may see: camera frames, speed and the route command.
 
-use std::borrow::Cow;
-
 use serde::{Deserialize, Serialize};
 
 use super::Header;
 use crate::geometry::Pose3;
 use crate::ids::SensorId;
+use crate::pixels::{Pixels, SharedBuffer};
 use crate::validate::{Validate, Violation, all_finite, finite};
 
 /// Pixel encoding of a raw image. Bytes within a pixel are in the order the
@@ -138,7 +137,8 @@ impl Intrinsics {
 }
 
 /// One camera image. Decoding borrows `data` from the payload (no copy);
-/// [`CameraFrame::into_owned`] detaches it.
+/// [`CameraFrame::into_owned`] copies it out, [`CameraFrame::into_shared`]
+/// keeps the payload's buffer instead.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CameraFrame<'a> {
     /// Which vehicle, episode and step the frame belongs to.
@@ -152,16 +152,38 @@ pub struct CameraFrame<'a> {
     /// Mount pose of the camera on the vehicle.
     pub ego_from_camera: Pose3,
     /// The pixels, `format.stride_bytes * format.height` bytes, as one byte string.
-    #[serde(borrow, with = "serde_bytes")]
-    pub data: Cow<'a, [u8]>,
+    #[serde(borrow)]
+    pub data: Pixels<'a>,
 }
 
-impl CameraFrame<'_> {
-    /// A copy that owns its pixels.
+impl<'a> CameraFrame<'a> {
+    /// A frame that owns its pixels (a copy, if they were borrowed).
     pub fn into_owned(self) -> CameraFrame<'static> {
+        self.map_data(Pixels::into_owned)
+    }
+
+    /// A frame that holds its pixels without copying them, when they were
+    /// decoded from `buffer` ([`Pixels::into_shared`]).
+    pub fn into_shared(self, buffer: &SharedBuffer) -> CameraFrame<'static> {
+        self.map_data(|data| data.into_shared(buffer))
+    }
+
+    fn map_data<'b>(self, f: impl FnOnce(Pixels<'a>) -> Pixels<'b>) -> CameraFrame<'b> {
+        let CameraFrame {
+            header,
+            sensor,
+            format,
+            intrinsics,
+            ego_from_camera,
+            data,
+        } = self;
         CameraFrame {
-            data: Cow::Owned(self.data.into_owned()),
-            ..self
+            header,
+            sensor,
+            format,
+            intrinsics,
+            ego_from_camera,
+            data: f(data),
         }
     }
 }

@@ -3,8 +3,6 @@
 
 #![allow(dead_code, clippy::unwrap_used)]
 
-use std::borrow::Cow;
-
 use detrive_protocol::codec::{self, CodecError};
 use detrive_protocol::*;
 use serde::Serialize;
@@ -58,10 +56,10 @@ pub fn camera_frame() -> CameraFrame<'static> {
         format: camera_format(),
         intrinsics: intrinsics(),
         ego_from_camera: camera_mount(),
-        data: Cow::Owned(
+        data: Pixels::from(
             (0..22u8)
                 .map(|i| i.wrapping_mul(37).wrapping_add(11))
-                .collect(),
+                .collect::<Vec<u8>>(),
         ),
     }
 }
@@ -252,10 +250,10 @@ pub fn all() -> Vec<Sample> {
         pixels_per_m: 5.0,
         ego_px: [2.0, 2.5],
         channels: vec!["road".into(), "vehicles".into()],
-        data: Cow::Owned(
+        data: Pixels::from(
             (0..24u8)
                 .map(|i| i.wrapping_mul(91).wrapping_add(3))
-                .collect(),
+                .collect::<Vec<u8>>(),
         ),
     };
     let expert = ExpertLabel {
