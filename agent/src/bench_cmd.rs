@@ -26,9 +26,14 @@ pub struct BenchArgs {
     /// Fleet sizes, one run each, in this order.
     #[arg(long, value_delimiter = ',', default_value = "1,8", value_parser = clap::value_parser!(u32).range(1..=256))]
     vehicles: Vec<u32>,
-    /// Lockstep steps per run.
+    /// Lockstep steps per run, timed.
     #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..))]
     steps: u32,
+    /// Steps before the timed ones, served and checked like them (a
+    /// model's first forward passes are slower: one vehicle of the compact
+    /// model, 41 steps/s over 10 steps against 54 over 100).
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    warmup_steps: u32,
     /// Camera width in pixels.
     #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..=4096))]
     width: u32,
@@ -73,10 +78,11 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let mut rows = Vec::new();
     for (i, &vehicles) in args.vehicles.iter().enumerate() {
         eprintln!(
-            "[{}/{}] {vehicles} vehicles, {} steps, {policy}",
+            "[{}/{}] {vehicles} vehicles, {} steps after {} of warm-up, {policy}",
             i + 1,
             args.vehicles.len(),
-            args.steps
+            args.steps,
+            args.warmup_steps
         );
         let model = match loaded.take() {
             Some(model) => Some(model),
@@ -124,6 +130,7 @@ fn fleet(
         .args(["-m", "detrive_sim.fake", "--world", &world])
         .args(["--vehicles", &vehicles.to_string()])
         .args(["--steps", &args.steps.to_string()])
+        .args(["--warmup-steps", &args.warmup_steps.to_string()])
         .args(["--width", &args.width.to_string()])
         .args(["--height", &args.height.to_string()])
         // Lockstep without pacing; a step of the model may take long.
@@ -180,7 +187,7 @@ fn fleet(
     }
     let sim: Value = read_json(&summary)?;
     let agent: Value = read_json(&report)?;
-    let expected = u64::from(vehicles) * u64::from(args.steps);
+    let expected = u64::from(vehicles) * (u64::from(args.warmup_steps) + u64::from(args.steps));
     let count = |v: &Value| v.as_u64().unwrap_or(u64::MAX);
     // The simulator counts a braking fallback of the agent's as applied:
     // the agent's own count says whether the policy answered every step.
@@ -249,11 +256,12 @@ const AT_20_HZ: f64 = 20.0 - 0.25;
 /// The rows as a table for people, and the 20 Hz line with a model.
 fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
     let mut out = format!(
-        "lockstep, unpaced, {}x{} RGB8, {policy}, {} steps\n\
+        "lockstep, unpaced, {}x{} RGB8, {policy}, {} steps after {} of warm-up\n\
          {:>8} {:>8} {:>12} {:>10} {:>10} {:>12}  batch sizes\n",
         args.width,
         args.height,
         args.steps,
+        args.warmup_steps,
         "vehicles",
         "steps/s",
         "veh-steps/s",

@@ -105,11 +105,14 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
             period = 1.0 / args.rate_hz
             start = time.perf_counter()
             applied_total = 0
-            progress_every = max(1, args.steps // 10)
-            for step in range(args.steps):
+            total_steps = args.warmup_steps + args.steps
+            progress_every = max(1, total_steps // 10)
+            for step in range(total_steps):
                 tick = time.perf_counter()
+                if step == args.warmup_steps:
+                    start = tick  # the timed steps start here
                 if step % progress_every == 0:
-                    logging.getLogger("detrive_sim.fake").info("step %d of %d", step, args.steps)
+                    logging.getLogger("detrive_sim.fake").info("step %d of %d", step, total_steps)
                 sim_time = step * period
                 pixels = np.repeat((base + np.uint8(step % 256))[:, :, None], 3, axis=2)
                 for spec in specs:
@@ -171,13 +174,16 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         }
         for vid, c in counters.items()
     }
-    round_trips = [ms for c in counters.values() for ms in c.round_trip_ms]
+    # Each vehicle's last --steps round trips: the timed steps', when every
+    # step was answered (a vehicle has at most one a step).
+    round_trips = [ms for c in counters.values() for ms in list(c.round_trip_ms)[-args.steps :]]
     totals = {k: sum(v[k] for v in per_vehicle.values()) for k in next(iter(per_vehicle.values()))}
     return {
         "world": args.world,
         "mode": args.step_mode,
         "vehicles": args.vehicles,
         "steps": args.steps,
+        "warmup_steps": args.warmup_steps,
         "all_claimed": claimed,
         "elapsed_s": elapsed,
         "steps_per_s": args.steps / elapsed if elapsed > 0 else 0.0,
@@ -204,6 +210,14 @@ def parser() -> argparse.ArgumentParser:
         "--vehicles", type=int, default=1, help="number of vehicles ego0..egoN-1 (default: %(default)s)"
     )
     ap.add_argument("--steps", type=int, default=100, help="steps to run (default: %(default)s)")
+    ap.add_argument(
+        "--warmup-steps",
+        type=int,
+        default=0,
+        metavar="N",
+        help="steps run before the timed ones, served and checked like them but left out of "
+        "steps_per_s and round_trip_ms (a model's first forward passes are slow; default: %(default)s)",
+    )
     ap.add_argument("--episode", type=int, default=0, help="episode number (default: %(default)s)")
     ap.add_argument(
         "--step-mode",
@@ -257,6 +271,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.vehicles < 1 or args.steps < 1:
         print("error: --vehicles and --steps must be at least 1", file=sys.stderr)
         return 2
+    if args.warmup_steps < 0:
+        print("error: --warmup-steps must be 0 or more", file=sys.stderr)
+        return 2
     summary = run(args)
     rt = summary["round_trip_ms"]
     logging.getLogger("detrive_sim.fake").info(
@@ -280,11 +297,9 @@ def main(argv: list[str] | None = None) -> int:
         with open(args.summary_json, "w") as f:
             f.write(text + "\n")
     failed = summary["mismatches"] > 0
-    if args.require_all and summary["applied"] != args.vehicles * args.steps:
-        print(
-            f"error: {summary['applied']} of {args.vehicles * args.steps} steps got their action",
-            file=sys.stderr,
-        )
+    expected = args.vehicles * (args.warmup_steps + args.steps)
+    if args.require_all and summary["applied"] != expected:
+        print(f"error: {summary['applied']} of {expected} steps got their action", file=sys.stderr)
         failed = True
     return 1 if failed else 0
 

@@ -609,8 +609,9 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
 /// `detrive bench`, the whole-system run of `make bench`: the fake
 /// simulator as a child process, every vehicle served from the command's
 /// own process; a row per fleet size with every step of every vehicle
-/// answered (a lost one is an error), echo-step on the callbacks by
-/// default and on the policy thread with `--policy-thread`.
+/// answered (a lost one is an error), warm-up steps served but not timed,
+/// echo-step on the callbacks by default and on the policy thread with
+/// `--policy-thread`.
 #[test]
 fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
     let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
@@ -626,6 +627,8 @@ fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
             "1,4",
             "--steps",
             "30",
+            "--warmup-steps",
+            "5",
             "--width",
             "64",
         ])
@@ -656,7 +659,13 @@ fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
                 .iter()
                 .map(|(size, n)| size.parse::<u64>().unwrap_or(0) * n.as_u64().unwrap_or(0))
                 .sum();
-            assert_eq!(observations, vehicles * 30, "{row:#}");
+            assert_eq!(observations, vehicles * 35, "{row:#}");
+            // The round trips are the timed steps' alone.
+            assert_eq!(
+                num(&row["round_trip_ms"], "count"),
+                vehicles * 30,
+                "{row:#}"
+            );
             assert_eq!(
                 num(row, "batches_on_callbacks") > 0,
                 on_callbacks,
