@@ -241,6 +241,14 @@ class Simulator:
         v = self._action_keys.get(key)
         if v is None:
             return
+        # Wake the thread that waits in collect before decoding: its wake-up
+        # (tens of microseconds) overlaps the decoding, and it runs on only
+        # once this callback has returned the GIL, by when the action is in
+        # place. A rejected action wakes it for nothing; it waits again.
+        # (bench_bridge, the action's callback to collect's return: 103 ->
+        # 89 us over the socket, 106 -> 80 us with shared memory.)
+        with self._cond:
+            self._cond.notify_all()
         try:
             action = p.decode(sample.payload.to_bytes(), p.Action)
             if action.header.world != self.world or action.header.vehicle != v.spec.vehicle:
