@@ -15,6 +15,9 @@ pub struct Observation {
     /// World, vehicle, episode, step (of the first sensor message that arrived).
     pub header: Header,
     /// One frame per declared camera, in the order of the world's sensor list.
+    /// Its pixels share the buffer they arrived in (with shared memory, one
+    /// of the simulator's pool): a policy that keeps a frame past
+    /// [`Policy::act`] should copy them (`frame.data.to_vec()`).
     pub cameras: Vec<CameraFrame<'static>>,
     /// The speed message.
     pub speed: Speed,

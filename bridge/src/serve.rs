@@ -235,8 +235,12 @@ fn decode_part(key: &Key, payload: &ZBytes) -> Option<Result<Part, codec::CodecE
 /// delivered in one piece (a shared-memory buffer, a frame that fitted one
 /// batch), held by a handle to them, or the copy that joined a fragmented
 /// one's pieces. Either way the pixels are copied at most once on their
-/// way to the policy (bench_bridge with shared memory: the agent's last
-/// part to action put 34 -> 21 us without the second copy).
+/// way to the policy (bench_bridge: the agent's last part to action put
+/// 28 -> 20 us with shared memory, 32 -> 25 us without, against a copy out).
+/// A shared-memory buffer goes back to the simulator's pool when the
+/// observation is dropped, after the policy; while the pool is short,
+/// Zenoh sends the simulator's frames over the socket instead (its implicit
+/// optimisation allocates without blocking).
 fn shared_payload(payload: &ZBytes) -> SharedBuffer {
     match payload.to_bytes() {
         Cow::Borrowed(_) => Arc::new(OnePiece(payload.clone())),
