@@ -148,23 +148,10 @@ impl<'a> BirdsEyeView<'a> {
     }
 
     fn map_data<'b>(self, f: impl FnOnce(Pixels<'a>) -> Pixels<'b>) -> BirdsEyeView<'b> {
-        let BirdsEyeView {
-            header,
-            width,
-            height,
-            pixels_per_m,
-            ego_px,
-            channels,
-            data,
-        } = self;
+        // Only `data` holds the lifetime: the other fields move as they are.
         BirdsEyeView {
-            header,
-            width,
-            height,
-            pixels_per_m,
-            ego_px,
-            channels,
-            data: f(data),
+            data: f(self.data),
+            ..self
         }
     }
 }

@@ -169,21 +169,10 @@ impl<'a> CameraFrame<'a> {
     }
 
     fn map_data<'b>(self, f: impl FnOnce(Pixels<'a>) -> Pixels<'b>) -> CameraFrame<'b> {
-        let CameraFrame {
-            header,
-            sensor,
-            format,
-            intrinsics,
-            ego_from_camera,
-            data,
-        } = self;
+        // Only `data` holds the lifetime: the other fields move as they are.
         CameraFrame {
-            header,
-            sensor,
-            format,
-            intrinsics,
-            ego_from_camera,
-            data: f(data),
+            data: f(self.data),
+            ..self
         }
     }
 }
