@@ -368,8 +368,7 @@ fn encode(dir: &Path, delay: u16, jobs: Receiver<Job>) -> VideoReport {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use detrive_protocol::Pixels;
-    use detrive_protocol::{Header, ImageFormat, Intrinsics, Pose3};
+    use detrive_protocol::{Header, ImageFormat, Intrinsics, Pixels, Pose3};
 
     fn grey_frame(vehicle: &str, episode: u64, step: u64) -> CameraFrame<'static> {
         let (w, h) = (64u32, 48u32);

@@ -4,14 +4,12 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use detrive_protocol::Pixels;
-
 use detrive_agent::model::{Model, ModelConfig};
 use detrive_agent::policy::{ModelPolicy, PolicyCounts};
 use detrive_bridge::policy::{Decision, Observation, Policy};
 use detrive_protocol::{
-    CameraFrame, Controls, Encoding, Header, ImageFormat, Intrinsics, NavCommand, Pose3, Route,
-    SensorId, Speed, VehicleId, WorldId,
+    CameraFrame, Controls, Encoding, Header, ImageFormat, Intrinsics, NavCommand, Pixels, Pose3,
+    Route, SensorId, Speed, VehicleId, WorldId,
 };
 use tch::Device;
 

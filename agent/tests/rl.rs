@@ -60,7 +60,6 @@ mod learner {
     //! The shared learner fed synthetic observations (a straight route band
     //! in a 48 x 48 view, the ego driving along it).
 
-    use detrive_protocol::Pixels;
     use std::path::PathBuf;
     use std::sync::{Arc, Mutex as StdMutex};
     use std::time::Duration;
@@ -72,7 +71,7 @@ mod learner {
     use detrive_bridge::{Decision, Observation};
     use detrive_protocol::{
         BirdsEyeView, CollisionTarget, Controls, EgoState, Event, EventKind, ExpertLabel, Header,
-        NavCommand, Pose3, Route, Speed, VehicleId, WorldId,
+        NavCommand, Pixels, Pose3, Route, Speed, VehicleId, WorldId,
     };
 
     use super::GENERATOR;

@@ -311,10 +311,8 @@ impl Assembler {
 
 #[cfg(test)]
 pub(crate) mod tests {
-    use detrive_protocol::Pixels;
-
     use detrive_protocol::{
-        Encoding, ImageFormat, Intrinsics, NavCommand, Pose3, VehicleId, WorldId,
+        Encoding, ImageFormat, Intrinsics, NavCommand, Pixels, Pose3, VehicleId, WorldId,
     };
 
     use super::*;

@@ -359,9 +359,7 @@ pub fn inputs(prepared: &[Prepared], bev_size: u32) -> (Tensor, Tensor) {
 
 #[cfg(test)]
 mod tests {
-    use detrive_protocol::Pixels;
-
-    use detrive_protocol::{CollisionTarget, Header, VehicleId, WorldId};
+    use detrive_protocol::{CollisionTarget, Header, Pixels, VehicleId, WorldId};
 
     use super::*;
 
