@@ -16,6 +16,9 @@ Both runs: this Python process listens on loopback, a Rust process connects.
 * **bridge_spin** (with ``--spin-us US``): bridge_thread with ``--spin-us
   US``, the policy thread spinning for the step's last part instead of
   sleeping.
+* **bridge_against** (with ``--against DETRIVE``): the bridge as served by
+  another build of ``detrive``, timed in the same repeats against the same
+  raw loop: an A/B of two builds that the machine's drift does not skew.
 
 Each figure is the median (and p99) of the per-step round trip over
 ``--steps`` steps after ``--warmup``, timed in this process's main thread
@@ -91,7 +94,12 @@ def _camera(width: int, height: int) -> tuple[p.ImageFormat, p.Intrinsics, p.Pos
 # The bridge's runs: the agent as it serves by default, on its policy thread,
 # and (--spin-us) on its policy thread spinning; the prefix of their ratios'
 # keys.
-VARIANTS = (("bridge", ""), ("bridge_thread", "thread_"), ("bridge_spin", "spin_"))
+VARIANTS = (
+    ("bridge", ""),
+    ("bridge_thread", "thread_"),
+    ("bridge_spin", "spin_"),
+    ("bridge_against", "against_"),
+)
 
 
 def shm_config(directory: Path, enabled: bool) -> Path:
@@ -356,6 +364,11 @@ def main(argv: list[str] | None = None) -> int:
         metavar="US",
         help="also run the bridge with detrive serve --policy-thread --spin-us US (row bridge_spin)",
     )
+    ap.add_argument(
+        "--against",
+        metavar="DETRIVE",
+        help="also run the bridge served by this other detrive binary (row bridge_against)",
+    )
     ap.add_argument("--json", metavar="FILE", help="write the figures to FILE")
     ap.add_argument(
         "--shm",
@@ -364,8 +377,9 @@ def main(argv: list[str] | None = None) -> int:
         help="Zenoh shared memory for the raw and bridge runs (default: %(default)s; see above)",
     )
     args = ap.parse_args(argv)
-    if not Path(args.detrive).is_file():
-        ap.error(f"{args.detrive}: no such binary (build it with `cargo build --release --workspace`)")
+    for binary in (args.detrive, args.against):
+        if binary is not None and not Path(binary).is_file():
+            ap.error(f"{binary}: no such binary (build it with `cargo build --release --workspace`)")
     if not 1 <= args.steps <= 8192:
         ap.error("--steps must be 1 to 8192 (the runtime keeps the last 8,192 round trips)")
 
@@ -378,9 +392,12 @@ def main(argv: list[str] | None = None) -> int:
         + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
     )
     modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
-    variants = [("bridge", ()), ("bridge_thread", ("--policy-thread",))]
+    variants = [("bridge", args.detrive, ()), ("bridge_thread", args.detrive, ("--policy-thread",))]
     if args.spin_us is not None:
-        variants.append(("bridge_spin", ("--policy-thread", "--spin-us", str(args.spin_us))))
+        spin = ("--policy-thread", "--spin-us", str(args.spin_us))
+        variants.append(("bridge_spin", args.detrive, spin))
+    if args.against is not None:
+        variants.append(("bridge_against", args.against, ()))
     runs: dict[str, list[dict[str, float]]] = {}
     parts: dict[str, list[dict[str, float]]] = {}
     agent_parts: dict[str, dict[str, float]] = {}  # from each agent's metrics, at its exit
@@ -400,10 +417,9 @@ def main(argv: list[str] | None = None) -> int:
                 raw = RawLoop(args.detrive, protocol_bytes, config)
                 stack.callback(raw.close)
                 bridges = {}
-                for variant, serve_args in variants:
-                    loop = BridgeLoop(
-                        args.detrive, args.width, args.height, config, f"bench-{variant}", serve_args
-                    )
+                for variant, detrive, serve_args in variants:
+                    world = f"bench-{variant}"
+                    loop = BridgeLoop(detrive, args.width, args.height, config, world, serve_args)
                     bridges[variant] = loop
                     stack.callback(close_bridge, f"{variant}{suffix}", loop)
                 for _ in range(args.repeats):

@@ -530,8 +530,9 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
 
 /// `make bench`'s bridge benchmark, cut to a few steps: each bridge's agent
 /// serves every repeat (raw-echo, `detrive serve`, its twins on the policy
-/// thread, sleeping and spinning, up at once), every step gets its action, and the figures the report judges
-/// are there for each repeat.
+/// thread, sleeping and spinning, and `--against`'s other build, here the
+/// same one, up at once), every step gets its action, and the figures the
+/// report judges are there for each repeat.
 #[test]
 fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
     let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
@@ -548,6 +549,8 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
     ])
     .args(["--repeats", "2", "--spin-us", "100", "--detrive"])
     .arg(&detrive)
+    .arg("--against")
+    .arg(&detrive)
     .arg("--json")
     .arg(&out)
     .current_dir(detrive_tests::repo_root().join("sim_adapters"));
@@ -555,7 +558,13 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
     let figures: Value = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
     std::fs::remove_file(&out)?;
     for suffix in ["", "_shm"] {
-        for name in ["raw", "bridge", "bridge_thread", "bridge_spin"] {
+        for name in [
+            "raw",
+            "bridge",
+            "bridge_thread",
+            "bridge_spin",
+            "bridge_against",
+        ] {
             let p50 = figures[format!("{name}{suffix}_p50_ms")].as_f64();
             ensure!(
                 p50.is_some_and(|ms| ms > 0.0),
@@ -568,21 +577,23 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
             put.is_some_and(|ms| ms > 0.0) && put < figures[format!("raw{suffix}_p50_ms")].as_f64(),
             "raw{suffix}: put {put:?}"
         );
-        for prefix in ["", "thread_", "spin_"] {
+        for prefix in ["", "thread_", "spin_", "against_"] {
             let each = &figures[format!("{prefix}paired_ratio{suffix}_p50_each")];
             ensure!(
                 each.as_array().is_some_and(|r| r.len() == 2),
                 "{prefix}paired_ratio{suffix}: {each}"
             );
         }
-        for name in ["bridge", "bridge_thread", "bridge_spin"] {
+        for name in ["bridge", "bridge_thread", "bridge_spin", "bridge_against"] {
             // One agent served both repeats' 2 x (5 + 40) steps.
             let served = &figures[format!("{name}{suffix}_steps_served")];
             ensure!(served == 90, "{name}{suffix}: steps served {served}");
-            // The default bridge answers the instant echo policy on the
-            // callbacks; the others on the policy thread.
+            // The default bridge (and the other build's, served the same
+            // way) answers the instant echo policy on the callbacks; the
+            // others on the policy thread.
             let on_callbacks = &figures[format!("{name}{suffix}_batches_on_callbacks")];
-            let expected = if name == "bridge" { 90 } else { 0 };
+            let default = name == "bridge" || name == "bridge_against";
+            let expected = if default { 90 } else { 0 };
             ensure!(
                 on_callbacks == expected,
                 "{name}{suffix}: {on_callbacks} batches on the callbacks"
