@@ -79,9 +79,10 @@ test-rust: $(STAMPS)/venv
 test-python: $(STAMPS)/venv
 	cd sim_adapters && ../$(PY) -m pytest
 
-lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, ruff.
+lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, rustdoc -D warnings, ruff.
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 	$(VENV)/bin/ruff check sim_adapters agent/tools bench
 	$(VENV)/bin/ruff format --check sim_adapters agent/tools bench
 

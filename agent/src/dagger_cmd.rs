@@ -31,7 +31,7 @@ pub struct DaggerArgs {
     /// first controls and its positions are the labels.
     #[arg(long, default_value = "autopilot")]
     teacher: String,
-    /// Output directory: iter<k>/new (the student's states), iter<k>/model.
+    /// Output directory: `iter<k>/new` (the student's states), `iter<k>/model`.
     #[arg(long)]
     out: PathBuf,
     /// DAgger iterations (the paper: 12).

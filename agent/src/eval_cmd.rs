@@ -132,7 +132,7 @@ pub struct EvalArgs {
     no_video: bool,
 }
 
-/// The repository root of this binary (target/<profile>/detrive), if it is one.
+/// The repository root of this binary (`target/<profile>/detrive`), if it is one.
 fn repo_root() -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
     let root = exe.parent()?.parent()?.parent()?.to_path_buf();

@@ -110,7 +110,7 @@ enum Command {
     },
     /// Build training shards from MCAP recordings of any simulator.
     ///
-    /// One shard per recording (OUT/<name>.safetensors, the layout `detrive
+    /// One shard per recording (`OUT/<name>.safetensors`, the layout `detrive
     /// train` reads): a sample for every step (or every --every-th) with a
     /// camera frame, speed, route and expert label; the ground-truth image
     /// boxes become detection targets when every such step has them. Record
@@ -124,7 +124,7 @@ enum Command {
     ///
     /// With --describe, prints what the labels of existing shards hold
     /// instead, per scenario family (a shard's name without its trailing
-    /// -<number>) and in all: the speed's 5th, 50th and 95th percentiles;
+    /// `-<number>`) and in all: the speed's 5th, 50th and 95th percentiles;
     /// the shares standing still (below 0.5 m/s), whose plan stops (the last
     /// waypoint within 2 m), whose plan slows (moving at 1 m/s or more and
     /// the last step between waypoints under three quarters of the first),

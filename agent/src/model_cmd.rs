@@ -106,8 +106,8 @@ pub enum ModelCommand {
     },
     /// Run a checkpoint on a safetensors file of inputs.
     ///
-    /// Inputs: `images` [b, 3, h, w] float 0..255 RGB, `speed_mps` [b],
-    /// `command` [b] int64, `target_point` [b, 2] (x right, y backwards).
+    /// Inputs: `images` `[b, 3, h, w]` float 0..255 RGB, `speed_mps` `[b]`,
+    /// `command` `[b]` int64, `target_point` `[b, 2]` (x right, y backwards).
     /// Outputs: `waypoints` (Detrive) or `controls` and `speed_mps` (CILRS),
     /// plus `logits` and `boxes` for Detrive.
     Forward {

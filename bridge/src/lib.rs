@@ -10,7 +10,7 @@
 //! * [`discovery`]: waiting for a world, selecting and claiming its vehicles;
 //! * [`assembly`]: one observation per (vehicle, episode, step), bounded;
 //! * [`policy`]: the [`Policy`] trait, [`Observation`], scripted policies;
-//! * [`serve`]: the loop that ties them together;
+//! * [`serve`](mod@serve): the loop that ties them together;
 //! * [`metrics`]: counters and latency percentiles, as JSON;
 //! * [`cli`]: the serving flags of an agent binary;
 //! * [`raw_echo`]: the bare-Zenoh baseline the bridge benchmark compares with;

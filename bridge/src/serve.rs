@@ -4,7 +4,7 @@
 //! Threads: Zenoh's callbacks decode sensor payloads and feed the
 //! per-vehicle [`Assembler`]s, each behind its own lock (no queue: latest
 //! wins), and ring the batching loop; the loop and the policy run on their
-//! own named thread (see [`crate::batcher`]), so inference never stalls the
+//! own named thread (`batcher.rs`), so inference never stalls the
 //! async runtime and at most one batch is in flight. An instant policy
 //! ([`Policy::instant`]) is served by the callback that completes its batch.
 

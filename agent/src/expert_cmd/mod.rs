@@ -21,7 +21,7 @@ pub enum ExpertCommand {
     /// with its own seed), serves them all from one learner and updates when every
     /// vehicle has contributed --steps-per-vehicle steps. Writes
     /// OUT/last.safetensors after every update (network, optimiser moments,
-    /// options and log), OUT/update-<n>.safetensors every
+    /// options and log), `OUT/update-<n>.safetensors` every
     /// --snapshot-every updates, OUT/expert_log.json and OUT/rewards.png.
     /// --resume continues from OUT/last.safetensors with its options.
     ///

@@ -14,7 +14,7 @@ use crate::model::{COMMANDS, Inputs};
 pub struct CilrsOutput {
     /// Steer in [-1, 1], throttle and brake in [0, 1]: [b, 3].
     pub controls: Tensor,
-    /// The predicted current speed, m/s: [b].
+    /// The predicted current speed, m/s: `[b]`.
     pub speed_mps: Tensor,
 }
 

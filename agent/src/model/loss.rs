@@ -15,7 +15,7 @@ pub struct Targets {
     pub waypoints: Tensor,
     /// The expert's steer, throttle, brake: [b, 3].
     pub controls: Tensor,
-    /// The measured speed, m/s: [b] (CILRS's speed branch predicts it).
+    /// The measured speed, m/s: `[b]` (CILRS's speed branch predicts it).
     pub speed_mps: Tensor,
     /// Ground-truth image boxes, when the data has them.
     pub detection: Option<DetectionTargets>,

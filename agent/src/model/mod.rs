@@ -43,9 +43,9 @@ pub const OBJECT_CLASSES: i64 = 6;
 pub struct Inputs {
     /// RGB images as floats in 0..255, [b, 3, h, w] at the config's size.
     pub images: Tensor,
-    /// Speed, m/s: [b].
+    /// Speed, m/s: `[b]`.
     pub speed_mps: Tensor,
-    /// Navigation command index (`NavCommand as i64`): [b], int64.
+    /// Navigation command index (`NavCommand as i64`): `[b]`, int64.
     pub command: Tensor,
     /// Target point in the reference frame (x right, y backwards), m: [b, 2].
     pub target_point: Tensor,

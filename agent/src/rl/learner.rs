@@ -206,8 +206,9 @@ impl Learner {
     }
 
     /// A learner that continues from a checkpoint written by
-    /// [`Learner::save`] (its network, optimiser moments, update count and
-    /// log; `options` should be the checkpoint's, see [`read_options`]).
+    /// [`LearnerView::save`] (its network, optimiser moments, update count
+    /// and log; `options` should be the checkpoint's, see
+    /// [`super::expert::read_options`]).
     /// An exported checkpoint (the network only, [`super::expert::export`]) is refused.
     pub fn resume(options: LearnerOptions, path: &Path) -> Result<Self, CheckpointError> {
         Self::load(options, path, true)

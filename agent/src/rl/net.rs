@@ -49,7 +49,7 @@ impl RoachConfig {
 pub struct RoachOutput {
     /// The action distribution, [N, 2] (acceleration, steer in [0, 1]).
     pub dist: Beta,
-    /// The state value, [N].
+    /// The state value, `[N]`.
     pub value: Tensor,
 }
 

@@ -159,7 +159,7 @@ pub fn expert_action(throttle: f32, brake: f32, steer: f32) -> [f32; 2] {
 /// The imitation term: the L1 distance between the policy's mode (the
 /// action it drives with at evaluation, Roach's rule) and the expert's
 /// action (`expert`, [n, 2]), summed over the two dimensions and averaged
-/// over the samples `mask` marks ([n], 1.0 where the simulator labelled
+/// over the samples `mask` marks (`[n]`, 1.0 where the simulator labelled
 /// the step); zero when none is marked. Behaviour cloning on the states
 /// the policy itself visits (DAgger's rule with the learner driving).
 ///

@@ -1,9 +1,9 @@
 //! Training samples in memory, from the collector's safetensors shards
-//! (one per scenario): `images` [n, 3, h, w] u8, `speed_mps` [n],
-//! `command` [n] i64, `target_point` [n, 2] and `waypoints` [n, 4, 2] in the
-//! reference frame, `controls` [n, 3]; and, from collectors that record
-//! them, the detection targets `boxes` [n, m, 4] (cx, cy, w, h relative to
-//! the image) with `box_classes` [n, m] i64 (-1 for no box).
+//! (one per scenario): `images` `[n, 3, h, w]` u8, `speed_mps` `[n]`,
+//! `command` `[n]` i64, `target_point` `[n, 2]` and `waypoints` `[n, 4, 2]`
+//! in the reference frame, `controls` `[n, 3]`; and, from collectors that
+//! record them, the detection targets `boxes` `[n, m, 4]` (cx, cy, w, h
+//! relative to the image) with `box_classes` `[n, m]` i64 (-1 for no box).
 
 use std::path::{Path, PathBuf};
 
@@ -49,9 +49,9 @@ pub enum DatasetError {
 pub struct Dataset {
     /// [n, 3, h, w] u8.
     pub images: Tensor,
-    /// [n].
+    /// `[n]`.
     pub speed_mps: Tensor,
-    /// [n] i64.
+    /// `[n]` i64.
     pub command: Tensor,
     /// [n, 2].
     pub target_point: Tensor,
