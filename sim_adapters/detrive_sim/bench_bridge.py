@@ -91,15 +91,11 @@ def _camera(width: int, height: int) -> tuple[p.ImageFormat, p.Intrinsics, p.Pos
     )
 
 
-# The bridge's runs: the agent as it serves by default, on its policy thread,
-# and (--spin-us) on its policy thread spinning; the prefix of their ratios'
-# keys.
-VARIANTS = (
-    ("bridge", ""),
-    ("bridge_thread", "thread_"),
-    ("bridge_spin", "spin_"),
-    ("bridge_against", "against_"),
-)
+def _ratio_prefix(variant: str) -> str:
+    """The prefix of a bridge row's ratio keys: bridge -> "", bridge_thread
+    -> "thread_" (thread_ratio_p50, ...)."""
+    rest = variant.removeprefix("bridge").removeprefix("_")
+    return f"{rest}_" if rest else ""
 
 
 def shm_config(directory: Path, enabled: bool) -> Path:
@@ -449,9 +445,11 @@ def main(argv: list[str] | None = None) -> int:
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
     # thread_ratio_p50 (bridge_thread / raw), spin_ratio_p50 (bridge_spin /
     # raw), ...; paired_* the same per repeat.
-    for suffix, (variant, prefix) in itertools.product(("", "_shm"), VARIANTS):
+    names = [variant for variant, _, _ in variants]
+    for suffix, variant in itertools.product(("", "_shm"), names):
         if f"raw{suffix}" not in runs or f"{variant}{suffix}" not in runs:
             continue
+        prefix = _ratio_prefix(variant)
         for q in ("p50", "p99"):
             raw, bridge = summary[f"raw{suffix}_{q}_ms"], summary[f"{variant}{suffix}_{q}_ms"]
             summary[f"{prefix}ratio{suffix}_{q}"] = bridge / raw  # type: ignore[operator]
@@ -491,10 +489,10 @@ def main(argv: list[str] | None = None) -> int:
             f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
             f"transport {rest:.3f} ms; the action's callback to collect's return {delivery:.3f} ms"
         )
-    for (suffix, label), (variant, prefix) in itertools.product(
-        (("", "shared memory off"), ("_shm", "shared memory on")), VARIANTS
+    for (suffix, label), variant in itertools.product(
+        (("", "shared memory off"), ("_shm", "shared memory on")), names
     ):
-        key = f"{prefix}paired_ratio{suffix}"
+        key = f"{_ratio_prefix(variant)}paired_ratio{suffix}"
         if f"{key}_p50" in summary:
             each = ", ".join(f"{r:.2f}" for r in summary[f"{key}_p50_each"])  # type: ignore[union-attr]
             print(
