@@ -25,8 +25,17 @@ Each figure is the median (and p99) of the per-step round trip over
 from the start of the step's puts until it holds the answer (raw: the
 reply's callback has woken it; bridge: ``collect`` has returned the
 action, decoded and checked), repeated ``--repeats`` times on the
-same processes (each repeat times the raw loop, then each bridge); the table
-gives the median of the repeats and their spread. Figures, not gates.
+same processes; the table gives the median of the repeats and their
+spread. Figures, not gates.
+
+Within a repeat the loops take turns, ``--block`` steps each (after
+``--rewarm`` untimed steps, as the switch from the other loop leaves the
+caches cold), until each has timed ``--steps``: every loop's figure is
+then drawn from the same stretch of the machine's time, and a spell of
+the shared machine running slower or faster (they last seconds here, and
+move a figure by up to 2x) weighs on all loops alike instead of on the
+one whose window it fell in. Each repeat's ratio of a bridge to the raw
+loop is of steps timed within the same second or so.
 
 Both runs are made with Zenoh's shared memory off and on (``--shm``): on,
 payloads over 3 KiB travel through a shared-memory pool between the two
@@ -182,9 +191,10 @@ class RawLoop:
             self._data = bytes(np.arange(payload_bytes, dtype=np.uint32).astype(np.uint8))
             undo.pop_all()
 
-    def measure(self, steps: int, warmup: int) -> dict[str, float]:
-        """The round trip's percentiles and ``put_ms``, the put's median
-        (to set against the bridge's puts)."""
+    def run(self, steps: int, warmup: int) -> dict[str, list[float]]:
+        """``steps`` timed steps after ``warmup`` untimed ones: each one's
+        round trip (``trip_ms``) and put (``put_ms``, to set against the
+        bridge's puts)."""
         samples, puts = [], []
         for i in range(warmup + steps):
             self._got.clear()
@@ -196,7 +206,7 @@ class RawLoop:
             if i >= warmup:
                 samples.append((time.perf_counter() - t0) * 1e3)
                 puts.append((t1 - t0) * 1e3)
-        return percentiles(samples) | {"put_ms": statistics.median(puts)}
+        return {"trip_ms": samples, "put_ms": puts}
 
     def close(self) -> None:
         try:
@@ -208,14 +218,14 @@ class RawLoop:
 
 class BridgeLoop:
     """The simulator runtime and ``detrive serve --policy echo-step`` for one
-    vehicle of world ``world`` in lockstep: each :meth:`measure` times a
-    window of steps on the same processes.
+    vehicle of world ``world`` in lockstep: each :meth:`run` times a
+    block of steps on the same processes.
 
-    :meth:`measure` gives the round trip's percentiles and the window's
-    medians of ``publish_ms`` (this process: make the three messages, encode
-    them and put them; of which ``encode_ms`` encoding and ``put_ms`` the
-    puts, from the runtime's counters) and ``delivery_ms`` (the action's
-    callback to ``collect``'s return). :meth:`close` stops the agent and
+    :meth:`run` gives each step's round trip (``trip_ms``), and its parts:
+    ``publish_ms`` (this process: make the three messages, encode them and
+    put them; of which ``encode_ms`` encoding and ``put_ms`` the puts, from
+    the runtime's counters) and ``delivery_ms`` (the action's callback to
+    ``collect``'s return). :meth:`close` stops the agent and
     gives, from its final metrics, ``steps_served`` and the medians of its
     part over its last 8,192 steps (every window's, warm-ups included, as
     ``make bench`` runs it): ``agent_ms`` (first part received to action
@@ -282,11 +292,11 @@ class BridgeLoop:
                 raise RuntimeError("detrive serve did not claim the vehicle")
             undo.pop_all()
 
-    def measure(self, steps: int, warmup: int) -> tuple[dict[str, float], dict[str, float]]:
-        """The round trip's percentiles, from the start of ``publish_step``
-        to the return of ``collect`` with the step's action (the raw loop's
-        equivalent: from its put to its main thread holding the reply), and
-        the window's medians of its parts."""
+    def run(self, steps: int, warmup: int) -> dict[str, list[float]]:
+        """``steps`` timed steps after ``warmup`` untimed ones: each one's
+        round trip, from the start of ``publish_step`` to the return of
+        ``collect`` with the step's action (the raw loop's equivalent: from
+        its put to its main thread holding the reply), and its parts."""
         sim, vehicle = self._sim, self._spec.vehicle
         publish_ms, trips = [], []
         for i in range(warmup + steps):
@@ -309,19 +319,19 @@ class BridgeLoop:
                 publish_ms.append((t1 - t0) * 1e3)
                 trips.append((t2 - t0) * 1e3)
         # The counters keep the last 8,192 steps (main refuses longer
-        # windows): this window's are the last. The runtime's round trip
+        # blocks): this block's are the last. The runtime's round trip
         # ends where the action's callback starts: what comes after (the
         # action's decoding, the wake-up of this thread, collect's
         # bookkeeping) is the delivery.
         counters = sim.counters()[vehicle]
         to_callback = list(counters.round_trip_ms)[-steps:]
-        parts = {
-            "publish_ms": statistics.median(publish_ms),
-            "encode_ms": statistics.median(list(counters.encode_ms)[-steps:]),
-            "put_ms": statistics.median(list(counters.put_ms)[-steps:]),
-            "delivery_ms": statistics.median(t - c for t, c in zip(trips, to_callback, strict=True)),
+        return {
+            "trip_ms": trips,
+            "publish_ms": publish_ms,
+            "encode_ms": list(counters.encode_ms)[-steps:],
+            "put_ms": list(counters.put_ms)[-steps:],
+            "delivery_ms": [t - c for t, c in zip(trips, to_callback, strict=True)],
         }
-        return percentiles(trips), parts
 
     def close(self) -> dict[str, float]:
         try:
@@ -342,6 +352,21 @@ class BridgeLoop:
         }
 
 
+def _take_turns(
+    loops: dict[str, RawLoop | BridgeLoop], steps: int, warmup: int, block: int, rewarm: int
+) -> dict[str, dict[str, list[float]]]:
+    """One repeat: ``steps`` timed steps of each loop, the loops taking
+    turns ``block`` steps at a time (each turn after ``rewarm`` untimed
+    steps, the first after ``warmup``); each loop's samples, joined."""
+    timed: dict[str, dict[str, list[float]]] = {name: {} for name in loops}
+    for start in range(0, steps, block):
+        for name, loop in loops.items():
+            turn = loop.run(min(block, steps - start), warmup if start == 0 else rewarm)
+            for key, values in turn.items():
+                timed[name].setdefault(key, []).extend(values)
+    return timed
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         prog="python -m detrive_sim.bench_bridge",
@@ -354,6 +379,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--warmup", type=int, default=100)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument(
+        "--block",
+        type=int,
+        default=100,
+        metavar="STEPS",
+        help="steps each loop times in its turn within a repeat (default: %(default)s; see above)",
+    )
+    ap.add_argument(
+        "--rewarm",
+        type=int,
+        default=5,
+        metavar="STEPS",
+        help="untimed steps at the start of each turn (default: %(default)s)",
+    )
     ap.add_argument(
         "--spin-us",
         type=int,
@@ -378,6 +417,8 @@ def main(argv: list[str] | None = None) -> int:
             ap.error(f"{binary}: no such binary (build it with `cargo build --release --workspace`)")
     if not 1 <= args.steps <= 8192:
         ap.error("--steps must be 1 to 8192 (the runtime keeps the last 8,192 round trips)")
+    if args.block < 1 or args.rewarm < 0:
+        ap.error("--block must be at least 1 and --rewarm at least 0")
 
     # The raw payload: the frame's pixels plus what the three protocol messages add.
     h = p.Header("bench", "ego0", 0, 0, 0.0, 0)
@@ -406,9 +447,8 @@ def main(argv: list[str] | None = None) -> int:
             config = shm_config(Path(tmp), shm)
             suffix = "_shm" if shm else ""
             # Each loop's processes start once per mode and serve every repeat
-            # (a start takes about a second, a window of 1,100 steps about
-            # half of one); each repeat times the raw loop and then each
-            # bridge, back to back.
+            # (a start takes about a second, 1,000 steps about half of one);
+            # within a repeat the loops take turns, a block at a time.
             with contextlib.ExitStack() as stack:
                 raw = RawLoop(args.detrive, protocol_bytes, config)
                 stack.callback(raw.close)
@@ -418,12 +458,18 @@ def main(argv: list[str] | None = None) -> int:
                     loop = BridgeLoop(detrive, args.width, args.height, config, world, serve_args)
                     bridges[variant] = loop
                     stack.callback(close_bridge, f"{variant}{suffix}", loop)
+                loops: dict[str, RawLoop | BridgeLoop] = {f"raw{suffix}": raw}
+                loops |= {f"{variant}{suffix}": loop for variant, loop in bridges.items()}
                 for _ in range(args.repeats):
-                    runs.setdefault(f"raw{suffix}", []).append(raw.measure(args.steps, args.warmup))
-                    for variant, loop in bridges.items():
-                        trip, where = loop.measure(args.steps, args.warmup)
-                        runs.setdefault(f"{variant}{suffix}", []).append(trip)
-                        parts.setdefault(f"{variant}{suffix}", []).append(where)
+                    timed = _take_turns(loops, args.steps, args.warmup, args.block, args.rewarm)
+                    for name, samples in timed.items():
+                        trips = samples.pop("trip_ms")
+                        runs.setdefault(name, []).append(percentiles(trips))
+                        medians = {k: statistics.median(v) for k, v in samples.items()}
+                        if name.startswith("raw"):
+                            runs[name][-1]["put_ms"] = medians["put_ms"]
+                        else:
+                            parts.setdefault(name, []).append(medians)
     summary: dict[str, object] = {
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
@@ -464,13 +510,13 @@ def main(argv: list[str] | None = None) -> int:
         f"step round trip, {args.width}x{args.height} RGB8 ({protocol_bytes} bytes), "
         f"{args.steps} steps x {args.repeats} repeats, median [min, max] of the repeats"
     )
-    print(f"{'':15} {'p50 ms':>22} {'p99 ms':>22}")
+    print(f"{'':18} {'p50 ms':>22} {'p99 ms':>22}")
     for name in runs:
         cells = []
         for q in ("p50_ms", "p99_ms"):
             lo, hi = summary[f"{name}_{q}_spread"]  # type: ignore[misc]
             cells.append(f"{summary[f'{name}_{q}']:.3f} [{lo:.3f}, {hi:.3f}]")
-        print(f"{name:15} {cells[0]:>22} {cells[1]:>22}")
+        print(f"{name:18} {cells[0]:>22} {cells[1]:>22}")
     for name in runs:
         if f"{name}_put_ms" in summary:
             put, trip = summary[f"{name}_put_ms"], summary[f"{name}_p50_ms"]
@@ -493,13 +539,13 @@ def main(argv: list[str] | None = None) -> int:
         (("", "shared memory off"), ("_shm", "shared memory on")), names
     ):
         key = f"{_ratio_prefix(variant)}paired_ratio{suffix}"
+        medians = f"{_ratio_prefix(variant)}ratio{suffix}"
         if f"{key}_p50" in summary:
             each = ", ".join(f"{r:.2f}" for r in summary[f"{key}_p50_each"])  # type: ignore[union-attr]
             print(
                 f"ratio {variant} / raw, {label}: p50 {summary[f'{key}_p50']:.2f} "
                 f"(median of each repeat's ratio: {each}), p99 {summary[f'{key}_p99']:.2f}; "
-                f"of the medians: p50 {summary[f'{prefix}ratio{suffix}_p50']:.2f}, "
-                f"p99 {summary[f'{prefix}ratio{suffix}_p99']:.2f}"
+                f"of the medians: p50 {summary[f'{medians}_p50']:.2f}, p99 {summary[f'{medians}_p99']:.2f}"
             )
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
