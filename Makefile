@@ -124,9 +124,13 @@ bench: setup ## Benchmarks (figures, not gates): codec, bridge vs raw Zenoh, fle
 	$(bench-core)
 	$(PY) bench/report.py
 
-bench-all: setup ## `make bench` plus the deployments, Released-II, MuJoCo, SUMO and expert collection.
+bench-all: setup ## `make bench` plus the deployments, a Rust simulator loop, Released-II, MuJoCo, SUMO and expert collection.
 	$(bench-core)
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
+	@# What a native simulator runtime would cost: the step in Rust against a raw loop from Rust.
+	$(T) rust-simulator-build cargo build --release --workspace --example rust_simulator_loop
+	$(T) rust-simulator ./target/release/examples/rust_simulator_loop --detrive ./target/release/detrive \
+	    --shm both --repeats 5 --json bench/out/rust-simulator.json
 	@# Released-II takes 0.1 s a frame: one warm-up iteration and 5 timed ones a point, each side.
 	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
 	    --json bench/out/models-released.json

@@ -14,7 +14,8 @@ step's wall time, written by ``bench/timed``); and from ``make bench-all``
 only: ``mujoco.json`` and ``sumo.json`` (simulator steps per second),
 ``collect/`` (expert data collection steps per second), ``topologies.json``
 (step latency per deployment: peer to peer, router, three hosts, TCP and
-TLS).
+TLS), ``rust-simulator.json`` (the step's simulator side in Rust against a
+raw loop from Rust: what a native simulator runtime would cost).
 
     python bench/report.py            # after make bench or make bench-all
 """
@@ -234,6 +235,11 @@ def topologies(out: Path) -> dict[str, Any] | None:
     return _load(out / "topologies.json")
 
 
+def rust_simulator(out: Path) -> dict[str, Any] | None:
+    """The step's simulator side in Rust (``rust_simulator_loop``): figures, no goal."""
+    return _load(out / "rust-simulator.json")
+
+
 def wall_times(out: Path) -> dict[str, float]:
     """Each step's wall time in seconds (``bench/timed``), in run order."""
     try:
@@ -272,6 +278,7 @@ def main(argv: list[str] | None = None) -> int:
         "simulators": simulators(args.out),
         "python_codec": python_codec(args.out),
         "topologies": topologies(args.out),
+        "rust_simulator": rust_simulator(args.out),
         "wall_s": wall_times(args.out),
     }
     args.json.write_text(json.dumps(results, indent=2))
@@ -283,8 +290,17 @@ def main(argv: list[str] | None = None) -> int:
     for row in (results["topologies"] or {}).get("rows", []):
         p50, p99 = row["p50_ms"], row["p99_ms"]
         print(f"{row['layout']}: step p50 {p50['median']:.2f} ms, p99 {p99['median']:.2f} ms")
+    for mode, label in (("shm_off", "shared memory off"), ("shm_on", "shared memory on")):
+        row = (results["rust_simulator"] or {}).get(mode)
+        if row:
+            print(
+                f"Rust simulator loop (what a native runtime would cost), {label}: "
+                f"{row['rust_simulator_p50_ms']:.3f} ms against a raw loop from Rust of "
+                f"{row['raw_p50_ms']:.3f} ms, ratio {row['paired_ratio_p50']:.2f}"
+            )
     extras = {
         "deployments": results["topologies"],
+        "Rust simulator loop": results["rust_simulator"],
         "Released-II": _load(args.out / "models-released.json"),
         "MuJoCo": results["simulators"]["mujoco"],
         "SUMO": results["simulators"]["sumo"],
