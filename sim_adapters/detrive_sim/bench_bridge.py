@@ -474,6 +474,8 @@ def main(argv: list[str] | None = None) -> int:
         "payload_bytes": protocol_bytes,
         "steps": args.steps,
         "repeats": args.repeats,
+        "block": args.block,
+        "rewarm": args.rewarm,
     }
     for name, rs in runs.items():
         for q in ("p50_ms", "p99_ms"):

@@ -528,8 +528,8 @@ fn a_slow_policy_misses_deadlines_with_flat_memory() -> Result<()> {
     Ok(())
 }
 
-/// `make bench`'s bridge benchmark, cut to a few steps: each bridge's agent
-/// serves every repeat (raw-echo, `detrive serve`, its twins on the policy
+/// `make bench`'s bridge benchmark, cut to a few steps in turns of 15:
+/// each bridge's agent serves every repeat (raw-echo, `detrive serve`, its twins on the policy
 /// thread, sleeping and spinning, and `--against`'s other build, here the
 /// same one, up at once), every step gets its action, and the figures the
 /// report judges are there for each repeat.
@@ -547,6 +547,9 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
         "--warmup",
         "5",
     ])
+    // Turns of 15 steps: 3 a repeat, the first after the 5 warm-up steps,
+    // the others after 2 untimed ones.
+    .args(["--block", "15", "--rewarm", "2"])
     .args(["--repeats", "2", "--spin-us", "100", "--detrive"])
     .arg(&detrive)
     .arg("--against")
@@ -585,15 +588,15 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
             );
         }
         for name in ["bridge", "bridge_thread", "bridge_spin", "bridge_against"] {
-            // One agent served both repeats' 2 x (5 + 40) steps.
+            // One agent served both repeats' 2 x (5 + 40 + 2 x 2) steps.
             let served = &figures[format!("{name}{suffix}_steps_served")];
-            ensure!(served == 90, "{name}{suffix}: steps served {served}");
+            ensure!(served == 98, "{name}{suffix}: steps served {served}");
             // The default bridge (and the other build's, served the same
             // way) answers the instant echo policy on the callbacks; the
             // others on the policy thread.
             let on_callbacks = &figures[format!("{name}{suffix}_batches_on_callbacks")];
             let default = name == "bridge" || name == "bridge_against";
-            let expected = if default { 90 } else { 0 };
+            let expected = if default { 98 } else { 0 };
             ensure!(
                 on_callbacks == expected,
                 "{name}{suffix}: {on_callbacks} batches on the callbacks"
