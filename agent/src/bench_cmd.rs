@@ -77,6 +77,14 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     };
     let mut rows = Vec::new();
     for (i, &vehicles) in args.vehicles.iter().enumerate() {
+        // Between runs too: a Ctrl-C during the last run's table or the
+        // model's load starts no further simulator.
+        if crate::interrupted() {
+            bail!(
+                "interrupted (Ctrl-C or SIGTERM) after {i} of {} runs",
+                args.vehicles.len()
+            );
+        }
         eprintln!(
             "[{}/{}] {vehicles} vehicles, {} steps after {} of warm-up, {policy}",
             i + 1,

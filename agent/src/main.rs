@@ -342,6 +342,8 @@ enum Command {
     /// with --checkpoint also the largest fleet served at 20 Hz. A run in
     /// which any step lost its action, fell back or (echo-step) answered
     /// the wrong step is an error, not a figure. `make bench` runs it.
+    /// It prints a line a run; the bridge logs only its warnings here
+    /// (`RUST_LOG=info` for its notes on each run).
     ///
     /// Example: `detrive bench --vehicles 1,4,8,12 --steps 100 --checkpoint models/compact-mujoco.safetensors`
     Bench(bench_cmd::BenchArgs),
@@ -369,17 +371,20 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // zenoh-link-unixsock_stream warns on every link it opens from an
+    // unnamed client socket (the child worlds' links), then uses the link:
+    // its errors still show. `detrive bench` prints its own progress, a
+    // line a run: the bridge's notes on each run it serves (serving, the
+    // simulator left, final counts) would bury it, so only its warnings
+    // show there.
+    let mut filter = "info,zenoh=warn,zenoh_link_unixsock_stream::unicast=error".to_owned();
+    if matches!(cli.command, Command::Bench(_)) {
+        filter.push_str(",detrive_bridge=warn");
+    }
     tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
-                // zenoh-link-unixsock_stream warns on every link it opens
-                // from an unnamed client socket (the child worlds' links),
-                // then uses the link: its errors still show.
-                .unwrap_or_else(|_| {
-                    tracing_subscriber::EnvFilter::new(
-                        "info,zenoh=warn,zenoh_link_unixsock_stream::unicast=error",
-                    )
-                }),
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(filter)),
         )
         .with_writer(std::io::stderr)
         .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))

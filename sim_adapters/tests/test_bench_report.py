@@ -88,11 +88,20 @@ def test_the_report_names_the_figures_only_bench_all_makes(
     results = tmp_path / "results.json"
     assert report.main(["--out", str(tmp_path), "--json", str(results)]) == 0
     printed = capsys.readouterr().out
-    skipped = "deployments, Released-II, MuJoCo, SUMO, collection"
+    skipped = "deployments, Rust simulator loop, Released-II, MuJoCo, SUMO, collection"
     assert f"not run: {skipped} (`make bench-all` adds them)" in printed
     written = json.loads(results.read_text())
     assert written["topologies"] is None
     (tmp_path / "topologies.json").write_text(json.dumps({"rows": []}))
     (tmp_path / "sumo.json").write_text(json.dumps({}))  # ran, with nothing to show: not "not run"
+    rust = {"raw_p50_ms": 0.4, "rust_simulator_p50_ms": 0.46, "paired_ratio_p50": 1.16}
+    (tmp_path / "rust-simulator.json").write_text(json.dumps({"shm_on": rust}))  # --shm on alone
     report.main(["--out", str(tmp_path), "--json", str(results)])
-    assert "not run: Released-II, MuJoCo, collection (" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert "not run: Released-II, MuJoCo, collection (" in printed
+    assert (
+        "Rust simulator loop (what a native runtime would cost), shared memory on: "
+        "0.460 ms against a raw loop from Rust of 0.400 ms, ratio 1.16"
+    ) in printed
+    assert "shared memory off:" not in printed
+    assert json.loads(results.read_text())["rust_simulator"]["shm_on"] == rust
