@@ -17,6 +17,13 @@ only: ``mujoco.json`` and ``sumo.json`` (simulator steps per second),
 TLS), ``rust-simulator.json`` (the step's simulator side in Rust against a
 raw loop from Rust: what a native simulator runtime would cost).
 
+It also draws what reads better as a picture into ``bench/out/plots/``:
+``bridge.png`` (the step's round trip, raw and bridge, shared memory off
+and on, as distributions, and where the bridge's step goes),
+``policy.png`` (per-vehicle inference time by batch size, tch and the
+PyTorch twin) and ``fleet.png`` (lockstep steps/s by fleet size, against
+20 Hz); a plot whose figures were not measured is left out.
+
     python bench/report.py            # after make bench or make bench-all
 """
 
@@ -240,6 +247,123 @@ def rust_simulator(out: Path) -> dict[str, Any] | None:
     return _load(out / "rust-simulator.json")
 
 
+_OFF_ON = (("", "shared memory off", "-"), ("_shm", "shared memory on", "--"))
+
+
+def plot_bridge(b: dict[str, Any], path: Path) -> bool:
+    """The round trip's distributions and the bridge step's parts; False
+    when the run wrote no quantiles (a bench_bridge from before them)."""
+    import matplotlib.pyplot as plt
+
+    modes = [m for m in _OFF_ON if f"raw{m[0]}_quantiles_ms" in b and f"bridge{m[0]}_quantiles_ms" in b]
+    if not modes:
+        return False
+    fig, (cdf, bars) = plt.subplots(1, 2, figsize=(12, 5))
+    fraction = [q / 100 for q in range(101)]
+    for suffix, label, style in modes:
+        for loop, colour in (("raw", "tab:blue"), ("bridge", "tab:orange")):
+            cdf.plot(
+                b[f"{loop}{suffix}_quantiles_ms"], fraction, style, color=colour, label=f"{loop}, {label}"
+            )
+        cdf.axvline(1.2 * b[f"raw{suffix}_p50_ms"], color="grey", linestyle=style, linewidth=0.8)
+    top = max(b[f"{loop}{m[0]}_quantiles_ms"][99] for m in modes for loop in ("raw", "bridge"))
+    cdf.set_xlim(0, top * 1.05)
+    cdf.set_xlabel("step round trip, ms (grey: the goal, 1.2x the raw median)")
+    cdf.set_ylabel("fraction of steps")
+    cdf.set_title("round trip, every repeat's steps (p0 to p99)")
+    cdf.legend(loc="lower right")
+    rows, labels = [], []
+    for suffix, label, _ in modes:
+        parts = b.get(f"bridge{suffix}_parts_p50_ms")
+        if parts:
+            after_last = parts["agent_ms"] - parts["assembly_ms"]
+            transport = b[f"bridge{suffix}_p50_ms"] - parts["publish_ms"] - after_last - parts["delivery_ms"]
+            rows.append([parts["publish_ms"], after_last, transport, parts["delivery_ms"]])
+            labels.append(f"bridge, {label}")
+        put = b.get(f"raw{suffix}_put_ms")
+        if put is not None:
+            rows.append([put, 0.0, b[f"raw{suffix}_p50_ms"] - put, 0.0])
+            labels.append(f"raw, {label}")
+    names = [
+        "simulator: make, encode, put",
+        "agent: last part to action",
+        "transport",
+        "action to collect's return",
+    ]
+    colours = ["tab:orange", "tab:green", "tab:grey", "tab:red"]
+    for i, (name, colour) in enumerate(zip(names, colours, strict=True)):
+        left = [sum(r[:i]) for r in rows]
+        bars.barh(labels, [r[i] for r in rows], left=left, color=colour, label=name)
+    bars.set_xlabel("ms, medians (raw: its put, then the rest)")
+    bars.set_title("where the step goes")
+    bars.invert_yaxis()
+    bars.legend(loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2, fontsize="small")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def plot_policy(rows: list[dict[str, Any]], path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    rows = sorted(rows, key=lambda r: r["batch"])
+    batches = [r["batch"] for r in rows]
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(batches, [r["tch_ms_per_frame"] for r in rows], "o-", label="tch (Rust), as served")
+    ax.plot(batches, [r["pytorch_ms"] / r["batch"] for r in rows], "s--", label="PyTorch twin")
+    ax.set_xscale("log", base=2)
+    ax.set_xticks(batches, [str(b) for b in batches])
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("batch size (vehicles in one forward pass)")
+    ax.set_ylabel("ms per vehicle")
+    ax.set_title(f"{rows[0]['config']} model inference, median")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_fleet(echo: list[dict[str, Any]] | None, model: list[dict[str, Any]] | None, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for rows, label, style in ((echo, "echo-step policy", "o-"), (model, "compact model", "s-")):
+        if rows:
+            ax.plot([r["vehicles"] for r in rows], [r["steps_per_s"] for r in rows], style, label=label)
+    ax.axhline(20.0, color="grey", linestyle="--", linewidth=0.8, label="20 Hz")
+    ax.set_yscale("log")
+    ax.set_xlabel("vehicles in lockstep")
+    ax.set_ylabel("steps/s (each step: every vehicle)")
+    ax.set_title("whole system: detrive bench")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plots(out: Path) -> list[Path]:
+    """Draws each plot whose figures are in ``out`` into ``out/plots``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    directory = out / "plots"
+    directory.mkdir(parents=True, exist_ok=True)
+    drawn = []
+    bridge = _load(out / "bridge.json")
+    if bridge is not None and plot_bridge(bridge, directory / "bridge.png"):
+        drawn.append(directory / "bridge.png")
+    sweep = (_load(out / "models-sweep.json") or {}).get("results")
+    if sweep:
+        plot_policy(sweep, directory / "policy.png")
+        drawn.append(directory / "policy.png")
+    echo, model = _load(out / "fleet.json"), _load(out / "fleet-model.json")
+    if echo or model:
+        plot_fleet(echo, model, directory / "fleet.png")
+        drawn.append(directory / "fleet.png")
+    return drawn
+
+
 def wall_times(out: Path) -> dict[str, float]:
     """Each step's wall time in seconds (``bench/timed``), in run order."""
     try:
@@ -314,6 +438,9 @@ def main(argv: list[str] | None = None) -> int:
     for g in goals:
         met = {True: "yes", False: "NO", None: "-"}[g["met"]]
         print(f"{g['goal']:<{width}}  {met:<5} {g['figure']}")
+    drawn = plots(args.out)
+    if drawn:
+        print(f"plots: {', '.join(str(p) for p in drawn)}")
     wall = results["wall_s"]
     if wall:
         steps = ", ".join(f"{name} {s:.0f}" for name, s in wall.items())

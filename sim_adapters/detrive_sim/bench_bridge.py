@@ -436,6 +436,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.against is not None:
         variants.append(("bridge_against", args.against, ()))
     runs: dict[str, list[dict[str, float]]] = {}
+    samples_ms: dict[str, list[float]] = {}  # every repeat's round trips, for the quantiles
     parts: dict[str, list[dict[str, float]]] = {}
     agent_parts: dict[str, dict[str, float]] = {}  # from each agent's metrics, at its exit
 
@@ -465,6 +466,7 @@ def main(argv: list[str] | None = None) -> int:
                     for name, samples in timed.items():
                         trips = samples.pop("trip_ms")
                         runs.setdefault(name, []).append(percentiles(trips))
+                        samples_ms.setdefault(name, []).extend(trips)
                         medians = {k: statistics.median(v) for k, v in samples.items()}
                         if name.startswith("raw"):
                             runs[name][-1]["put_ms"] = medians["put_ms"]
@@ -484,6 +486,8 @@ def main(argv: list[str] | None = None) -> int:
             summary[f"{name}_{q}_spread"] = [min(values), max(values)]
         if "put_ms" in rs[0]:  # the raw loops
             summary[f"{name}_put_ms"] = statistics.median(r["put_ms"] for r in rs)
+        # Percentiles 0 to 100 of every repeat's steps, for bench/report.py's plot.
+        summary[f"{name}_quantiles_ms"] = np.percentile(samples_ms[name], np.arange(101)).tolist()
     for name, ps in parts.items():
         agent = dict(agent_parts[name])
         summary[f"{name}_steps_served"] = agent.pop("steps_served")

@@ -105,3 +105,38 @@ def test_the_report_names_the_figures_only_bench_all_makes(
     ) in printed
     assert "shared memory off:" not in printed
     assert json.loads(results.read_text())["rust_simulator"]["shm_on"] == rust
+
+
+def test_the_plots_are_drawn_from_what_was_measured(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bridge = _bridge()
+    assert report.plots(tmp_path) == []  # nothing measured: nothing drawn, no error
+    (tmp_path / "bridge.json").write_text(json.dumps(bridge))
+    assert report.plots(tmp_path) == []  # a bench_bridge from before the quantiles
+    bridge |= {
+        "raw_quantiles_ms": [0.2 + q / 500 for q in range(101)],
+        "bridge_quantiles_ms": [0.25 + q / 400 for q in range(101)],
+        "raw_put_ms": 0.1,
+        "bridge_parts_p50_ms": {
+            "publish_ms": 0.12,
+            "agent_ms": 0.2,
+            "assembly_ms": 0.18,
+            "delivery_ms": 0.06,
+        },
+    }
+    (tmp_path / "bridge.json").write_text(json.dumps(bridge))
+    (tmp_path / "fleet.json").write_text(
+        json.dumps([{"vehicles": v, "steps_per_s": 900 / v} for v in (1, 8)])
+    )
+    sweep = [
+        {"config": "compact", "batch": b, "tch_ms_per_frame": 8 / b, "pytorch_ms": 10.0, "ratio": 0.8}
+        for b in (1, 4)
+    ]
+    (tmp_path / "models-sweep.json").write_text(json.dumps({"results": sweep}))
+    drawn = report.plots(tmp_path)
+    assert [p.name for p in drawn] == ["bridge.png", "policy.png", "fleet.png"]
+    for path in drawn:
+        assert path.read_bytes().startswith(b"\x89PNG")
+    report.main(["--out", str(tmp_path), "--json", str(tmp_path / "results.json")])
+    assert f"plots: {drawn[0]}, {drawn[1]}, {drawn[2]}" in capsys.readouterr().out

@@ -573,6 +573,15 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
                 p50.is_some_and(|ms| ms > 0.0),
                 "{name}{suffix}: p50 {p50:?}\n{printed}"
             );
+            // Percentiles 0 to 100 of both repeats' steps, for the report's plot.
+            let quantiles: Vec<f64> = figures[format!("{name}{suffix}_quantiles_ms")]
+                .as_array()
+                .map(|q| q.iter().filter_map(Value::as_f64).collect())
+                .unwrap_or_default();
+            ensure!(
+                quantiles.len() == 101 && quantiles.is_sorted() && quantiles[0] > 0.0,
+                "{name}{suffix}: quantiles {quantiles:?}"
+            );
         }
         // The raw loop's put, to set against the bridge's puts.
         let put = figures[format!("raw{suffix}_put_ms")].as_f64();
