@@ -113,11 +113,14 @@ define bench-core
 	@# The compact model is timed in the sweep below.
 	$(T) models $(PY) agent/tools/bench_models.py --configs cilrs --batch 1,8 --iters 10 \
 	    --json bench/out/models.json
+	@# The goals' comparisons take turns, two rounds a side (--rounds: a spell of the
+	@# machine running slower weighs on both sides, not on the one it fell in).
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --matmul \
-	    --json bench/out/models-sweep.json
-	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --iters 5 --json bench/out/train.json
-	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --iters 3 --warmup 1 \
-	    --json bench/out/train-paper.json
+	    --rounds 2 --iters 10 --json bench/out/models-sweep.json
+	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --rounds 2 --iters 3 \
+	    --json bench/out/train.json
+	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --rounds 2 --iters 2 \
+	    --warmup 1 --json bench/out/train-paper.json
 endef
 
 bench: setup ## Benchmarks (figures, not gates): codec, bridge vs raw Zenoh, fleets, models and training vs PyTorch.

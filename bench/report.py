@@ -163,7 +163,10 @@ def policy_goals(out: Path) -> list[dict[str, Any]]:
     per = {r["batch"]: r["tch_ms_per_frame"] for r in rows}
     batches = sorted(per)
     falling = all(per[a] > per[b] for a, b in itertools.pairwise(batches))
-    figure = ", ".join(f"b{b} {ratios[b]:.2f}x" for b in batches) + " (batch norms folded, as served)"
+    rounds = {r["batch"]: _rounds(r) for r in rows}
+    figure = (
+        ", ".join(f"b{b} {ratios[b]:.2f}x{rounds[b]}" for b in batches) + " (batch norms folded, as served)"
+    )
     if all(v is not None for v in unfolded.values()):
         figure += "; unfolded " + ", ".join(f"{unfolded[b]:.2f}x" for b in batches)
     return [
@@ -180,6 +183,12 @@ def policy_goals(out: Path) -> list[dict[str, Any]]:
             {"matmul_peak_gflops": peak} if peak else {},
         ),
     ]
+
+
+def _rounds(row: dict[str, Any]) -> str:
+    """Each round's ratio, where bench_models ran more than one (``--rounds``)."""
+    each = row.get("ratio_each") or []
+    return f" [rounds {', '.join(f'{r:.2f}' for r in each)}]" if len(each) > 1 else ""
 
 
 def _roof(rows: list[dict[str, Any]], peak: float | None) -> str:
@@ -220,7 +229,7 @@ def train_goal(out: Path) -> dict[str, Any]:
         return _goal(name, "not measured", None, {})
     figure = "; ".join(
         f"{r['config']} b{r['batch']}: {r['tch_samples_per_s']:.1f} vs {r['pytorch_samples_per_s']:.1f} "
-        f"samples/s ({r['ratio']:.2f}x time)"
+        f"samples/s ({r['ratio']:.2f}x time{_rounds(r)})"
         for r in rows
     )
     return _goal(name, figure, all(r["ratio"] <= 1.0 for r in rows), {"rows": rows})

@@ -16,15 +16,25 @@ batch, that share says whether the arithmetic is the limit.
 
 With ``--train`` it times training steps instead (forward in training
 mode, the imitation loss, backward, one Adam update) and reports samples/s.
+
+With ``--rounds R`` each side runs R times, the two sides taking turns and
+the first of them alternating from round to round. The machine runs faster
+or slower in spells of seconds, so a side timed alone could land in a fast
+spell and the other in a slow one. A round's ratio is of two processes run
+back to back, and the figure is the median of the rounds' ratios
+(``ratio_each`` lists them); each side's time is the median of its rounds'
+medians, its range the extremes of all its iterations.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -32,6 +42,36 @@ ROOT = Path(__file__).resolve().parents[2]
 def bench(command: list[str]) -> dict:
     out = subprocess.run(command, check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def take_turns(commands: dict[str, list[str]], rounds: int) -> dict[str, list[dict[str, Any]]]:
+    """Each command's output, ``rounds`` times, the commands taking turns;
+    the order turns round by one each round (so that no side always goes
+    first)."""
+    names = list(commands)
+    runs: dict[str, list[dict[str, Any]]] = {name: [] for name in names}
+    for r in range(rounds):
+        k = r % len(names)
+        for name in names[k:] + names[:k]:
+            runs[name].append(bench(commands[name]))
+    return runs
+
+
+def pooled(runs: list[dict[str, Any]]) -> dict[str, Any]:
+    """One side's rounds as one: per batch, the median of the rounds'
+    medians and the extremes of their ranges; the largest peak memory."""
+    rows = []
+    for per_round in zip(*(run["rows"] for run in runs), strict=True):
+        rows.append(
+            {
+                "batch": per_round[0]["batch"],
+                "median_ms": statistics.median(row["median_ms"] for row in per_round),
+                "round_medians_ms": [row["median_ms"] for row in per_round],
+                "min_ms": min(row["min_ms"] for row in per_round),
+                "max_ms": max(row["max_ms"] for row in per_round),
+            }
+        )
+    return runs[0] | {"rows": rows, "peak_rss_mib": max(run["peak_rss_mib"] for run in runs)}
 
 
 MATMUL_N = 1536
@@ -72,28 +112,56 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--json", type=Path, help="write the results here")
     parser.add_argument("--train", action="store_true", help="time training steps, not inference")
     parser.add_argument(
+        "--rounds",
+        type=int,
+        default=1,
+        help="run each side this many times, taking turns (default: %(default)s; see above)",
+    )
+    parser.add_argument(
         "--matmul",
         action="store_true",
         help="also time a large fp32 matmul and report each network's share of its rate",
     )
     args = parser.parse_args(argv)
+    if args.rounds < 1:
+        parser.error("--rounds must be at least 1")
     common = ["--batch", args.batch, "--iters", str(args.iters), "--warmup", str(args.warmup)]
     common += ["--threads", str(args.threads)]
     if args.train:
         common.append("--train")
     results = []
     for config in args.configs.split(","):
-        rust = bench([str(args.detrive), "model", "bench", "--config", config, *common])
-        unfolded = (
-            None
-            if args.train
-            else bench([str(args.detrive), "model", "bench", "--config", config, "--unfolded", *common])
-        )
-        torch = bench(
-            [sys.executable, str(ROOT / "agent/tools/twin.py"), "bench", "--config", config, *common]
-        )
+        commands = {
+            "rust": [str(args.detrive), "model", "bench", "--config", config, *common],
+            "torch": [
+                sys.executable,
+                str(ROOT / "agent/tools/twin.py"),
+                "bench",
+                "--config",
+                config,
+                *common,
+            ],
+        }
+        if not args.train:
+            commands["unfolded"] = [
+                str(args.detrive),
+                "model",
+                "bench",
+                "--config",
+                config,
+                "--unfolded",
+                *common,
+            ]
+        runs = take_turns(commands, args.rounds)
+        rust, torch = pooled(runs["rust"]), pooled(runs["torch"])
+        unfolded = pooled(runs["unfolded"]) if "unfolded" in runs else None
         plain = unfolded["rows"] if unfolded else [None] * len(rust["rows"])
         for r, u, t in zip(rust["rows"], plain, torch["rows"], strict=True):
+            # Each round's tch / PyTorch, of two processes run back to back.
+            each = [a / b for a, b in zip(r["round_medians_ms"], t["round_medians_ms"], strict=True)]
+            each_unfolded = u and [
+                a / b for a, b in zip(u["round_medians_ms"], t["round_medians_ms"], strict=True)
+            ]
             results.append(
                 {
                     "config": config,
@@ -108,9 +176,10 @@ def main(argv: list[str] | None = None) -> None:
                     "tch_samples_per_s": 1e3 * r["batch"] / r["median_ms"],
                     "tch_gflops_per_s": torch["gflops_per_frame"] * r["batch"] / (r["median_ms"] / 1e3),
                     "pytorch_samples_per_s": 1e3 * t["batch"] / t["median_ms"],
-                    "ratio": r["median_ms"] / t["median_ms"],
+                    "ratio": statistics.median(each),
+                    "ratio_each": each,
                     "tch_unfolded_ms": u and u["median_ms"],
-                    "unfolded_ratio": u and u["median_ms"] / t["median_ms"],
+                    "unfolded_ratio": each_unfolded and statistics.median(each_unfolded),
                     "tch_peak_rss_mib": rust["peak_rss_mib"],
                     "pytorch_peak_rss_mib": torch["peak_rss_mib"],
                 }
@@ -140,7 +209,7 @@ def main(argv: list[str] | None = None) -> None:
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         mode = "train" if args.train else "inference"
-        figures = {"threads": args.threads, "mode": mode, "results": results}
+        figures = {"threads": args.threads, "mode": mode, "rounds": args.rounds, "results": results}
         if peak is not None:
             figures["matmul_peak_gflops"] = peak
         args.json.write_text(json.dumps(figures, indent=2))
