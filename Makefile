@@ -117,9 +117,11 @@ define bench-core
 	@# machine running slower weighs on both sides, not on the one it fell in).
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --matmul \
 	    --rounds 2 --iters 10 --json bench/out/models-sweep.json
+	@# Training: about 0.35 s a compact step, 5 s a paper one; the paper's rounds time one step a
+	@# side each, after one warm-up (two rounds of two steps took 74 s of a fresh clone's 836).
 	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --rounds 2 --iters 3 \
-	    --json bench/out/train.json
-	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --rounds 2 --iters 2 \
+	    --warmup 2 --json bench/out/train.json
+	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --rounds 2 --iters 1 \
 	    --warmup 1 --json bench/out/train-paper.json
 endef
 

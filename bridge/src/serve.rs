@@ -200,33 +200,30 @@ pub(crate) fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
 /// or a bird's-eye view keeps its pixels in the payload's buffer
 /// ([`shared_payload`]): they are not copied out.
 fn decode_part(key: &Key, payload: &ZBytes) -> Option<Result<Part, codec::CodecError>> {
-    if let Key::Camera { .. }
-    | Key::Privileged {
-        kind: Privileged::Bev,
-        ..
-    } = key
-    {
-        let buffer = shared_payload(payload);
-        let bytes = (*buffer).as_ref();
-        return Some(match key {
-            Key::Camera { .. } => codec::decode::<CameraFrame<'_>>(bytes)
-                .map(|frame| Part::Camera(frame.into_shared(&buffer))),
-            _ => codec::decode::<BirdsEyeView<'_>>(bytes)
-                .map(|bev| Part::Bev(bev.into_shared(&buffer))),
-        });
-    }
-    let payload = payload.to_bytes();
     Some(match key {
-        Key::Speed { .. } => codec::decode::<Speed>(&payload).map(Part::Speed),
-        Key::Route { .. } => codec::decode::<Route>(&payload).map(Part::Route),
+        Key::Camera { .. } => {
+            let buffer = shared_payload(payload);
+            codec::decode::<CameraFrame<'_>>((*buffer).as_ref())
+                .map(|frame| Part::Camera(frame.into_shared(&buffer)))
+        }
+        Key::Privileged {
+            kind: Privileged::Bev,
+            ..
+        } => {
+            let buffer = shared_payload(payload);
+            codec::decode::<BirdsEyeView<'_>>((*buffer).as_ref())
+                .map(|bev| Part::Bev(bev.into_shared(&buffer)))
+        }
+        Key::Speed { .. } => codec::decode::<Speed>(&payload.to_bytes()).map(Part::Speed),
+        Key::Route { .. } => codec::decode::<Route>(&payload.to_bytes()).map(Part::Route),
         Key::Privileged {
             kind: Privileged::Ego,
             ..
-        } => codec::decode::<EgoState>(&payload).map(Part::Ego),
+        } => codec::decode::<EgoState>(&payload.to_bytes()).map(Part::Ego),
         Key::Privileged {
             kind: Privileged::Expert,
             ..
-        } => codec::decode::<ExpertLabel>(&payload).map(Part::Expert),
+        } => codec::decode::<ExpertLabel>(&payload.to_bytes()).map(Part::Expert),
         _ => return None,
     })
 }
