@@ -306,10 +306,16 @@ impl RawLoop {
         Ok(ms)
     }
 
-    fn close(mut self) {
+    fn close(self) {
+        let _ = self.session.close().wait();
+    }
+}
+
+/// `raw-echo` has no world to leave with: it is stopped here, on an error too.
+impl Drop for RawLoop {
+    fn drop(&mut self) {
         let _ = self.echo.kill();
         let _ = self.echo.wait();
-        let _ = self.session.close().wait();
     }
 }
 
@@ -329,8 +335,9 @@ struct SimLoop {
     pixels: Vec<u8>,
     payload_bytes: usize,
     step: u64,
-    _kept: Vec<Box<dyn std::any::Any>>,
-    _holders: Arc<Mutex<Vec<LivelinessToken>>>,
+    /// Subscribers, the queryable and tokens: declared while they live.
+    kept: Vec<Box<dyn std::any::Any>>,
+    holders: Arc<Mutex<Vec<LivelinessToken>>>,
 }
 
 impl SimLoop {
@@ -526,8 +533,8 @@ impl SimLoop {
             pixels,
             payload_bytes: 0,
             step: 0,
-            _kept: kept,
-            _holders: holders,
+            kept,
+            holders,
         };
         let header = sim.header(0);
         sim.payload_bytes = codec::encode(&sim.frame(header.clone()))?.len()
@@ -605,15 +612,26 @@ impl SimLoop {
                 .expr(),
             )
             .wait();
-        self._holders
+        self.holders
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
             .clear();
-        self._kept.clear();
+        self.kept.clear();
         if let Some(agent) = self.agent.take() {
             stop(agent);
         }
         let _ = self.session.close().wait();
+    }
+}
+
+/// The agent leaves with the world; on an error before `close` it is
+/// stopped here instead of riding out its exit grace.
+impl Drop for SimLoop {
+    fn drop(&mut self) {
+        if let Some(mut agent) = self.agent.take() {
+            let _ = agent.kill();
+            let _ = agent.wait();
+        }
     }
 }
 

@@ -227,7 +227,7 @@ class BridgeLoop:
     the runtime's counters) and ``delivery_ms`` (the action's callback to
     ``collect``'s return). :meth:`close` stops the agent and
     gives, from its final metrics, ``steps_served`` and the medians of its
-    part over its last 8,192 steps (every window's, warm-ups included, as
+    part over its last 8,192 steps (every turn's, warm-ups included, as
     ``make bench`` runs it): ``agent_ms`` (first part received to action
     put, its ``end_to_end``) and ``assembly_ms`` (first part to last part,
     in there). The first parts arrive while the frame is still being
