@@ -90,9 +90,10 @@ lint: $(STAMPS)/venv ## cargo fmt, clippy -D warnings, rustdoc -D warnings, ruff
 # bench/out/wall.tsv; bench/report.py prints them with the figures.
 # `make bench` runs the comparisons issue 9 names (codec, bridge vs raw
 # Zenoh, fleets with `detrive bench`, models and training vs PyTorch);
-# `make bench-all` adds the deployments, the released Detrive-II, the
-# simulators and collection (about 120 s more), which the 15 minutes from
-# a fresh clone left no room for on a slow hour. Each starts from an empty bench/out/, so the report
+# `make bench-all` adds the deployments, a Rust simulator loop, the paper
+# model's training, the released Detrive-II, the simulators and collection
+# (about 200 s more), which the 15 minutes from a fresh clone left no room
+# for on a slow hour. Each starts from an empty bench/out/, so the report
 # never shows a figure of an earlier run.
 T := bench/timed
 define bench-core
@@ -117,25 +118,26 @@ define bench-core
 	@# machine running slower weighs on both sides, not on the one it fell in).
 	$(T) models-sweep $(PY) agent/tools/bench_models.py --configs compact --batch 1,4,16,32 --matmul \
 	    --rounds 2 --iters 10 --json bench/out/models-sweep.json
-	@# Training: about 0.35 s a compact step, 5 s a paper one; the paper's rounds time one step a
-	@# side each, after one warm-up (two rounds of two steps took 74 s of a fresh clone's 836).
+	@# Training: about 0.35 s a compact step (the paper's model, 5 s a step, is in bench-all).
 	$(T) train $(PY) agent/tools/bench_models.py --train --configs compact --batch 32 --rounds 2 --iters 3 \
 	    --warmup 2 --json bench/out/train.json
-	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --rounds 2 --iters 1 \
-	    --warmup 1 --json bench/out/train-paper.json
 endef
 
 bench: setup ## Benchmarks (figures, not gates): codec, bridge vs raw Zenoh, fleets, models and training vs PyTorch.
 	$(bench-core)
 	$(PY) bench/report.py
 
-bench-all: setup ## `make bench` plus the deployments, a Rust simulator loop, Released-II, MuJoCo, SUMO and expert collection.
+bench-all: setup ## `make bench` plus the deployments, a Rust simulator loop, the paper model's training, Released-II, MuJoCo, SUMO and expert collection.
 	$(bench-core)
 	$(T) topologies ./target/release/bench-topologies --steps 300 --repeats 3 --json bench/out/topologies.json
 	@# What a native simulator runtime would cost: the step in Rust against a raw loop from Rust.
 	$(T) rust-simulator-build cargo build --release --workspace --example rust_simulator_loop
 	$(T) rust-simulator ./target/release/examples/rust_simulator_loop --detrive ./target/release/detrive \
 	    --shm both --repeats 5 --json bench/out/rust-simulator.json
+	@# The paper's model trains at about 5 s a step: one timed a side a round, after one warm-up.
+	@# In two rounds it took 51-74 s of a fresh clone's make bench (836-863 s, with 8-9 min builds).
+	$(T) train-paper $(PY) agent/tools/bench_models.py --train --configs paper --batch 8 --rounds 2 --iters 1 \
+	    --warmup 1 --json bench/out/train-paper.json
 	@# Released-II takes 0.1 s a frame: one warm-up iteration and 5 timed ones a point, each side.
 	$(T) models-released $(PY) agent/tools/bench_models.py --configs released-ii --batch 1,8 --iters 5 --warmup 1 \
 	    --json bench/out/models-released.json
