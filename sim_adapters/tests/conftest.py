@@ -3,8 +3,10 @@ check that the compiled codec reads a payload as the reference codec does."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
@@ -12,6 +14,20 @@ from detrive_sim import protocol as p
 from detrive_sim.protocol import codec, wire
 
 REPO = Path(__file__).resolve().parents[2]
+
+
+def load_script(relative: str) -> ModuleType:
+    """A script of the repository that is not in a package (``bench/report.py``,
+    ``agent/tools/bench_models.py``), loaded as a module for its tests."""
+    path = REPO / relative
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    assert spec is not None
+    assert spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 VECTORS = REPO / "protocol" / "tests" / "vectors"
 
 

@@ -4,19 +4,14 @@ made up here)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import load_script
 
-ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("bench_models", ROOT / "agent/tools/bench_models.py")
-assert _spec is not None
-assert _spec.loader is not None
-bench_models = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(bench_models)
+bench_models = load_script("agent/tools/bench_models.py")
 
 
 def _side(median_ms: float, rss: float = 100.0) -> dict[str, Any]:

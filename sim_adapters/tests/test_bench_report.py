@@ -3,18 +3,13 @@ written here (nothing is timed)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
+from conftest import load_script
 
-ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("bench_report", ROOT / "bench/report.py")
-assert _spec is not None
-assert _spec.loader is not None
-report = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(report)
+report = load_script("bench/report.py")
 
 
 def _bridge(**extra: object) -> dict[str, object]:
