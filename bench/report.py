@@ -130,7 +130,7 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
 
 def _paired(b: dict[str, Any], suffix: str, q: str = "p50") -> float:
     """The ratio to judge: the median of each repeat's bridge / raw (raw and
-    bridge run back to back, so the machine's drift cancels), or the ratio
+    bridge take turns within a repeat, so the machine's drift cancels), or the ratio
     of the medians from a bench_bridge that did not pair them."""
     return b.get(f"paired_ratio{suffix}_{q}", b[f"ratio{suffix}_{q}"])
 
@@ -283,11 +283,11 @@ def plot_bridge(b: dict[str, Any], path: Path) -> bool:
     cdf.legend(loc="lower right")
     rows, labels = [], []
     for suffix, label, _ in modes:
-        parts = b.get(f"bridge{suffix}_parts_p50_ms")
-        if parts:
-            after_last = parts["agent_ms"] - parts["assembly_ms"]
-            transport = b[f"bridge{suffix}_p50_ms"] - parts["publish_ms"] - after_last - parts["delivery_ms"]
-            rows.append([parts["publish_ms"], after_last, transport, parts["delivery_ms"]])
+        parts = b.get(f"bridge{suffix}_parts_p50_ms") or {}
+        if "transport_ms" in parts:  # bench_bridge's breakdown (a run from before it has none)
+            rows.append(
+                [parts["publish_ms"], parts["after_last_ms"], parts["transport_ms"], parts["delivery_ms"]]
+            )
             labels.append(f"bridge, {label}")
         put = b.get(f"raw{suffix}_put_ms")
         if put is not None:

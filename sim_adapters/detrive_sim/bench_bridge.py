@@ -492,8 +492,16 @@ def main(argv: list[str] | None = None) -> int:
         agent = dict(agent_parts[name])
         summary[f"{name}_steps_served"] = agent.pop("steps_served")
         summary[f"{name}_batches_on_callbacks"] = agent.pop("batches_on_callbacks")
-        where = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]}
-        summary[f"{name}_parts_p50_ms"] = where | agent
+        where = {k: statistics.median(p_[k] for p_ in ps) for k in ps[0]} | agent
+        # What the round trip's median leaves to the agent after its last
+        # part arrived (the first parts arrive while the frame is encoded),
+        # and to the transport: the rest once this process's and the
+        # agent's parts are taken off (bench/report.py draws both).
+        where["after_last_ms"] = where["agent_ms"] - where["assembly_ms"]
+        where["transport_ms"] = (
+            summary[f"{name}_p50_ms"] - where["publish_ms"] - where["after_last_ms"] - where["delivery_ms"]  # type: ignore[operator]
+        )
+        summary[f"{name}_parts_p50_ms"] = where
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
     # thread_ratio_p50 (bridge_thread / raw), spin_ratio_p50 (bridge_spin /
     # raw), ...; paired_* the same per repeat.
@@ -505,9 +513,9 @@ def main(argv: list[str] | None = None) -> int:
         for q in ("p50", "p99"):
             raw, bridge = summary[f"raw{suffix}_{q}_ms"], summary[f"{variant}{suffix}_{q}_ms"]
             summary[f"{prefix}ratio{suffix}_{q}"] = bridge / raw  # type: ignore[operator]
-            # Each repeat runs the raw loop and then the bridge: their ratio
-            # is measured within seconds, so the machine's drift over the
-            # whole run cancels; the median of those is the figure to judge.
+            # Within a repeat the raw loop and the bridge take turns: their
+            # ratio is of steps timed within the same second or so, so the
+            # machine's drift cancels; the median of those is the figure to judge.
             pairs = zip(runs[f"raw{suffix}"], runs[f"{variant}{suffix}"], strict=True)
             paired = [b[f"{q}_ms"] / r[f"{q}_ms"] for r, b in pairs]
             summary[f"{prefix}paired_ratio{suffix}_{q}"] = statistics.median(paired)
@@ -531,15 +539,13 @@ def main(argv: list[str] | None = None) -> int:
             )
     for name in parts:
         where = summary[f"{name}_parts_p50_ms"]
-        after_last = where["agent_ms"] - where["assembly_ms"]  # type: ignore[index]
-        delivery = where["delivery_ms"]  # type: ignore[index]
-        rest = summary[f"{name}_p50_ms"] - where["publish_ms"] - after_last - delivery  # type: ignore[operator]
         print(
             f"{name}, median: simulator makes, encodes and puts {where['publish_ms']:.3f} ms "  # type: ignore[index]
             f"(encoding {where['encode_ms']:.3f}, the puts {where['put_ms']:.3f}); "  # type: ignore[index]
-            f"agent, last part to action put {after_last:.3f} ms "
+            f"agent, last part to action put {where['after_last_ms']:.3f} ms "  # type: ignore[index]
             f"(first to last part {where['assembly_ms']:.3f}); "  # type: ignore[index]
-            f"transport {rest:.3f} ms; the action's callback to collect's return {delivery:.3f} ms"
+            f"transport {where['transport_ms']:.3f} ms; "  # type: ignore[index]
+            f"the action's callback to collect's return {where['delivery_ms']:.3f} ms"  # type: ignore[index]
         )
     for (suffix, label), variant in itertools.product(
         (("", "shared memory off"), ("_shm", "shared memory on")), names

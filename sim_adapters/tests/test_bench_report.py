@@ -115,8 +115,8 @@ def test_the_plots_are_drawn_from_what_was_measured(
         "raw_put_ms": 0.1,
         "bridge_parts_p50_ms": {
             "publish_ms": 0.12,
-            "agent_ms": 0.2,
-            "assembly_ms": 0.18,
+            "after_last_ms": 0.02,
+            "transport_ms": 0.15,
             "delivery_ms": 0.06,
         },
     }

@@ -618,6 +618,8 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
                 "agent_ms",
                 "assembly_ms",
                 "delivery_ms",
+                "after_last_ms",
+                "transport_ms",
             ] {
                 ensure!(
                     parts[key].as_f64().is_some(),
