@@ -30,6 +30,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{Context, Result, anyhow, bail};
+use detrive_bridge::metrics::LatencyWindow;
 use detrive_protocol::codec;
 use detrive_protocol::{
     Action, AgentId, CameraFrame, Encoding, Fallback, Header, ImageFormat, Intrinsics, Key,
@@ -140,15 +141,17 @@ fn run() -> Result<()> {
         );
         let mut repeats = Vec::new();
         for _ in 0..o.repeats {
-            let (mut raw_ms, mut sim_ms) = (Vec::new(), Vec::new());
+            // The bridge's own latency window: nearest-rank percentiles, as its metrics report.
+            let (mut raw_ms, mut sim_ms) =
+                (LatencyWindow::new(o.steps), LatencyWindow::new(o.steps));
             for start in (0..o.steps).step_by(BLOCK) {
                 let n = BLOCK.min(o.steps - start);
                 let warm = if start == 0 { WARMUP } else { REWARM };
-                raw_ms.extend(raw.run(n, warm)?);
-                sim_ms.extend(sim.run(n, warm)?);
+                raw.run(n, warm)?.into_iter().for_each(|d| raw_ms.record(d));
+                sim.run(n, warm)?.into_iter().for_each(|d| sim_ms.record(d));
             }
-            let (raw_p50, raw_p99) = percentiles(&mut raw_ms);
-            let (sim_p50, sim_p99) = percentiles(&mut sim_ms);
+            let (raw_p50, raw_p99) = p50_p99(&raw_ms);
+            let (sim_p50, sim_p99) = p50_p99(&sim_ms);
             println!(
                 "raw {raw_p50:.3} ms (p99 {raw_p99:.3}), Rust simulator {sim_p50:.3} ms (p99 {sim_p99:.3}): ratio {:.2}",
                 sim_p50 / raw_p50
@@ -190,10 +193,9 @@ fn median(mut values: Vec<f64>) -> f64 {
     }
 }
 
-fn percentiles(ms: &mut [f64]) -> (f64, f64) {
-    ms.sort_by(f64::total_cmp);
-    let at = |q: f64| ms[((ms.len() - 1) as f64 * q).round() as usize];
-    (at(0.5), at(0.99))
+fn p50_p99(window: &LatencyWindow) -> (f64, f64) {
+    let summary = window.summary();
+    (f64::from(summary.p50_ms), f64::from(summary.p99_ms))
 }
 
 fn open(config_file: &Path) -> Result<(Session, u16)> {
@@ -287,7 +289,7 @@ impl RawLoop {
         })
     }
 
-    fn run(&mut self, steps: usize, warmup: usize) -> Result<Vec<f64>> {
+    fn run(&mut self, steps: usize, warmup: usize) -> Result<Vec<Duration>> {
         let mut ms = Vec::with_capacity(steps);
         for i in 0..warmup + steps {
             let t0 = Instant::now();
@@ -300,7 +302,7 @@ impl RawLoop {
                 .recv_timeout(TIMEOUT)
                 .context("raw echo reply lost")?;
             if i >= warmup {
-                ms.push(t0.elapsed().as_secs_f64() * 1e3);
+                ms.push(t0.elapsed());
             }
         }
         Ok(ms)
@@ -565,7 +567,7 @@ impl SimLoop {
         }
     }
 
-    fn run(&mut self, steps: usize, warmup: usize) -> Result<Vec<f64>> {
+    fn run(&mut self, steps: usize, warmup: usize) -> Result<Vec<Duration>> {
         let mut ms = Vec::with_capacity(steps);
         for i in 0..warmup + steps {
             let step = self.step;
@@ -595,7 +597,7 @@ impl SimLoop {
                 }
             }
             if i >= warmup {
-                ms.push(t0.elapsed().as_secs_f64() * 1e3);
+                ms.push(t0.elapsed());
             }
         }
         Ok(ms)
