@@ -92,12 +92,13 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
     if b is None:
         goals.append(_goal(name, "not measured", None, {}))
     else:
-        ratio = _paired(b, "")
+        row, prefix = _judged(b, "")
+        ratio = _paired(b, "", prefix=prefix)
         goals.append(
             _goal(
                 f"{name} (shared memory off)",
-                f"p50 {b['bridge_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: {ratio:.2f}x "
-                f"{_each(b, '')}(p99 {_paired(b, '', 'p99'):.2f}x)",
+                f"{_runtime(row)}p50 {b[f'{row}_p50_ms']:.3f} ms vs raw {b['raw_p50_ms']:.3f} ms: "
+                f"{ratio:.2f}x {_each(b, '', prefix)}(p99 {_paired(b, '', 'p99', prefix):.2f}x)",
                 ratio <= 1.2,
                 {"bridge": b},
             )
@@ -113,14 +114,15 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
             )
         )
     else:
-        ratio = _paired(b, "_shm")
+        row, prefix = _judged(b, "_shm")
+        ratio = _paired(b, "_shm", prefix=prefix)
         goals.append(
             _goal(
                 name,
-                f"p50 {b['bridge_shm_p50_ms']:.3f} ms vs raw {b['raw_shm_p50_ms']:.3f} ms: "
-                f"{ratio:.2f}x {_each(b, '_shm')}(p99 {_paired(b, '_shm', 'p99'):.2f}x); "
+                f"{_runtime(row)}p50 {b[f'{row}_shm_p50_ms']:.3f} ms vs raw {b['raw_shm_p50_ms']:.3f} ms: "
+                f"{ratio:.2f}x {_each(b, '_shm', prefix)}(p99 {_paired(b, '_shm', 'p99', prefix):.2f}x); "
                 "the bridge step on / off shared memory: "
-                f"{b['bridge_shm_p50_ms'] / b['bridge_p50_ms']:.2f}x the time",
+                f"{b[f'{row}_shm_p50_ms'] / b[f'{row}_p50_ms']:.2f}x the time",
                 ratio <= 1.2,
                 {},
             )
@@ -128,22 +130,38 @@ def bridge_goals(out: Path) -> list[dict[str, Any]]:
     return goals
 
 
-def _paired(b: dict[str, Any], suffix: str, q: str = "p50") -> float:
+def _judged(b: dict[str, Any], suffix: str) -> tuple[str, str]:
+    """The row a bridge goal is judged on, and its ratio keys' prefix: the
+    native simulator runtime's (the adapters' default) where the run has it,
+    else the Python runtime's (a bench_bridge from before the native one)."""
+    if f"bridge_native{suffix}_p50_ms" in b:
+        return "bridge_native", "native_"
+    return "bridge", ""
+
+
+def _runtime(row: str) -> str:
+    return "native runtime: " if row == "bridge_native" else ""
+
+
+def _paired(b: dict[str, Any], suffix: str, q: str = "p50", prefix: str = "") -> float:
     """The ratio to judge: the median of each repeat's bridge / raw (raw and
     bridge take turns within a repeat, so the machine's drift cancels), or the ratio
     of the medians from a bench_bridge that did not pair them."""
-    return b.get(f"paired_ratio{suffix}_{q}", b[f"ratio{suffix}_{q}"])
+    paired = b.get(f"{prefix}paired_ratio{suffix}_{q}")
+    return paired if paired is not None else b[f"{prefix}ratio{suffix}_{q}"]
 
 
-def _each(b: dict[str, Any], suffix: str) -> str:
-    each = b.get(f"paired_ratio{suffix}_p50_each")
+def _each(b: dict[str, Any], suffix: str, prefix: str = "") -> str:
+    each = b.get(f"{prefix}paired_ratio{suffix}_p50_each")
     text = f"[repeats {', '.join(f'{r:.2f}' for r in each)}] " if each else ""
+    if prefix:  # judged on the native runtime: the Python runtime beside it
+        text += f"[Python runtime: {_paired(b, suffix):.2f}x] "
     thread = b.get(f"thread_paired_ratio{suffix}_p50")
     if thread is not None:
-        text += f"[on the policy thread, as a network runs: {thread:.2f}x] "
+        text += f"[Python runtime, on the policy thread, as a network runs: {thread:.2f}x] "
     spin = b.get(f"spin_paired_ratio{suffix}_p50")
     if spin is not None:
-        text += f"[policy thread spinning, --spin-us: {spin:.2f}x] "
+        text += f"[Python runtime, policy thread spinning, --spin-us: {spin:.2f}x] "
     return text
 
 
@@ -257,6 +275,12 @@ def rust_simulator(out: Path) -> dict[str, Any] | None:
 
 
 _OFF_ON = (("", "shared memory off", "-"), ("_shm", "shared memory on", "--"))
+# The loops bridge.png draws: row, colour, label.
+_LOOPS = (
+    ("raw", "tab:blue", "raw"),
+    ("bridge_native", "tab:purple", "bridge, native runtime"),
+    ("bridge", "tab:orange", "bridge, Python runtime"),
+)
 
 
 def plot_bridge(b: dict[str, Any], path: Path) -> bool:
@@ -269,13 +293,20 @@ def plot_bridge(b: dict[str, Any], path: Path) -> bool:
         return False
     fig, (cdf, bars) = plt.subplots(1, 2, figsize=(12, 5))
     fraction = [q / 100 for q in range(101)]
+    loops = [loop for loop in _LOOPS if f"{loop[0]}_quantiles_ms" in b]
     for suffix, label, style in modes:
-        for loop, colour in (("raw", "tab:blue"), ("bridge", "tab:orange")):
-            cdf.plot(
-                b[f"{loop}{suffix}_quantiles_ms"], fraction, style, color=colour, label=f"{loop}, {label}"
-            )
+        for loop, colour, name in loops:
+            if f"{loop}{suffix}_quantiles_ms" in b:
+                cdf.plot(
+                    b[f"{loop}{suffix}_quantiles_ms"], fraction, style, color=colour, label=f"{name}, {label}"
+                )
         cdf.axvline(1.2 * b[f"raw{suffix}_p50_ms"], color="grey", linestyle=style, linewidth=0.8)
-    top = max(b[f"{loop}{m[0]}_quantiles_ms"][99] for m in modes for loop in ("raw", "bridge"))
+    top = max(
+        b[f"{loop}{m[0]}_quantiles_ms"][99]
+        for m in modes
+        for loop, _, _ in loops
+        if f"{loop}{m[0]}_quantiles_ms" in b
+    )
     cdf.set_xlim(0, top * 1.05)
     cdf.set_xlabel("step round trip, ms (grey: the goal, 1.2x the raw median)")
     cdf.set_ylabel("fraction of steps")
@@ -283,12 +314,13 @@ def plot_bridge(b: dict[str, Any], path: Path) -> bool:
     cdf.legend(loc="lower right")
     rows, labels = [], []
     for suffix, label, _ in modes:
-        parts = b.get(f"bridge{suffix}_parts_p50_ms") or {}
-        if "transport_ms" in parts:  # bench_bridge's breakdown (a run from before it has none)
-            rows.append(
-                [parts["publish_ms"], parts["after_last_ms"], parts["transport_ms"], parts["delivery_ms"]]
-            )
-            labels.append(f"bridge, {label}")
+        for loop, _, name in loops[1:]:
+            parts = b.get(f"{loop}{suffix}_parts_p50_ms") or {}
+            if "transport_ms" in parts:  # bench_bridge's breakdown (a run from before it has none)
+                rows.append(
+                    [parts["publish_ms"], parts["after_last_ms"], parts["transport_ms"], parts["delivery_ms"]]
+                )
+                labels.append(f"{name}, {label}")
         put = b.get(f"raw{suffix}_put_ms")
         if put is not None:
             rows.append([put, 0.0, b[f"raw{suffix}_p50_ms"] - put, 0.0])

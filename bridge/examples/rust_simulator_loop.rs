@@ -1,16 +1,17 @@
-//! What a native simulator runtime would cost: the simulator's side of the
-//! step protocol in Rust, timed like `bench_bridge`'s bridge row, against a
-//! raw Zenoh ping-pong from Rust, the two loops taking turns a block of
+//! The floor under a simulator runtime: the simulator's side of the step
+//! protocol in Rust alone, timed like `bench_bridge`'s bridge rows, against
+//! a raw Zenoh ping-pong from Rust, the two loops taking turns a block of
 //! steps at a time.
 //!
-//! `bench_bridge` times the Python runtime; its remaining gap to the raw
-//! loop is the Python work of a step (three messages made, encoded and put,
-//! an action decoded on a Zenoh thread that then wakes the simulator's).
-//! This example does the same step in Rust, with `detrive serve --policy
-//! echo-step` as the agent, so that the figure a native runtime could reach
-//! is measured rather than guessed. It is a measurement, not the runtime:
-//! one vehicle, lockstep, no deadline handling beyond a timeout, no claim
-//! arbitration beyond following the first claim.
+//! `bench_bridge` times both simulator runtimes, the Python one and the
+//! native one (`sim_adapters/native`: the step's Zenoh side in Rust behind
+//! Python calls). This example does the same step with no Python at all,
+//! with `detrive serve --policy echo-step` as the agent: what is left
+//! between the native runtime's row and this one is the Python of a step
+//! (its messages made, its fields handed over, its action turned into
+//! objects). It is a measurement, not a runtime: one vehicle, lockstep, no
+//! deadline handling beyond a timeout, no claim arbitration beyond
+//! following the first claim.
 //!
 //! ```text
 //! cargo build --release --workspace --example rust_simulator_loop

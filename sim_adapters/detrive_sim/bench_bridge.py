@@ -10,7 +10,10 @@ Both runs: this Python process listens on loopback, a Rust process connects.
   ``detrive serve --policy echo-step``.
   The echo policy is instant, so the Zenoh callback that completes the
   step answers it, as ``raw-echo`` does (``detrive serve``'s default).
-* **bridge_thread**: the same with ``detrive serve --policy-thread``: the
+* **bridge_native**: the bridge row with the native simulator runtime
+  (``detrive_sim.native``: the same Python calls, the step's Zenoh side
+  in Rust with the interpreter lock released).
+* **bridge_thread**: the bridge row with ``detrive serve --policy-thread``: the
   policy runs on the policy thread, where a network runs, and each step
   pays that thread's wake-up.
 * **bridge_spin** (with ``--spin-us US``): bridge_thread with ``--spin-us
@@ -73,9 +76,10 @@ import zenoh
 from . import protocol as p
 from .fake import percentiles
 from .net import ZenohArgs
-from .runtime import Simulator
+from .runtime import open_session, open_world
 
 REQUEST, REPLY = "detrive-bench/request", "detrive-bench/reply"
+_FRONT = p.SensorId("front")
 
 
 def _free_port() -> int:
@@ -88,7 +92,7 @@ def _frame(width: int, height: int, header: p.Header, pixels: np.ndarray) -> p.C
     """A frame of a camera whose format, intrinsics and mount are made once
     (as the MuJoCo and SUMO adapters make theirs)."""
     fmt, intrinsics, mount = _camera(width, height)
-    return p.CameraFrame(header, p.SensorId("front"), fmt, intrinsics, mount, pixels)
+    return p.CameraFrame(header, _FRONT, fmt, intrinsics, mount, pixels)
 
 
 @functools.cache
@@ -243,16 +247,16 @@ class BridgeLoop:
         config: Path,
         world: str,
         serve_args: tuple[str, ...] = (),
+        runtime: str = "python",
     ) -> None:
         self._width, self._height = width, height
         self._world = p.WorldId(world)
-        fmt = p.ImageFormat.packed(width, height, p.Encoding.RGB8)
+        fmt, intrinsics, mount = _camera(width, height)
         self._spec = p.VehicleSpec(
             p.VehicleId("ego0"),
             [
-                p.CameraSensor(
-                    p.SensorId("front"), fmt, p.Intrinsics.from_hfov(width, height, 1.7), p.Pose3.identity()
-                ),
+                # The camera of the frames _frame makes.
+                p.CameraSensor(_FRONT, fmt, intrinsics, mount),
                 p.SpeedSensor(),
                 p.RouteSensor(),
             ],
@@ -262,7 +266,8 @@ class BridgeLoop:
         self._step = 0
         port = _free_port()
         with contextlib.ExitStack() as undo:  # what is up so far, taken down if set-up fails
-            self._session = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config)).open()
+            zenoh_args = ZenohArgs(listen=[f"tcp/127.0.0.1:{port}"], zenoh_config=str(config))
+            self._session = open_session(zenoh_args, runtime)
             undo.callback(self._session.close)
             self._tmp = tempfile.TemporaryDirectory()
             undo.callback(self._tmp.cleanup)
@@ -279,7 +284,7 @@ class BridgeLoop:
                 *serve_args,
             )
             undo.callback(_stop, self._agent, 0)
-            self._sim = Simulator(
+            self._sim = open_world(
                 self._session,
                 world=self._world,
                 vehicles=[self._spec],
@@ -429,12 +434,17 @@ def main(argv: list[str] | None = None) -> int:
         + len(p.encode(p.Route(h, p.NavCommand.FOLLOW_LANE, (10.0, 0.0))))
     )
     modes = {"off": [False], "on": [True], "both": [False, True]}[args.shm]
-    variants = [("bridge", args.detrive, ()), ("bridge_thread", args.detrive, ("--policy-thread",))]
+    # (row, detrive binary, serve's flags, simulator runtime)
+    variants = [
+        ("bridge", args.detrive, (), "python"),
+        ("bridge_native", args.detrive, (), "native"),
+        ("bridge_thread", args.detrive, ("--policy-thread",), "python"),
+    ]
     if args.spin_us is not None:
         spin = ("--policy-thread", "--spin-us", str(args.spin_us))
-        variants.append(("bridge_spin", args.detrive, spin))
+        variants.append(("bridge_spin", args.detrive, spin, "python"))
     if args.against is not None:
-        variants.append(("bridge_against", args.against, ()))
+        variants.append(("bridge_against", args.against, (), "python"))
     runs: dict[str, list[dict[str, float]]] = {}
     samples_ms: dict[str, list[float]] = {}  # every repeat's round trips, for the quantiles
     parts: dict[str, list[dict[str, float]]] = {}
@@ -454,9 +464,9 @@ def main(argv: list[str] | None = None) -> int:
                 raw = RawLoop(args.detrive, protocol_bytes, config)
                 stack.callback(raw.close)
                 bridges = {}
-                for variant, detrive, serve_args in variants:
+                for variant, detrive, serve_args, runtime in variants:
                     world = f"bench-{variant}"
-                    loop = BridgeLoop(detrive, args.width, args.height, config, world, serve_args)
+                    loop = BridgeLoop(detrive, args.width, args.height, config, world, serve_args, runtime)
                     bridges[variant] = loop
                     stack.callback(close_bridge, f"{variant}{suffix}", loop)
                 loops: dict[str, RawLoop | BridgeLoop] = {f"raw{suffix}": raw}
@@ -505,7 +515,7 @@ def main(argv: list[str] | None = None) -> int:
     # Keys: ratio_p50 (bridge / raw), ratio_shm_p50 (with shared memory),
     # thread_ratio_p50 (bridge_thread / raw), spin_ratio_p50 (bridge_spin /
     # raw), ...; paired_* the same per repeat.
-    names = [variant for variant, _, _ in variants]
+    names = [variant for variant, *_ in variants]
     for suffix, variant in itertools.product(("", "_shm"), names):
         if f"raw{suffix}" not in runs or f"{variant}{suffix}" not in runs:
             continue

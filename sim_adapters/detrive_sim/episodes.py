@@ -19,14 +19,17 @@ import zlib
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 import zenoh
 
 from . import plots, scoring
 from . import protocol as p
-from .runtime import Simulator
+from .runtime import add_runtime_arg, open_session, open_world
+
+if TYPE_CHECKING:
+    from .runtime import AnySimulator
 
 __all__ = [
     "PRIVILEGED",
@@ -154,7 +157,9 @@ def vehicle_specs(world: EpisodeWorld) -> list[p.VehicleSpec]:
     return [p.VehicleSpec(p.VehicleId(e.name), sensors) for e in world.egos]
 
 
-def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: RunOptions) -> EpisodeResult:
+def run_episode(
+    sim: AnySimulator | None, world: EpisodeWorld, episode: int, opts: RunOptions
+) -> EpisodeResult:
     """Drives one episode to its end; ``sim`` None drives without publishing (expert only)."""
     sc = world.scenario
     world_id = p.WorldId(opts.world_id)
@@ -304,7 +309,9 @@ def run_episode(sim: Simulator | None, world: EpisodeWorld, episode: int, opts: 
     )
 
 
-def _publish_end(sim: Simulator, world: EpisodeWorld, world_id, vid, i: int, episode: int, step: int) -> None:
+def _publish_end(
+    sim: AnySimulator, world: EpisodeWorld, world_id, vid, i: int, episode: int, step: int
+) -> None:
     ego = world.egos[i]
     end = ego.monitor.ended if ego.monitor.ended is not None else p.EndReason.ABORTED
     h = p.Header(world_id, vid, episode, step, world.time_s, time.time_ns())
@@ -405,6 +412,7 @@ def add_run_args(run: argparse.ArgumentParser, *, world: str) -> None:
         help="write each route's driven trajectory over the map, with its infractions, to DIR/<route>.png",
     )
     add_zenoh_args(run)
+    add_runtime_arg(run)
 
 
 def serve_scenarios(
@@ -452,9 +460,9 @@ def serve_scenarios(
     results = []
     driving = False  # from then on the episode loop closes each world, the first too
     try:
-        session = ZenohArgs.from_namespace(args).open()
+        session = open_session(ZenohArgs.from_namespace(args), args.runtime)
         try:
-            with Simulator(
+            with open_world(
                 session,
                 world=args.world,
                 vehicles=vehicle_specs(first),
@@ -505,6 +513,7 @@ def add_bench_args(bench: argparse.ArgumentParser, *, scenario: str, vehicles: l
     bench.add_argument("--height", type=int, default=256)
     bench.add_argument("--summary-json", metavar="FILE")
     add_zenoh_args(bench)
+    add_runtime_arg(bench)
 
 
 def bench(
@@ -525,9 +534,9 @@ def bench(
                 for i in range(n):
                     world.render(i)
             render_ms = (time.perf_counter() - t0) / (args.steps * n) * 1e3
-            session = ZenohArgs.from_namespace(args).open()
+            session = open_session(ZenohArgs.from_namespace(args), args.runtime)
             try:
-                with Simulator(
+                with open_world(
                     session,
                     world=f"bench{n}",
                     vehicles=vehicle_specs(world),
@@ -656,13 +665,19 @@ def add_render_args(render: argparse.ArgumentParser, *, scenario: str, steps_hel
 
 def cli_main(parser: argparse.ArgumentParser, argv: list[str] | None = None) -> int:
     """Runs an adapter's command line: logging set up, the chosen command's
-    function called; a Zenoh session that cannot open is an error (status 2)."""
+    function called; a Zenoh session that cannot open, or the native
+    runtime failing, is an error (status 2)."""
+    from .native import NativeError
+
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     args = parser.parse_args(argv)
     try:
         return args.func(args)
     except zenoh.ZError as e:  # a malformed endpoint or configuration, no session
         print(f"error: Zenoh: {e}", file=sys.stderr)
+        return 2
+    except NativeError as e:  # the same through the native runtime, or its library missing
+        print(f"error: {e}", file=sys.stderr)
         return 2
 
 

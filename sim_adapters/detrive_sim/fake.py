@@ -36,7 +36,7 @@ import numpy as np
 from . import protocol as p
 from .net import ZenohArgs, add_zenoh_args
 from .protocol.wire import to_f32
-from .runtime import Simulator
+from .runtime import add_runtime_arg, open_session, open_world
 
 __all__ = ["echo_step_controls", "main", "parser", "percentiles", "run", "step_ranges"]
 
@@ -82,14 +82,14 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     )
     specs = _vehicle_specs(args.vehicles, args.width, args.height)
     base = (np.add.outer(np.arange(args.height), np.arange(args.width)) % 256).astype(np.uint8)
-    session = ZenohArgs.from_namespace(args).open()
+    session = open_session(ZenohArgs.from_namespace(args), args.runtime)
     mismatches: list[str] = []
     by_agent: dict[str, int] = {}
     garbage = [b"definitely not a Detrive payload", b"DT\x09\x00\x04\x00" + bytes(40)]
     digest = hashlib.sha256() if args.digest_actions else None
     fallback_steps: list[int] = []
     try:
-        with Simulator(
+        with open_world(
             session,
             world=args.world,
             vehicles=specs,
@@ -262,6 +262,7 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument("--summary-json", metavar="FILE", help="also write the summary to FILE")
     add_zenoh_args(ap)
+    add_runtime_arg(ap)
     return ap
 
 

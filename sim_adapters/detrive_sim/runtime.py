@@ -25,14 +25,28 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import zenoh
 
 from . import protocol as p
 from .protocol import keys
 
-__all__ = ["Applied", "Simulator", "VehicleCounters"]
+if TYPE_CHECKING:
+    import argparse
+
+    from .native import NativeSession, NativeSimulator
+    from .net import ZenohArgs
+
+__all__ = [
+    "RUNTIMES",
+    "Applied",
+    "Simulator",
+    "VehicleCounters",
+    "add_runtime_arg",
+    "open_session",
+    "open_world",
+]
 
 log = logging.getLogger("detrive_sim.runtime")
 
@@ -304,6 +318,11 @@ class Simulator:
         with self._cond:
             return {vid: v.holder for vid, v in self._vehicles.items()}
 
+    def claimants(self) -> dict[p.VehicleId, list[p.AgentId]]:
+        """Each vehicle's agents with a claim, in the order they were seen (the first holds)."""
+        with self._cond:
+            return {vid: list(v.claimants) for vid, v in self._vehicles.items()}
+
     def wait_for_claims(self, timeout_s: float) -> bool:
         """Waits until every vehicle is claimed; False if the timeout passed first."""
         deadline = time.monotonic() + timeout_s
@@ -456,3 +475,47 @@ class Simulator:
         self.session.put(
             keys.episode(self.world, header.vehicle), p.encode(p.Episode(header, phase)), encoding=_ENCODING
         )
+
+
+# --- choosing the runtime -------------------------------------------------------
+
+RUNTIMES = ("native", "python")
+"""The simulator runtimes: ``native`` (:mod:`detrive_sim.native`, the
+default) and ``python`` (:class:`Simulator`, on a ``zenoh.Session``)."""
+
+
+def add_runtime_arg(parser: argparse.ArgumentParser) -> None:
+    """Adds ``--runtime``, which :func:`open_session` reads."""
+    parser.add_argument(
+        "--runtime",
+        choices=RUNTIMES,
+        default="native",
+        help="the simulator side of the step protocol: native (Rust, in this process; "
+        "the default) or python (zenoh-python); see detrive_sim.native (default: %(default)s)",
+    )
+
+
+def open_session(args: ZenohArgs, runtime: str = "native") -> zenoh.Session | NativeSession:
+    """A Zenoh session with ``args``' flags for the worlds of ``runtime``; close it after them."""
+    if runtime == "native":
+        from .native import NativeSession
+
+        return NativeSession(args)
+    if runtime == "python":
+        return args.open()
+    raise ValueError(f"runtime {runtime!r} is not one of {RUNTIMES}")
+
+
+def open_world(session: zenoh.Session | NativeSession, **world: Any) -> Simulator | NativeSimulator:
+    """A world on ``session`` (``Simulator``'s keyword arguments), served by
+    the runtime the session belongs to."""
+    from .native import NativeSession, NativeSimulator
+
+    if isinstance(session, NativeSession):
+        return NativeSimulator(session, **world)
+    return Simulator(session, **world)
+
+
+if TYPE_CHECKING:
+    AnySimulator = Simulator | NativeSimulator
+    """A world on either runtime: what :func:`open_world` returns."""

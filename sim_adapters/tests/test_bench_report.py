@@ -53,6 +53,36 @@ def test_the_bridge_goal_is_judged_on_each_repeats_own_ratio(tmp_path: Path) -> 
     assert "network" not in off["figure"]
 
 
+def test_the_bridge_goal_is_judged_on_the_native_runtime_where_it_ran(tmp_path: Path) -> None:
+    # The adapters' default runtime: native 1.15x, with the Python runtime's 1.40x beside it.
+    bridge = _bridge(
+        paired_ratio_p50=1.4,
+        paired_ratio_p99=1.6,
+        paired_ratio_shm_p50=1.35,
+        paired_ratio_shm_p99=1.5,
+        bridge_native_p50_ms=0.345,
+        native_ratio_p50=1.15,
+        native_paired_ratio_p50=1.15,
+        native_paired_ratio_p50_each=[1.1, 1.15, 1.2],
+        native_paired_ratio_p99=1.3,
+        bridge_native_shm_p50_ms=0.25,
+        native_ratio_shm_p50=1.25,
+        native_paired_ratio_shm_p50=1.25,
+        native_paired_ratio_shm_p99=1.45,
+    )
+    (tmp_path / "bridge.json").write_text(json.dumps(bridge))
+    off, on = report.bridge_goals(tmp_path)
+    assert off["met"] is True
+    assert off["figure"].startswith(
+        "native runtime: p50 0.345 ms vs raw 0.300 ms: 1.15x [repeats 1.10, 1.15, 1.20]"
+    )
+    assert "[Python runtime: 1.40x]" in off["figure"]
+    assert "(p99 1.30x)" in off["figure"]
+    assert on["met"] is False
+    assert "1.25x [Python runtime: 1.35x]" in on["figure"]
+    assert "on / off shared memory: 0.72x" in on["figure"]  # the native row's 0.25 / 0.345
+
+
 def test_a_bridge_run_without_pairs_is_judged_on_the_medians(tmp_path: Path) -> None:
     (tmp_path / "bridge.json").write_text(json.dumps(_bridge()))
     off, on = report.bridge_goals(tmp_path)
@@ -120,6 +150,9 @@ def test_the_plots_are_drawn_from_what_was_measured(
             "delivery_ms": 0.06,
         },
     }
+    # With the native runtime's row too (a plot with it drawn is still one file).
+    bridge["bridge_native_quantiles_ms"] = [0.22 + q / 450 for q in range(101)]
+    bridge["bridge_native_parts_p50_ms"] = dict(bridge["bridge_parts_p50_ms"])  # type: ignore[call-overload]
     (tmp_path / "bridge.json").write_text(json.dumps(bridge))
     (tmp_path / "fleet.json").write_text(
         json.dumps([{"vehicles": v, "steps_per_s": 900 / v} for v in (1, 8)])

@@ -433,13 +433,18 @@ def test_the_cli_drives_your_own_network_with_a_route_file(tmp_path) -> None:
     assert [r["route"] for r in figures["routes"]] == ["custom-grid3"]
 
 
-def test_a_bad_zenoh_endpoint_is_an_error_and_leaves_libsumo_closed(capsys) -> None:
+@pytest.mark.parametrize(
+    ("runtime", "says"),
+    [("native", "an endpoint is LINK/ADDRESS"), ("python", "Endpoints must be of the form")],
+)
+def test_a_bad_zenoh_endpoint_is_an_error_and_leaves_libsumo_closed(capsys, runtime: str, says: str) -> None:
     import libsumo
 
     from detrive_sim.sumo.__main__ import main
 
     # The world is built before the session opens: it must be closed when the session fails.
-    rc = main(["run", "--net", "grid3", "--route", "A0A1,A1A2", "--traffic", "0", "--connect", "nope"])
+    args = ["run", "--net", "grid3", "--route", "A0A1,A1A2", "--traffic", "0", "--connect", "nope"]
+    rc = main([*args, "--runtime", runtime])
     assert rc == 2
-    assert "Endpoints must be of the form" in capsys.readouterr().err
+    assert says in capsys.readouterr().err
     assert not libsumo.isLoaded()

@@ -35,12 +35,13 @@ import numpy as np
 
 from .. import protocol as p
 from ..net import ZenohArgs, add_zenoh_args
+from ..runtime import add_runtime_arg
 from . import expert as expert_mod
 from . import groundtruth, suites
 from .world import World
 
 if TYPE_CHECKING:
-    from ..runtime import Simulator
+    from ..runtime import AnySimulator
     from .privileged import Privileged
 
 __all__ = ["Sample", "collect_scenario", "main"]
@@ -224,7 +225,7 @@ def collect_student(
     factor: int,
     max_steps: int,
     teacher: bool = False,
-    rollouts: Simulator | None = None,
+    rollouts: AnySimulator | None = None,
     stop_at_collision: bool = False,
 ) -> tuple[list[Sample], dict]:
     """DAgger: the student (an agent over Zenoh) drives; every recorded state is
@@ -330,7 +331,7 @@ def collect_student(
 
 
 def teacher_rollout(
-    world: World, seen: Privileged, teacher: Simulator, episode: int
+    world: World, seen: Privileged, teacher: AnySimulator, episode: int
 ) -> tuple[tuple[float, float, float], np.ndarray] | None:
     """DAgger with an agent as the expert: from the current state, the
     agent of ``teacher``'s world (the RL expert, which reads the bird's-eye
@@ -448,6 +449,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-steps", type=int, default=1500, help="with --student: end a route after N steps")
     ap.add_argument("--wait-agents-s", type=float, default=120.0)
     add_zenoh_args(ap)
+    add_runtime_arg(ap)
     args = ap.parse_args(argv)
     if args.keep_after_collision and not (args.student and args.teacher == "agent"):
         ap.error("--keep-after-collision is for --student --teacher agent (the RL expert drives)")
@@ -495,9 +497,9 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], factor: int) -> int:
     from ..episodes import vehicle_specs
-    from ..runtime import Simulator
+    from ..runtime import open_session, open_world
 
-    session = ZenohArgs.from_namespace(args).open()
+    session = open_session(ZenohArgs.from_namespace(args), args.runtime)
     outcomes = []
     total, start = 0, time.perf_counter()
     try:
@@ -508,7 +510,7 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
         lockstep = p.Lockstep(10_000, p.Fallback.BRAKE)
         with contextlib.ExitStack() as stack:
             sim = stack.enter_context(
-                Simulator(
+                open_world(
                     session,
                     world=args.world,
                     vehicles=specs,
@@ -520,7 +522,7 @@ def _main_student(args: argparse.Namespace, scenarios: list[suites.Scenario], fa
             # The teacher's world: no camera, it reads the ground truth.
             teacher = (
                 stack.enter_context(
-                    Simulator(
+                    open_world(
                         session,
                         world=args.teacher_world,
                         vehicles=[p.VehicleSpec(p.VehicleId("ego0"), [p.SpeedSensor(), p.RouteSensor()])],

@@ -27,6 +27,7 @@ from .codec import (
     decode,
     decode_any,
     encode,
+    encode_parts,
     peek_kind,
 )
 from .events import *  # noqa: F403
@@ -58,6 +59,7 @@ __all__ = [
     "decode",
     "decode_any",
     "encode",
+    "encode_parts",
     "from_json",
     "keys",
     "peek_kind",

@@ -37,6 +37,7 @@ __all__ = [
     "decode",
     "decode_any",
     "encode",
+    "encode_parts",
     "peek_kind",
 ]
 
@@ -148,6 +149,18 @@ class Invalid(CodecError):
 
 def encode(msg: Any) -> bytes:
     """The payload of ``msg`` (validated first)."""
+    return b"".join(encode_parts(msg))
+
+
+# Parts at least this long stay views of the caller's buffers in encode_parts.
+_BORROW_BYTES = 4096
+
+
+def encode_parts(msg: Any) -> list[bytes | memoryview]:
+    """The payload of ``msg`` (validated first) as parts to be concatenated:
+    the runs of small fields joined, and byte strings of 4 KiB or more
+    (camera frames, rasters) left as views of the message's own buffers, so
+    that whoever sends the parts copies the pixels once."""
     kind: MessageKind = type(msg).KIND
     try:
         msg.validate()
@@ -160,10 +173,24 @@ def encode(msg: Any) -> bytes:
         raise Invalid(kind, Violation(str(e))) from None
     except LayoutError as e:
         raise Malformed(kind, str(e)) from None
-    payload = b"".join(parts)
-    if len(payload) > MAX_MESSAGE_BYTES:
-        raise TooLarge(len(payload))
-    return payload
+    out: list[bytes | memoryview] = []
+    run: list = []
+    total = 0
+    for part in parts:
+        n = len(part)
+        total += n
+        if n >= _BORROW_BYTES and isinstance(part, memoryview):
+            if run:
+                out.append(b"".join(run))
+                run = []
+            out.append(part)
+        else:
+            run.append(part)
+    if run:
+        out.append(b"".join(run))
+    if total > MAX_MESSAGE_BYTES:
+        raise TooLarge(total)
+    return out
 
 
 def peek_kind(payload: bytes | bytearray | memoryview) -> MessageKind:
