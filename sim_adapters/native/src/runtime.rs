@@ -338,7 +338,7 @@ impl Runtime {
                 .map_err(zerr("subscribing to the claims"))?,
         );
         let info_key = Key::WorldInfo { world: w.clone() }.expr();
-        let (key, payload) = (info_key.clone(), info_payload.clone());
+        let (key, payload, s) = (info_key.clone(), info_payload.clone(), shared.clone());
         declared.queryable = Some(
             session
                 .declare_queryable(&info_key)
@@ -347,7 +347,8 @@ impl Runtime {
                         .reply(key.clone(), payload.clone())
                         .encoding(Encoding::from(ENCODING));
                     if let Err(e) = reply.wait() {
-                        tracing::warn!("replying to a world-info query: {e}");
+                        let line = format!("replying to a world-info query: {e}");
+                        s.logs.push(Level::Warning, line);
                     }
                 })
                 .wait()
@@ -727,10 +728,12 @@ impl Runtime {
     }
 }
 
+/// A world never closed is withdrawn when Python frees it; a failure then
+/// has no caller left to raise in, so it goes to stderr.
 impl Drop for Runtime {
     fn drop(&mut self) {
         if let Err(e) = self.close() {
-            tracing::warn!("closing the world: {e}");
+            eprintln!("detrive_sim_native: withdrawing world {}: {e}", self.shared.world);
         }
     }
 }
