@@ -55,6 +55,11 @@ pub struct BenchArgs {
     /// always runs there.
     #[arg(long, conflicts_with = "checkpoint")]
     policy_thread: bool,
+    /// The fake simulator's runtime (its `--runtime`): `native`, the step
+    /// protocol's simulator side in Rust behind the Python API (the
+    /// adapters' default), or `python`, zenoh-python.
+    #[arg(long, value_parser = ["native", "python"], default_value = "native")]
+    sim_runtime: String,
     /// Write the rows as JSON to this file.
     #[arg(long, value_name = "FILE")]
     json: Option<PathBuf>,
@@ -141,6 +146,7 @@ fn fleet(
         .args(["--warmup-steps", &args.warmup_steps.to_string()])
         .args(["--width", &args.width.to_string()])
         .args(["--height", &args.height.to_string()])
+        .args(["--runtime", &args.sim_runtime])
         // Lockstep without pacing; a step of the model may take long.
         .args(["--deadline-ms", "10000", "--listen", endpoint.locator()])
         .arg("--summary-json")
@@ -230,6 +236,7 @@ fn fleet(
         "batches_on_callbacks": agent["batches_on_callbacks"],
         "policy": if args.model.checkpoint.is_some() { "checkpoint" } else { "echo-step" },
         "policy_ms": agent["policy_ms"],
+        "sim_runtime": args.sim_runtime,
     }))
 }
 
@@ -264,12 +271,13 @@ const AT_20_HZ: f64 = 20.0 - 0.25;
 /// The rows as a table for people, and the 20 Hz line with a model.
 fn table(rows: &[Value], args: &BenchArgs, policy: &str) -> String {
     let mut out = format!(
-        "lockstep, unpaced, {}x{} RGB8, {policy}, {} steps after {} of warm-up\n\
+        "lockstep, unpaced, {}x{} RGB8, {policy}, {} steps after {} of warm-up, {} simulator runtime\n\
          {:>8} {:>8} {:>12} {:>10} {:>10} {:>12}  batch sizes\n",
         args.width,
         args.height,
         args.steps,
         args.warmup_steps,
+        args.sim_runtime,
         "vehicles",
         "steps/s",
         "veh-steps/s",

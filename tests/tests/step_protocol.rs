@@ -636,11 +636,12 @@ fn the_bridge_benchmark_times_every_loop_in_every_repeat() -> Result<()> {
 /// own process; a row per fleet size with every step of every vehicle
 /// answered (a lost one is an error), warm-up steps served but not timed,
 /// echo-step on the callbacks by default and on the policy thread with
-/// `--policy-thread`.
+/// `--policy-thread`; the simulator on the native runtime by default and
+/// on the Python one with `--sim-runtime python`.
 #[test]
 fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
     let detrive = detrive_tests::binary("detrive").map_err(|e| anyhow!(e))?;
-    for (thread, on_callbacks) in [(false, true), (true, false)] {
+    for (thread, on_callbacks, runtime) in [(false, true, "native"), (true, false, "python")] {
         let out = std::env::temp_dir().join(format!(
             "detrive-bench-{}-{thread}.json",
             std::process::id()
@@ -660,10 +661,14 @@ fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
         .args(["--height", "64", "--json"])
         .arg(&out);
         if thread {
-            cmd.arg("--policy-thread");
+            cmd.args(["--policy-thread", "--sim-runtime", "python"]);
         }
         let printed = detrive_tests::completed(&mut cmd).map_err(|e| anyhow!(e))?;
         ensure!(printed.contains("veh-steps/s"), "no table:\n{printed}");
+        ensure!(
+            printed.contains(&format!("{runtime} simulator runtime")),
+            "{printed}"
+        );
         let rows: Value = serde_json::from_str(&std::fs::read_to_string(&out)?)?;
         std::fs::remove_file(&out)?;
         let rows = rows
@@ -672,6 +677,7 @@ fn detrive_bench_times_each_fleet_with_every_step_answered() -> Result<()> {
         ensure!(rows.len() == 2, "{rows:?}");
         for (row, vehicles) in rows.iter().zip([1u64, 4]) {
             assert_eq!(num(row, "vehicles"), vehicles, "{row:#}");
+            assert_eq!(row["sim_runtime"], runtime, "{row:#}");
             ensure!(
                 row["steps_per_s"].as_f64().is_some_and(|s| s > 0.0),
                 "{row:#}"
