@@ -733,7 +733,10 @@ impl Runtime {
 impl Drop for Runtime {
     fn drop(&mut self) {
         if let Err(e) = self.close() {
-            eprintln!("detrive_sim_native: withdrawing world {}: {e}", self.shared.world);
+            eprintln!(
+                "detrive_sim_native: withdrawing world {}: {e}",
+                self.shared.world
+            );
         }
     }
 }
