@@ -43,7 +43,7 @@ import numpy as np
 from . import protocol as p
 from .net import ZenohArgs
 from .protocol import keys
-from .runtime import Applied, VehicleCounters
+from .runtime import Applied, VehicleCounters, not_in_spec, not_in_world
 
 __all__ = ["LIBRARY_ENV", "NativeError", "NativeSession", "NativeSimulator", "library_path"]
 
@@ -387,13 +387,12 @@ class NativeSimulator:
         vid = header.vehicle
         index = self._index.get(vid)
         if index is None:
-            declared = sorted(self._index)
-            raise ValueError(f"vehicle {vid!r} is not in world {self.world!r}; declared: {declared}")
+            raise not_in_world(self.world, vid, self._index)
         specs = []
         for frame in cameras:
             camera = self._cameras[index].get(str(frame.sensor))
             if camera is None:
-                raise ValueError(f"camera {frame.sensor!r} of vehicle {vid!r} is not in its VehicleSpec")
+                raise not_in_spec(frame.sensor, vid)
             specs.append(camera)
         record = self._record(header, cameras, specs, speed, route)
         live = self._live()

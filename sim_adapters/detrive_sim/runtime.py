@@ -34,6 +34,7 @@ from .protocol import keys
 
 if TYPE_CHECKING:
     import argparse
+    from collections.abc import Iterable
 
     from .native import NativeSession, NativeSimulator
     from .net import ZenohArgs
@@ -345,13 +346,12 @@ class Simulator:
         vid = header.vehicle
         v = self._vehicles.get(vid)
         if v is None:
-            declared = sorted(self._vehicles)
-            raise ValueError(f"vehicle {vid!r} is not in world {self.world!r}; declared: {declared}")
+            raise not_in_world(self.world, vid, self._vehicles)
         camera_publishers = []
         for frame in cameras:
             pub = v.cameras.get(frame.sensor)
             if pub is None:
-                raise ValueError(f"camera {frame.sensor!r} of vehicle {vid!r} is not in its VehicleSpec")
+                raise not_in_spec(frame.sensor, vid)
             camera_publishers.append(pub)
         with self._cond:
             v.header = header
@@ -475,6 +475,19 @@ class Simulator:
         self.session.put(
             keys.episode(self.world, header.vehicle), p.encode(p.Episode(header, phase)), encoding=_ENCODING
         )
+
+
+# --- shared by both runtimes ------------------------------------------------------
+
+
+def not_in_world(world: p.WorldId, vehicle: p.VehicleId, declared: Iterable[p.VehicleId]) -> ValueError:
+    """``publish_step``'s error for a header naming a vehicle the world does not have."""
+    return ValueError(f"vehicle {vehicle!r} is not in world {world!r}; declared: {sorted(declared)}")
+
+
+def not_in_spec(sensor: p.SensorId, vehicle: p.VehicleId) -> ValueError:
+    """``publish_step``'s error for a frame of a camera the vehicle's spec does not have."""
+    return ValueError(f"camera {sensor!r} of vehicle {vehicle!r} is not in its VehicleSpec")
 
 
 # --- choosing the runtime -------------------------------------------------------

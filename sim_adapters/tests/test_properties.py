@@ -16,6 +16,7 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
 from conftest import VECTORS, assert_compiled_reads_as_reference, vector_names
 from hypothesis import HealthCheck, find, given, settings
 from hypothesis import strategies as st
@@ -128,11 +129,29 @@ def test_well_formed_messages_round_trip(msg: object) -> None:
     wire.compiled_codec(type(msg))[0](msg, fast)
     wire.reference_codec(type(msg))[0](msg, ref)
     assert b"".join(fast) == b"".join(ref) == payload[codec.PREAMBLE_LEN :]
+    assert b"".join(p.encode_parts(msg)) == payload
     if isinstance(msg, p.Action):
         assert back.header == msg.header
         assert back.agent == msg.agent
         assert back.controls == msg.controls
         assert [tuple(w) for w in back.waypoints_in_ego_m] == [tuple(w) for w in msg.waypoints_in_ego_m]
+
+
+def test_encode_parts_leaves_a_frames_pixels_in_the_callers_array() -> None:
+    """The parts the native runtime copies from: the pixels a view of the
+    frame's own array (copied once, by whoever sends them), the small
+    fields around them joined."""
+    h = p.Header(p.WorldId("w"), p.VehicleId("v"), 0, 0, 0.0, 0)
+    fmt = p.ImageFormat.packed(64, 32, p.Encoding.RGB8)
+    pixels = np.arange(64 * 32 * 3, dtype=np.uint8).reshape(32, 64, 3)
+    frame = p.CameraFrame(
+        h, p.SensorId("front"), fmt, p.Intrinsics.from_hfov(64, 32, 1.7), p.Pose3.identity(), pixels
+    )
+    parts = p.encode_parts(frame)
+    assert [type(part) for part in parts] == [bytes, memoryview]
+    assert np.shares_memory(np.frombuffer(parts[1], np.uint8), pixels)
+    assert b"".join(parts) == p.encode(frame)
+    assert [type(part) for part in p.encode_parts(p.Speed(h, 1.0))] == [bytes]
 
 
 def test_non_finite_values_are_never_sent() -> None:

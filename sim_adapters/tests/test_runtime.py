@@ -65,6 +65,18 @@ def wait_until(cond, timeout_s: float = 10.0) -> None:
         time.sleep(0.01)
 
 
+def wait_for_world(agent_session: zenoh.Session, world: p.WorldId) -> None:
+    """As an agent does before it acts: the world's presence token, declared
+    after its subscriptions, says the routes to them exist (an action put
+    before then can be lost)."""
+    present = threading.Event()
+    live = agent_session.liveliness().declare_subscriber(
+        keys.world_presence(world), lambda _s: present.set(), history=True
+    )
+    assert present.wait(10.0), f"world {world} never appeared"
+    live.undeclare()
+
+
 def publish(sim: AnySimulator, step: int, episode: int = 0) -> None:
     h = header(step, episode)
     sim.publish_step(
@@ -89,6 +101,7 @@ def test_only_the_current_claimed_action_is_applied(sessions) -> None:
         control_rate_hz=20.0,
         simulator="test",
     ) as sim:
+        wait_for_world(agent_session, WORLD)
         token = agent_session.liveliness().declare_token(keys.claim(WORLD, EGO, "good"))
         assert sim.wait_for_claims(10.0)
         pub = agent_session.declare_publisher(keys.action(WORLD, EGO))
@@ -187,14 +200,9 @@ def test_the_simulator_arbitrates_claims_with_a_holder_token(sessions) -> None:
 def test_world_info_is_announced_and_queryable(sessions) -> None:
     open_sim, agent_session = sessions
     with open_sim(world=WORLD, vehicles=[spec()], mode=p.RealTime(), control_rate_hz=10.0, simulator="test"):
-        # As an agent does: wait for the simulator's presence token, declared after
-        # its queryable, so the query's route exists (querying at once can miss it).
-        present = threading.Event()
-        live = agent_session.liveliness().declare_subscriber(
-            keys.world_presence(WORLD), lambda _s: present.set(), history=True
-        )
-        assert present.wait(10.0)
-        live.undeclare()
+        # The presence token comes after the queryable: the query's route
+        # exists (querying at once can miss it).
+        wait_for_world(agent_session, WORLD)
         replies = list(agent_session.get(keys.world_info(WORLD), timeout=5.0))
         infos = [p.decode(r.ok.payload.to_bytes(), p.WorldInfo) for r in replies if r.ok is not None]
         assert infos
@@ -336,6 +344,7 @@ def test_real_time_applies_the_newest_action_and_records_its_latency(sessions) -
     with open_sim(
         world=WORLD, vehicles=[spec()], mode=p.RealTime(), control_rate_hz=20.0, simulator="t"
     ) as sim:
+        wait_for_world(agent_session, WORLD)
         token = agent_session.liveliness().declare_token(keys.claim(WORLD, EGO, "a"))
         assert sim.wait_for_claims(10.0)
         pub = agent_session.declare_publisher(keys.action(WORLD, EGO))
@@ -420,6 +429,8 @@ def test_worlds_share_a_session_and_outlive_each_other(sessions) -> None:
         )
         for w in (WORLD, other)
     }
+    for w in worlds:
+        wait_for_world(agent_session, w)
     tokens = [agent_session.liveliness().declare_token(keys.claim(w, EGO, f"agent-{w}")) for w in worlds]
     pubs = {w: agent_session.declare_publisher(keys.action(w, EGO)) for w in worlds}
     for w, sim in worlds.items():

@@ -149,7 +149,10 @@ class Invalid(CodecError):
 
 def encode(msg: Any) -> bytes:
     """The payload of ``msg`` (validated first)."""
-    return b"".join(encode_parts(msg))
+    payload = b"".join(_parts(msg))
+    if len(payload) > MAX_MESSAGE_BYTES:
+        raise TooLarge(len(payload))
+    return payload
 
 
 # Parts at least this long stay views of the caller's buffers in encode_parts.
@@ -161,22 +164,10 @@ def encode_parts(msg: Any) -> list[bytes | memoryview]:
     the runs of small fields joined, and byte strings of 4 KiB or more
     (camera frames, rasters) left as views of the message's own buffers, so
     that whoever sends the parts copies the pixels once."""
-    kind: MessageKind = type(msg).KIND
-    try:
-        msg.validate()
-    except Violation as v:
-        raise Invalid(kind, v) from None
-    parts: list = [_PREAMBLE.pack(MAGIC, PROTOCOL_VERSION, kind)]
-    try:
-        encoder_for(type(msg))(msg, parts)
-    except IdError as e:
-        raise Invalid(kind, Violation(str(e))) from None
-    except LayoutError as e:
-        raise Malformed(kind, str(e)) from None
     out: list[bytes | memoryview] = []
     run: list = []
     total = 0
-    for part in parts:
+    for part in _parts(msg):
         n = len(part)
         total += n
         if n >= _BORROW_BYTES and isinstance(part, memoryview):
@@ -191,6 +182,23 @@ def encode_parts(msg: Any) -> list[bytes | memoryview]:
     if total > MAX_MESSAGE_BYTES:
         raise TooLarge(total)
     return out
+
+
+def _parts(msg: Any) -> list:
+    """``msg`` validated and encoded into its parts: the preamble, then its fields'."""
+    kind: MessageKind = type(msg).KIND
+    try:
+        msg.validate()
+    except Violation as v:
+        raise Invalid(kind, v) from None
+    parts: list = [_PREAMBLE.pack(MAGIC, PROTOCOL_VERSION, kind)]
+    try:
+        encoder_for(type(msg))(msg, parts)
+    except IdError as e:
+        raise Invalid(kind, Violation(str(e))) from None
+    except LayoutError as e:
+        raise Malformed(kind, str(e)) from None
+    return parts
 
 
 def peek_kind(payload: bytes | bytearray | memoryview) -> MessageKind:
