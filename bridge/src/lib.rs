@@ -18,7 +18,8 @@
 //! * [`certs`]: a lab's CA and certificates for Zenoh's (mutual) TLS;
 //! * [`acl`]: Zenoh access control from a roster of who drives which vehicles.
 //!
-//! The simulator side of the same protocol is Python (`detrive_sim.runtime`).
+//! The simulator side of the same protocol is `detrive_sim.runtime`: in
+//! Python, or in Rust behind the same Python calls (`sim_adapters/native`).
 
 pub mod acl;
 pub mod assembly;
