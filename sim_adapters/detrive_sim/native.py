@@ -65,7 +65,7 @@ _COUNTS = (
     "not_claimed",
     "decode_errors",
 )
-# dsn_publish_sensors' record (ffi.rs says the fields): the step, then per frame.
+# dsn_publish_sensors' record (sim_adapters/native/src/record.rs says the fields): the step, then per frame.
 _SENSORS = struct.Struct("<QQdQfBffBddd")
 _FRAME = struct.Struct("<IQQ")
 _NO_FIX = (0, 0.0, 0.0, 0.0)

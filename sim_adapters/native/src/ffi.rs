@@ -16,11 +16,12 @@ use std::time::Duration;
 
 use detrive_bridge::session::{Mode, ZenohArgs};
 use detrive_protocol::codec;
-use detrive_protocol::{Gnss, Header, NavCommand, WorldInfo};
+use detrive_protocol::{Header, WorldInfo};
 use serde_json::{Value, json};
 use zenoh::{Session, Wait};
 
-use crate::runtime::{Message, PublishError, PutOptions, Runtime, Sensors};
+use crate::record;
+use crate::runtime::{Message, PublishError, PutOptions, Runtime};
 
 thread_local! {
     static LAST_ERROR: RefCell<String> = const { RefCell::new(String::new()) };
@@ -156,8 +157,8 @@ pub unsafe extern "C" fn dsn_layout(out: *mut u32, n: usize) -> i32 {
         size_of::<DsnHeader>() as u32,
         size_of::<DsnPart>() as u32,
         size_of::<DsnMessage>() as u32,
-        SENSORS_HEAD as u32,
-        SENSORS_FRAME as u32,
+        record::HEAD as u32,
+        record::FRAME as u32,
     ];
     let k = n.min(layout.len());
     if k > 0 && !out.is_null() {
@@ -487,42 +488,8 @@ pub unsafe extern "C" fn dsn_publish_step(
     })
 }
 
-/// [`dsn_publish_sensors`]' record: the step's fields, then per frame its camera and pixels.
-const SENSORS_HEAD: usize = 8 + 8 + 8 + 8 + 4 + 1 + 4 + 4 + 1 + 3 * 8;
-const SENSORS_FRAME: usize = 4 + 8 + 8;
-
-/// A little-endian reader over a record.
-struct Record<'a>(&'a [u8]);
-
-impl Record<'_> {
-    fn take<const N: usize>(&mut self) -> [u8; N] {
-        let (head, rest) = self.0.split_at(N);
-        self.0 = rest;
-        head.try_into().unwrap_or([0; N])
-    }
-    fn u8(&mut self) -> u8 {
-        self.take::<1>()[0]
-    }
-    fn u32(&mut self) -> u32 {
-        u32::from_le_bytes(self.take())
-    }
-    fn u64(&mut self) -> u64 {
-        u64::from_le_bytes(self.take())
-    }
-    fn f32(&mut self) -> f32 {
-        f32::from_le_bytes(self.take())
-    }
-    fn f64(&mut self) -> f64 {
-        f64::from_le_bytes(self.take())
-    }
-}
-
 /// Makes, encodes and publishes one step of vehicle `vehicle` (its index in
-/// `WorldInfo`) from `record[..len]`, laid out as `native.py`'s `_SENSORS`
-/// and `_FRAME` (little-endian, packed): episode u64, step u64, sim_time_s
-/// f64, wall_time_ns u64, speed_mps f32, command u8, target x, y f32, has a
-/// fix u8, latitude, longitude, altitude f64; then per frame the camera's
-/// index among the vehicle's cameras u32, the pixels' address u64 and length u64.
+/// `WorldInfo`) from `record[..len]` (laid out as [`crate::record`] says).
 /// Returns -2 when a message does not validate (nothing was put).
 ///
 /// # Safety
@@ -541,44 +508,10 @@ pub unsafe extern "C" fn dsn_publish_sensors(
         // SAFETY: the caller's promises, for each of these.
         let rt = unsafe { runtime(rt) }?;
         let bytes = unsafe { slice(record, len) }?;
-        if bytes.len() < SENSORS_HEAD || !(bytes.len() - SENSORS_HEAD).is_multiple_of(SENSORS_FRAME)
-        {
-            return Err(format!("a sensors record of {} bytes", bytes.len()));
-        }
-        let mut r = Record(bytes);
-        let (episode, step, sim_time_s, wall_time_ns) = (r.u64(), r.u64(), r.f64(), r.u64());
-        let speed_mps = r.f32();
-        let tag = r.u8();
-        let command = *NavCommand::ALL
-            .get(usize::from(tag))
-            .ok_or_else(|| format!("navigation command {tag} is not one of the six"))?;
-        let target_in_ego_m = [r.f32(), r.f32()];
-        let has_fix = r.u8() != 0;
-        let (latitude_deg, longitude_deg, altitude_m) = (r.f64(), r.f64(), r.f64());
-        let gnss = has_fix.then_some(Gnss {
-            latitude_deg,
-            longitude_deg,
-            altitude_m,
-        });
-        let mut frames = Vec::with_capacity(r.0.len() / SENSORS_FRAME);
-        while !r.0.is_empty() {
-            let camera = r.u32() as usize;
-            let (address, n) = (r.u64(), r.u64());
-            let n = usize::try_from(n).map_err(|e| e.to_string())?;
-            // SAFETY: the caller's promise: the address holds `n` readable bytes.
-            frames.push((camera, unsafe { slice(address as usize as *const u8, n) }?));
-        }
-        let sensors = Sensors {
-            episode,
-            step,
-            sim_time_s,
-            wall_time_ns,
-            speed_mps,
-            command,
-            target_in_ego_m,
-            gnss,
-            frames,
-        };
+        let sensors = record::parse(bytes)?.try_map_frames(|(address, n)| {
+            // SAFETY: the caller's promise: each address holds its length of readable bytes.
+            unsafe { slice(address as *const u8, n) }
+        })?;
         match rt.publish_sensors(vehicle as usize, &sensors) {
             Ok(_) => Ok(0),
             Err(PublishError::Invalid(e)) => {

@@ -14,12 +14,14 @@
 //! Layout:
 //! * [`world`]: the bookkeeping (claims, steps, rejections, fallbacks), no Zenoh;
 //! * [`runtime`]: the declarations, callbacks and puts over a Zenoh session;
+//! * [`record`]: the layout of a step's fields as Python hands them over;
 //! * [`ffi`]: the C functions ctypes calls, and the only `unsafe` code.
 //!
 //! Every C function returns 0 on success and -1 on failure, whose message
 //! `dsn_last_error` gives; bytes handed to Python are freed with `dsn_free_bytes`.
 
 pub mod ffi;
+pub mod record;
 pub mod runtime;
 pub mod world;
 

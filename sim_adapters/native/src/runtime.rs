@@ -15,9 +15,8 @@ use std::time::{Duration, Instant};
 
 use detrive_protocol::codec;
 use detrive_protocol::{
-    Action, AgentId, CameraFrame, Event, EventKind, Gnss, Header, ImageFormat, Intrinsics, Key,
-    NavCommand, Pattern, Pixels, Pose3, Route, SensorId, SensorSpec, Speed, StepMode, VehicleId,
-    WorldId, WorldInfo,
+    Action, AgentId, CameraFrame, Event, EventKind, Header, ImageFormat, Intrinsics, Key, Pattern,
+    Pixels, Pose3, Route, SensorId, SensorSpec, Speed, StepMode, VehicleId, WorldId, WorldInfo,
 };
 use zenoh::Wait;
 use zenoh::bytes::Encoding;
@@ -27,6 +26,7 @@ use zenoh::qos::CongestionControl;
 use zenoh::sample::SampleKind;
 use zenoh::{Session, pubsub::Subscriber, query::Queryable};
 
+use crate::record::Sensors;
 use crate::world::{Applied, Arrival, Counters, HolderChange, World, keep};
 
 /// The Zenoh encoding of every payload (`detrive_sim.runtime._ENCODING`).
@@ -206,31 +206,6 @@ struct CameraSpec {
     format: ImageFormat,
     intrinsics: Intrinsics,
     ego_from_camera: Pose3,
-}
-
-/// One step's sensors as fields (`NativeSimulator.publish_step`'s fast
-/// path): the messages are made and encoded here, each camera's frame
-/// with its `SensorSpec`'s format, intrinsics and pose.
-#[derive(Debug, Clone)]
-pub struct Sensors<'a> {
-    /// Episode number.
-    pub episode: u64,
-    /// Control step within the episode.
-    pub step: u64,
-    /// Simulation time, seconds.
-    pub sim_time_s: f64,
-    /// Wall-clock time the step was made, nanoseconds since the Unix epoch.
-    pub wall_time_ns: u64,
-    /// The speed message's speed.
-    pub speed_mps: f32,
-    /// The route message's command.
-    pub command: NavCommand,
-    /// The route message's target point.
-    pub target_in_ego_m: [f32; 2],
-    /// The route message's position fix.
-    pub gnss: Option<Gnss>,
-    /// Each frame: the camera's index among the vehicle's cameras, and its pixels.
-    pub frames: Vec<(usize, &'a [u8])>,
 }
 
 /// Why a step was not published.
@@ -455,7 +430,7 @@ impl Runtime {
     pub fn publish_sensors(
         &self,
         v: usize,
-        sensors: &Sensors<'_>,
+        sensors: &Sensors<&[u8]>,
     ) -> Result<(Duration, Duration), PublishError> {
         let start = Instant::now();
         let failed = PublishError::Failed;
