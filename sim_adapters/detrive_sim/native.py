@@ -314,8 +314,8 @@ class NativeSimulator:
         self._rt = lib.dsn_open(session._live(), payload, len(payload))
         if not self._rt:
             _check(lib, -1, f"announcing world {self.world}")
-        # Frees the runtime (withdrawing its world) if close is never called;
-        # the session, which the runtime uses, is freed after it.
+        # Frees the runtime (withdrawing its world if close was never
+        # called) with this object; it holds its own handle on the session.
         self._finalizer = weakref.finalize(self, lib.dsn_free, ctypes.c_void_p(self._rt))
 
     # --- set-up -------------------------------------------------------------
