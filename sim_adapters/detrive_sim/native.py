@@ -30,6 +30,7 @@ The library is ``target/release/libdetrive_sim_native.so`` of this checkout
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 import json
 import logging
 import os
@@ -55,16 +56,6 @@ _DEFAULT = Path(__file__).resolve().parents[2] / "target/release/libdetrive_sim_
 # dsn_put's flags and dsn_collect's, as sim_adapters/native/src/ffi.rs defines them.
 _PUT_EXPRESS, _PUT_BLOCK, _PUT_DECLARED = 1, 2, 4
 _APPLIED_ACTION, _APPLIED_MISSED_DEADLINE = 1, 2
-# VehicleCounters' counts, which dsn_counters reports by the same names.
-_COUNTS = (
-    "applied",
-    "fallbacks",
-    "missed_deadlines",
-    "stale",
-    "wrong_episode",
-    "not_claimed",
-    "decode_errors",
-)
 # dsn_publish_sensors' record (sim_adapters/native/src/record.rs says the fields): the step, then per frame.
 _SENSORS = struct.Struct("<QQdQfBffBddd")
 _FRAME = struct.Struct("<IQQ")
@@ -227,7 +218,7 @@ def _pixels(data: object) -> tuple[int, int] | None:
     if isinstance(data, np.ndarray):
         return (data.ctypes.data, data.nbytes) if data.flags.c_contiguous else None
     view = memoryview(data)  # type: ignore[arg-type]
-    return (_address(data if isinstance(data, bytes) else view), view.nbytes) if view.contiguous else None
+    return (_address(data), view.nbytes) if view.contiguous else None
 
 
 def _args_json(zenoh: ZenohArgs) -> bytes:
@@ -421,10 +412,10 @@ class NativeSimulator:
     ) -> bytes | None:
         """The step as dsn_publish_sensors' record, or None when the library
         cannot make its messages from fields alone (see the module's doc)."""
-        same = (header,)
-        if (speed.header not in same and speed.header != header) or (
-            route.header not in same and route.header != header
-        ):
+        # `in` tests identity before equality: the usual case, one header
+        # object for the whole step, costs no field comparison.
+        step = (header,)
+        if speed.header not in step or route.header not in step:
             return None
         fix = (
             _NO_FIX
@@ -445,10 +436,8 @@ class NativeSimulator:
                 )
             ]
             for frame, (camera, spec) in zip(cameras, specs, strict=True):
-                if (frame.header is not header and frame.header != header) or (
-                    (frame.format, frame.intrinsics, frame.ego_from_camera)
-                    != (spec.format, spec.intrinsics, spec.ego_from_camera)
-                ):
+                mount = (frame.format, frame.intrinsics, frame.ego_from_camera)
+                if frame.header not in step or mount != (spec.format, spec.intrinsics, spec.ego_from_camera):
                     return None
                 pixels = _pixels(frame.data)
                 if pixels is None:
@@ -491,20 +480,19 @@ class NativeSimulator:
         applied = {}
         for vid, i in self._index.items():
             a = out[i]
-            if a.flags & _APPLIED_ACTION:
-                start = a.agent_offset
-                name = data[start : start + a.agent_len].decode()
-                agent = self._agents.get(name)
-                if agent is None:
-                    agent = self._agents[name] = p.AgentId(name)
-                start = a.waypoints_offset
-                waypoints = list(_WAYPOINT.iter_unpack(data[start : start + 8 * a.waypoints]))
-                controls = p.Controls(a.steer, a.throttle, a.brake)
-                h = p.Header(self.world, vid, a.episode, a.step, a.sim_time_s, a.wall_time_ns)
-                applied[vid] = Applied(controls, p.Action(h, agent, controls, waypoints))
-            else:
-                controls = p.Controls(a.steer, a.throttle, a.brake)
+            controls = p.Controls(a.steer, a.throttle, a.brake)
+            if not a.flags & _APPLIED_ACTION:
                 applied[vid] = Applied(controls, None, bool(a.flags & _APPLIED_MISSED_DEADLINE))
+                continue
+            start = a.agent_offset
+            name = data[start : start + a.agent_len].decode()
+            agent = self._agents.get(name)
+            if agent is None:
+                agent = self._agents[name] = p.AgentId(name)
+            start = a.waypoints_offset
+            waypoints = list(_WAYPOINT.iter_unpack(data[start : start + 8 * a.waypoints]))
+            h = p.Header(self.world, vid, a.episode, a.step, a.sim_time_s, a.wall_time_ns)
+            applied[vid] = Applied(controls, p.Action(h, agent, controls, waypoints))
         if rc == 1:  # log lines wait
             self._drain_logs()
         return applied
@@ -516,9 +504,13 @@ class NativeSimulator:
         result = {}
         for vid in self._index:
             c = each[str(vid)]
-            counters = VehicleCounters(**{k: c[k] for k in _COUNTS})
-            for timings in ("round_trip_ms", "encode_ms", "put_ms"):
-                getattr(counters, timings).extend(c[timings])
+            counters = VehicleCounters()
+            # dsn_counters names every field as VehicleCounters does: counts, and timings' lists.
+            for f in dataclasses.fields(counters):
+                if isinstance(c[f.name], list):
+                    getattr(counters, f.name).extend(c[f.name])
+                else:
+                    setattr(counters, f.name, c[f.name])
             result[vid] = counters
         return result
 

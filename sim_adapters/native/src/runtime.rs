@@ -87,6 +87,8 @@ struct Holders {
 struct Shared {
     session: Session,
     world: WorldId,
+    /// The vehicles' ids, in `WorldInfo` order (fixed for the world's life).
+    vehicles: Vec<VehicleId>,
     state: Mutex<World>,
     answered: Condvar,
     holders: Mutex<Holders>,
@@ -94,10 +96,6 @@ struct Shared {
 }
 
 impl Shared {
-    fn vehicle_id(&self, v: usize) -> VehicleId {
-        lock(&self.state).vehicles[v].id.clone()
-    }
-
     /// Makes vehicle `v`'s holder token name its current holder (always
     /// towards the newest, so callbacks that race end in the same state).
     fn sync_holder_token(&self, v: usize) {
@@ -116,7 +114,7 @@ impl Shared {
         if let Some(agent) = want {
             let key = Key::Holder {
                 world: self.world.clone(),
-                vehicle: self.vehicle_id(v),
+                vehicle: self.vehicles[v].clone(),
                 agent: agent.clone(),
             };
             match self.session.liveliness().declare_token(key.expr()).wait() {
@@ -262,6 +260,7 @@ impl Runtime {
         let shared = Arc::new(Shared {
             session: session.clone(),
             world: w.clone(),
+            vehicles: ids.clone(),
             state: Mutex::new(World::new(info.mode, ids.clone())),
             answered: Condvar::new(),
             holders: Mutex::new(Holders {
@@ -397,9 +396,8 @@ impl Runtime {
     }
 
     /// The world's id and that of vehicle `v` (its index in `WorldInfo`).
-    pub fn ids(&self, v: usize) -> Option<(detrive_protocol::WorldId, VehicleId)> {
-        let state = lock(&self.shared.state);
-        let vehicle = state.vehicles.get(v)?.id.clone();
+    pub fn ids(&self, v: usize) -> Option<(WorldId, VehicleId)> {
+        let vehicle = self.shared.vehicles.get(v)?.clone();
         Some((self.shared.world.clone(), vehicle))
     }
 
@@ -543,7 +541,6 @@ impl Runtime {
     /// arrived), then the step's events: rejections, missed deadlines, and
     /// in real time each applied action's latency.
     pub fn collect(&self) -> Result<Vec<Applied>, Error> {
-        let lockstep = matches!(self.mode, StepMode::Lockstep { .. });
         let mut state = lock(&self.shared.state);
         if let StepMode::Lockstep { deadline_ms, .. } = self.mode {
             let deadline = Duration::from_millis(u64::from(deadline_ms));
@@ -555,33 +552,33 @@ impl Runtime {
                 .0;
         }
         let applied: Vec<Applied> = (0..state.vehicles.len()).map(|v| state.apply(v)).collect();
-        let headers: Vec<Option<Header>> =
-            state.vehicles.iter().map(|v| v.header.clone()).collect();
-        let rejections = std::mem::take(&mut state.rejections);
-        drop(state);
-        for (header, kind) in rejections {
-            self.publish_event(header, kind)?;
+        // The step's events, gathered under the lock and put after it:
+        // rejections, then per vehicle a missed deadline (lockstep) or the
+        // applied action's latency (real time).
+        let mut events = std::mem::take(&mut state.rejections);
+        for (a, v) in applied.iter().zip(&state.vehicles) {
+            let Some(header) = &v.header else { continue };
+            let kind = match (self.mode, &a.action) {
+                (
+                    StepMode::Lockstep {
+                        deadline_ms,
+                        fallback,
+                    },
+                    _,
+                ) if a.missed_deadline => EventKind::MissedDeadline {
+                    deadline_ms,
+                    fallback,
+                },
+                (StepMode::RealTime, Some(action)) => EventKind::ActionLatency {
+                    latency_ms: ((header.sim_time_s - action.header.sim_time_s) * 1e3) as f32,
+                },
+                _ => continue,
+            };
+            events.push((header.clone(), kind));
         }
-        for (a, header) in applied.iter().zip(headers) {
-            let Some(header) = header else { continue };
-            if a.missed_deadline
-                && let StepMode::Lockstep {
-                    deadline_ms,
-                    fallback,
-                } = self.mode
-            {
-                let kind = EventKind::MissedDeadline {
-                    deadline_ms,
-                    fallback,
-                };
-                self.publish_event(header, kind)?;
-            } else if !lockstep && let Some(action) = &a.action {
-                let lag_s = header.sim_time_s - action.header.sim_time_s;
-                let kind = EventKind::ActionLatency {
-                    latency_ms: (lag_s * 1e3) as f32,
-                };
-                self.publish_event(header, kind)?;
-            }
+        drop(state);
+        for (header, kind) in events {
+            self.publish_event(header, kind)?;
         }
         Ok(applied)
     }

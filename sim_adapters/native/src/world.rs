@@ -238,12 +238,17 @@ impl World {
             (Some(p), Some(h)) => p.header.step == h.step || !lockstep,
             _ => false,
         };
-        if current && let Some(action) = vehicle.pending.clone() {
+        // Lockstep applies an action once; real time keeps it for the steps after.
+        let taken = if !current {
+            None
+        } else if lockstep {
+            vehicle.pending.take()
+        } else {
+            vehicle.pending.clone()
+        };
+        if let Some(action) = taken {
             vehicle.counters.applied += 1;
             vehicle.last_applied = action.controls;
-            if lockstep {
-                vehicle.pending = None;
-            }
             return Applied {
                 controls: action.controls,
                 action: Some(action),
